@@ -1,0 +1,33 @@
+cmake_minimum_required(VERSION 3.20)
+project(seastrip VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(SEASTRIP_BUILD_TESTS "Build the test suite" ON)
+option(SEASTRIP_WERROR "Treat warnings as errors" OFF)
+option(SEASTRIP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(fmt REQUIRED)
+
+# One place for warning flags (fmt's FMT_PEDANTIC pattern).
+add_library(seastrip_warnings INTERFACE)
+target_compile_options(seastrip_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+                       -Wno-sign-conversion $<$<BOOL:${SEASTRIP_WERROR}>:-Werror>)
+if(SEASTRIP_SANITIZE)
+  target_compile_options(seastrip_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
+                         -fno-sanitize-recover=undefined)
+  target_link_options(seastrip_warnings INTERFACE -fsanitize=address,undefined)
+endif()
+
+add_subdirectory(src)
+if(SEASTRIP_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+  add_subdirectory(bench)
+endif()

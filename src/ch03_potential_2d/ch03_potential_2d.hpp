@@ -1,0 +1,37 @@
+// ch03_potential_2d/ch03_potential_2d.hpp — Report 815 ch.3: two-dimensional potential
+// coefficients of every section.
+//
+// What: the Lewis form of every section (ch.3 introduction), and its 2-D added mass and damping
+// in sway, heave and roll and their couplings at given frequencies of oscillation
+// (ch.3.2-3.4, multipole.hpp). Inputs: ch02::Ship. Outputs: SectionCoefficients.
+// Validity: deep water, zero speed (speed effects are added in ch.5 by the strip theory
+// operator); the frequency is the encounter frequency of the run.
+#pragma once
+
+#include <vector>
+
+#include "ch02_ship/ch02_ship.hpp"
+#include "ch03_potential_2d/lewis.hpp"
+#include "ch03_potential_2d/multipole.hpp"
+#include "core/diagnostics.hpp"
+
+namespace seastrip::ch03 {
+
+/// Lewis forms of all sections, in ship order. Clipped or guarded sections give a warning
+/// naming the section.
+std::vector<LewisForm> lewis_forms(const ch02::Ship& ship, Diagnostics& diag);
+
+/// 2-D coefficients of every section at every frequency: values[section][frequency].
+struct SectionCoefficients {
+  std::vector<double> omegas;  ///< frequencies of oscillation [rad/s]
+  std::vector<std::vector<SectionHydrodynamics>> values;
+  [[nodiscard]] std::size_t n_sections() const { return values.size(); }
+  [[nodiscard]] std::size_t n_frequencies() const { return omegas.size(); }
+};
+
+/// Solve every non-degenerate section at every frequency (> 0). A poor fit gives a warning
+/// naming section and frequency; a non-finite result throws CalcError.
+SectionCoefficients section_coefficients(const ch02::Ship& ship, const std::vector<LewisForm>& forms,
+                                         const std::vector<double>& omegas, Diagnostics& diag);
+
+}  // namespace seastrip::ch03

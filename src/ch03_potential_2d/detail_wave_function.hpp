@@ -1,0 +1,39 @@
+// ch03_potential_2d/detail_wave_function.hpp — the progressive-wave (source) function of the
+// Ursell–Tasai method, evaluated by a convergent method for every argument.
+//
+// R815 ch.3.2/3.3; Ursell (1949) integral, Porter (1960) power series, Tasai (1959, 1961).
+// With K = omega^2/g, z = x + i y (Tasai axes, y down) and u = -i K z = K y - i K x (x, y >= 0,
+// so arg u in (-pi/2, 0]) the complex "standing + progressive" source potential of the report is
+//     w_Bs^h = e^{iKz} [gamma_E + ln(-iKz) + sum_{n>=1} (-iKz)^n/(n n!)]  = e^{-u} F(u),
+// whose real part is phi_Bs^h = e^{-Ky}(Q cos Kx + S sin Kx) with Porter's series Q, S, and whose
+// imaginary part is psi_Bs^h = e^{-Ky}(Q sin Kx - S cos Kx).
+// Internal to ch03 (namespace detail).
+#pragma once
+
+namespace seastrip::ch03::detail {
+
+/// A complex number as two doubles: the hot loops avoid std::complex's NaN-safe multiply.
+struct Cx {
+  double re;  ///< real part
+  double im;  ///< imaginary part
+};
+
+/// Result of one evaluation at u = K y - i K x.
+struct SourceWave {
+  Cx w_bs;   ///< e^{-u} [gamma_E + ln u + sum u^n/(n n!)]  (= w_Bs^h of R815 ch.3.3)
+  Cx exp_u;  ///< e^{-u} = e^{iKz}  (w_Bc^h = pi e^{-u})
+};
+
+/// Which method evaluated the function (for tests and the manual).
+enum class SourceWaveMethod { porter_series, continued_fraction };
+
+/// Choose the method for u (see the rule in detail_wave_function.cpp).
+SourceWaveMethod source_wave_method(double u_re, double u_im);
+
+/// Evaluate at u = u_re + i u_im with u_re >= 0, u_im <= 0 (|u| > 0).
+SourceWave source_wave(double u_re, double u_im);
+
+/// The same by a forced method (tests: overlap of the two methods).
+SourceWave source_wave(double u_re, double u_im, SourceWaveMethod method);
+
+}  // namespace seastrip::ch03::detail

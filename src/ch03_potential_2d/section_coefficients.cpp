@@ -1,0 +1,95 @@
+// ch03_potential_2d/section_coefficients.cpp — Lewis forms and 2-D coefficients of all sections.
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "ch03_potential_2d/ch03_potential_2d.hpp"
+#include "core/error.hpp"
+
+namespace seastrip::ch03 {
+
+namespace {
+// A fit is called poor (and warned about) above these; see manual/ch03_potential_coefficients.md.
+constexpr double poor_energy_error = 1e-3;
+constexpr double poor_fit_residual = 2e-2;
+}  // namespace
+
+std::vector<LewisForm> lewis_forms(const ch02::Ship& ship, Diagnostics& diag) {
+  std::vector<LewisForm> forms;
+  forms.reserve(ship.sections.size());
+  for (const auto& s : ship.sections) {
+    LewisForm f = lewis_form(s.breadth, s.draught, s.area);
+    if (!f.is_degenerate() && f.clip != LewisClip::none) {
+      std::string why;
+      switch (f.clip) {
+        case LewisClip::re_entrant:
+          why = fmt::format("its area coefficient sigma_s = {:.4f} is below the re-entrant bound for "
+                            "H0 = {:.4f}; sigma_s raised to {:.4f}, because a Lewis form there would have a "
+                            "re-entrant contour",
+                            f.sigma_input, f.h0, f.sigma);
+          break;
+        case LewisClip::looped:
+          why = fmt::format("its area coefficient sigma_s = {:.4f} is above the non-symmetric (looped) bound "
+                            "for H0 = {:.4f}; sigma_s lowered to {:.4f}, because the mapping would not be "
+                            "one-to-one",
+                            f.sigma_input, f.h0, f.sigma);
+          break;
+        case LewisClip::thin:
+          why = "it is very thin (B_s/2 < 0.01 D_s); mapped with B_s/2 = 0.01 D_s";
+          break;
+        case LewisClip::flat:
+          why = "it is very flat (D_s < 0.01 B_s/2); mapped with D_s = 0.01 B_s/2";
+          break;
+        case LewisClip::none: break;
+      }
+      diag.warning(s.loc, fmt::format("section {} (x = {:.4f} m): Lewis form adjusted: {} [R815 ch.3]", s.number,
+                                      s.x, why));
+    }
+    forms.push_back(f);
+  }
+  return forms;
+}
+
+SectionCoefficients section_coefficients(const ch02::Ship& ship, const std::vector<LewisForm>& forms,
+                                         const std::vector<double>& omegas, Diagnostics& diag) {
+  SectionCoefficients out;
+  out.omegas = omegas;
+  out.values.resize(forms.size());
+  for (std::size_t i = 0; i < forms.size(); ++i) {
+    out.values[i].resize(omegas.size());
+    int n_poor = 0;
+    std::size_t worst = 0;
+    double worst_residual = 0.0;
+    for (std::size_t j = 0; j < omegas.size(); ++j) {
+      SectionHydrodynamics r;
+      try {
+        r = solve_section(forms[i], omegas[j], ship.rho, ship.g);
+      } catch (const CalcError& e) {
+        CalcContext where = e.where();
+        where.section = static_cast<int>(i) + 1;
+        where.omega = omegas[j];
+        throw CalcError(where, e.detail());
+      }
+      if (r.energy_error > poor_energy_error || r.fit_residual > poor_fit_residual) {
+        ++n_poor;
+        if (r.fit_residual >= worst_residual) {
+          worst_residual = r.fit_residual;
+          worst = j;
+        }
+      }
+      out.values[i][j] = r;
+    }
+    if (n_poor > 0) {
+      const auto& w = out.values[i][worst];
+      diag.warning(ship.sections[i].loc,
+                   fmt::format("section {} (x = {:.4f} m): the multipole fit is poor at {} of {} frequencies; worst "
+                               "at omega = {:.4f} rad/s (xi = {:.3f}): relative residual {:.2e}, energy balance "
+                               "error {:.2e}; its 2-D coefficients are uncertain there [R815 ch.3]",
+                               i + 1, ship.sections[i].x, n_poor, omegas.size(), w.omega, w.xi, w.fit_residual,
+                               w.energy_error));
+    }
+  }
+  return out;
+}
+
+}  // namespace seastrip::ch03

@@ -1,0 +1,94 @@
+// ch03_potential_2d/surge.cpp — surge added mass and damping per section [R815 ch.3.1].
+// PLACEHOLDER, see surge.hpp.
+#include "ch03_potential_2d/surge.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+namespace seastrip::ch03 {
+
+double surge_added_mass_factor(double length, double breadth) {
+  // R815 ch.3.1 (Sargent & Kaplan 1974, after Lamb): e = sqrt(1 - (B/L)^2),
+  // beta = ((1 - e^2)/e^3) [ln((1 + e)/(1 - e)) - 2e], alpha = beta/(2 - beta).
+  const double r = breadth / length;
+  const double e = std::sqrt(std::max(0.0, 1.0 - r * r));  // called e in [R815 3.1]
+  if (e < 1e-4) return 0.5;                                // sphere limit: alpha = 1/2
+  const double beta = (1.0 - e * e) / (e * e * e) * (std::log((1.0 + e) / (1.0 - e)) - 2.0 * e);
+  return beta / (2.0 - beta);
+}
+
+std::vector<double> station_derivative(const std::vector<double>& x, const std::vector<double>& f) {
+  const std::size_t n = x.size();
+  std::vector<double> d(n, 0.0);
+  if (n < 2) return d;
+  if (n == 2) {
+    d[0] = d[1] = (f[1] - f[0]) / (x[1] - x[0]);
+    return d;
+  }
+  // Derivative of the Lagrange quadratic through (x0, x1, x2) at t.
+  auto quad_slope = [&](std::size_t i0, double t) {
+    const double x0 = x[i0], x1 = x[i0 + 1], x2 = x[i0 + 2];
+    return f[i0] * ((t - x1) + (t - x2)) / ((x0 - x1) * (x0 - x2)) +
+           f[i0 + 1] * ((t - x0) + (t - x2)) / ((x1 - x0) * (x1 - x2)) +
+           f[i0 + 2] * ((t - x0) + (t - x1)) / ((x2 - x0) * (x2 - x1));
+  };
+  d[0] = quad_slope(0, x[0]);
+  for (std::size_t i = 1; i + 1 < n; ++i) d[i] = quad_slope(i - 1, x[i]);
+  d[n - 1] = quad_slope(n - 3, x[n - 1]);
+  return d;
+}
+
+namespace {
+// Trapezoid integral of |g| over the stations: |dA/dx| has kinks where the area curve peaks, so
+// a low-order rule is the honest one here; it only normalises the distribution.
+double trapezoid(const std::vector<double>& x, const std::vector<double>& g) {
+  double s = 0.0;
+  for (std::size_t i = 1; i < x.size(); ++i) s += 0.5 * (g[i] + g[i - 1]) * (x[i] - x[i - 1]);
+  return s;
+}
+}  // namespace
+
+std::vector<double> surge_added_mass(const std::vector<double>& x, const std::vector<double>& area,
+                                     double length, double breadth, double volume, double rho) {
+  std::vector<double> slope = station_derivative(x, area);
+  for (double& s : slope) s = std::abs(s);
+  const double norm = trapezoid(x, slope);  // int |dA_s/dx| dx (= 2 A_M without transom)
+  const double m11 = surge_added_mass_factor(length, breadth) * rho * volume;  // called M11 in [R815 3.1]
+  std::vector<double> m(x.size(), 0.0);
+  if (norm <= 0.0) return m;
+  for (std::size_t i = 0; i < x.size(); ++i) m[i] = m11 * slope[i] / norm;  // M11'(x) [R815 3.1]
+  return m;
+}
+
+std::vector<double> surge_damping(const std::vector<double>& x, const std::vector<double>& breadth,
+                                  const std::vector<double>& draught, const std::vector<double>& sigma,
+                                  double omega, double rho, double g) {
+  // 16-point Gauss-Legendre on t = |z|/D_s in (0, 1).
+  static constexpr std::array<double, 8> gx{0.0950125098376374, 0.2816035507792589, 0.4580167776572274,
+                                            0.6178762444026438, 0.7554044083550030, 0.8656312023878318,
+                                            0.9445750230732326, 0.9894009349916499};
+  static constexpr std::array<double, 8> gw{0.1894506104550685, 0.1826034150449236, 0.1691565193950025,
+                                            0.1495959888165767, 0.1246289712555339, 0.0951585116824928,
+                                            0.0622535239386479, 0.0271524594117541};
+  const std::vector<double> db = station_derivative(x, breadth);
+  const double k = omega * omega / g;  // deep-water wave number of the radiated waves
+  std::vector<double> n11(x.size(), 0.0);
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    const double d = draught[i];
+    if (d <= 0.0 || breadth[i] <= 0.0) continue;
+    const double s = std::clamp(sigma[i], 0.0, 0.98);
+    const double p = s / (1.0 - s);  // called N in [R815 3.1]: y_b = (B_s/2)(1 - (|z|/D_s)^N)
+    double integral = 0.0;           // int_{-D}^0 (1 - (|z|/D)^N) e^{kz} dz
+    for (std::size_t j = 0; j < gx.size(); ++j) {
+      for (const double sign : {-1.0, 1.0}) {
+        const double t = 0.5 * (1.0 + sign * gx[j]);
+        integral += 0.5 * gw[j] * d * (1.0 - std::pow(t, p)) * std::exp(-k * d * t);
+      }
+    }
+    n11[i] = rho * omega * db[i] * db[i] * integral * integral;  // N11'(x) [R815 3.1; Kaplan & Jacobs 1960]
+  }
+  return n11;
+}
+
+}  // namespace seastrip::ch03

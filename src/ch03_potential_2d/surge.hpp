@@ -1,0 +1,41 @@
+// ch03_potential_2d/surge.hpp — Report 815 ch.3.1: sectional surge added mass and damping.
+//
+// PLACEHOLDER (clearly marked) until the lead adds the report's own surge 2-D terms: the
+// total surge added mass of Sargent & Kaplan (1974) — Lamb's longitudinal added-mass factor
+// of the prolate spheroid with the ship's L/B — distributed over the length in proportion to
+// |dA_s/dx| [R815 ch.3.1], and the thin-ship potential surge damping of Kaplan & Jacobs (1960)
+// for the Haskind-equivalent section y_b(z) = (B_s/2)(1 - (|z|/D_s)^N), N = sigma_s/(1 - sigma_s).
+//
+// Inputs: station positions x, sectional areas A_s, breadths B_s, draughts D_s, area
+// coefficients sigma_s, the total (L, B, volume), the frequency of oscillation omega.
+// Outputs: M11'(x) [kg/m] and N11'(x) [kg/(m s)] at the stations.
+// Assumptions / divergences:
+//  * The distribution is normalised by the computed integral of |dA_s/dx| over the stations
+//    (not by 2 A_M), so that the integral of M11' is exactly alpha rho nabla also with a transom.
+//  * dA_s/dx and dB_s/dx are taken from the quadratic through each station and its neighbours
+//    (one-sided at the ends), the rule ch02 uses to integrate along the length.
+//  * sigma_s >= 0.98 is treated as N = 49 (almost rectangular); deep water, zero speed.
+#pragma once
+
+#include <vector>
+
+namespace seastrip::ch03 {
+
+/// Lamb's longitudinal added-mass factor alpha = beta/(2 - beta) of a prolate spheroid with
+/// the given length/breadth ratio (Sargent & Kaplan 1974) [R815 ch.3.1]. L > B > 0.
+double surge_added_mass_factor(double length, double breadth);
+
+/// Derivative df/dx at every station from the quadratic through neighbouring stations.
+std::vector<double> station_derivative(const std::vector<double>& x, const std::vector<double>& f);
+
+/// M11'(x_i) = alpha rho nabla |dA_s/dx|_i / int |dA_s/dx| dx  [kg/m] [R815 ch.3.1].
+std::vector<double> surge_added_mass(const std::vector<double>& x, const std::vector<double>& area,
+                                     double length, double breadth, double volume, double rho);
+
+/// N11'(x_i) = rho omega (dB_s/dx)^2 [ int_{-D_s}^0 (1 - (|z|/D_s)^N) e^{k z} dz ]^2, k = omega^2/g
+/// [kg/(m s)] (Kaplan & Jacobs 1960; R815 ch.3.1).
+std::vector<double> surge_damping(const std::vector<double>& x, const std::vector<double>& breadth,
+                                  const std::vector<double>& draught, const std::vector<double>& sigma,
+                                  double omega, double rho, double g);
+
+}  // namespace seastrip::ch03

@@ -1,0 +1,143 @@
+// ch05_hydromechanics/ch05_hydromechanics.hpp — Report 815 ch.5: hydromechanic loads with forward
+// speed; the 6x6 added mass A, damping B and restoring C of the whole ship at every encounter
+// frequency of the run.
+//
+// Report chapter: 5 (5.1 surge, 5.2 sway, 5.3 heave, 5.4 roll, 5.5 pitch, 5.6 yaw), with the strip
+// theory operator of ch.2.6: "ordinary strip theory" of Korvin-Kroukovsky & Jacobs (1957),
+//   F_h' = -(D/Dt)[M' V_r] - N' V_r + F_s',  D/Dt = d/dt - V d/dx_b,
+// coefficient expressions as in Gerritsma & Beukelman (1967) and Journee (1988), general form with
+// end (transom) terms; x_b forward of G, z_G = KG - T = height of G above the still waterline.
+//
+// Inputs: ch02::Ship, the Lewis forms of ch03, ch02::Conditions (speeds, headings, wave
+// frequencies: they define the encounter frequencies), Options.
+// Outputs: ShipCoefficients — per speed and distinct encounter frequency: Matrix6d A, B, C about G
+// (plus the 2-D sectional values used, for ch06), and the map (speed, heading, omega) -> entry.
+//
+// Assumptions and choices (manual/ch05_hydromechanic_forces.md):
+//  * 2-D coefficients at the encounter frequency, from a per-section table of direct multipole
+//    solves uniform in ln(omega) with a natural cubic spline (interpolation error measured in
+//    tests/unit/ch05_hydromechanics: below 0.3 % of the section's largest value), or by a direct
+//    solve at every encounter frequency (Options::method).
+//  * Negative omega_e (following and quartering seas): the section coefficients are evaluated at
+//    |omega_e|; A, B, C are the real time-domain coefficients and do not depend on the sign; ch07
+//    keeps the signed omega_e in -omega_e^2 (m + A) + i omega_e B + C.
+//  * |omega_e| is floored at floor_factor * sqrt(g/L) (default 0.05, theory ch05 notes), because the
+//    heave added mass grows like ln(omega_e) and surge/sway/yaw have no restoring; floored cases are
+//    reported (diagnostic warning) and flagged in the entry.
+//  * Restoring: exact hydrostatics, c33 = rho g A_w, c35 = c53 = -rho g A_w (x_F - x_G),
+//    c44 = rho g nabla GM_T, c55 = rho g nabla GM_L + rho g A_w (x_F - x_G)^2 (GM_L of ch02 is about
+//    the centre of flotation F; the extra term moves the water-plane inertia to G), plus the speed
+//    terms of the strip operator.
+//  * Integrals of d/dx of a sectional coefficient are done by parts (no numerical differentiation):
+//    int g M'_x dx = [g M']_A^F - int g_x M' dx; Options::end_terms = false drops [g M'].
+//  * Surge: PLACEHOLDER sectional coefficients of ch03_potential_2d/surge.hpp (Sargent-Kaplan added
+//    mass, Kaplan-Jacobs thin-ship damping), no speed terms (R815 ch.5.1); no viscous surge (ch04).
+//  * No viscous roll damping yet (ch04 missing): b44 is the potential damping only.
+//  * Divergence: the surge-pitch coupling uses the lever of the sectional centroid (z_b' - z_G), as
+//    R815 ch.3.1; the surge contribution to a55 (int (z_b'-z_G)^2 M11') is neglected as in the report.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include <Eigen/Dense>
+
+#include "ch02_ship/ch02_ship.hpp"
+#include "ch03_potential_2d/ch03_potential_2d.hpp"
+#include "core/diagnostics.hpp"
+
+namespace seastrip::ch05 {
+
+using Matrix6d = Eigen::Matrix<double, 6, 6>;
+
+enum class EncounterMethod {
+  interpolate,  ///< spline in ln(omega) through direct solves per section (default)
+  direct,       ///< one multipole solve per section and distinct encounter frequency
+};
+
+struct Options {
+  bool end_terms = true;  ///< keep the transom terms [g M']_A^F of the strip integrals
+  EncounterMethod method = EncounterMethod::interpolate;
+  double nodes_per_log_unit = 12.0;  ///< table nodes per unit of ln(omega) [-]
+  double floor_factor = 0.05;        ///< |omega_e| >= floor_factor * sqrt(g / L_pp) [-]
+};
+
+/// Sectional (2-D, per metre) coefficients at one frequency, ship axes, roll about O [R815 ch.3].
+struct SectionValues {
+  double m11 = 0, n11 = 0;  ///< surge M11' [kg/m], N11' [kg/(m s)] (placeholder, surge.hpp)
+  double m22 = 0, n22 = 0;  ///< sway M22', N22'
+  double m33 = 0, n33 = 0;  ///< heave M33', N33'
+  double m44 = 0, n44 = 0;  ///< roll about O: M44' [kg m], N44' [kg m/s]
+  double m24 = 0, n24 = 0;  ///< sway force per roll acceleration / velocity, about O [kg]
+  double m42 = 0, n42 = 0;  ///< roll moment about O per sway acceleration / velocity [kg]
+};
+
+/// The 2-D coefficients of every section as functions of the frequency of oscillation.
+class SectionTable {
+ public:
+  /// Prepare for frequencies in [omega_lo, omega_hi] (rad/s, > 0).
+  SectionTable(const ch02::Ship& ship, const std::vector<ch03::LewisForm>& forms, double omega_lo,
+               double omega_hi, const Options& options);
+  /// All sections at omega (clamped into the prepared range for the interpolated method).
+  [[nodiscard]] std::vector<SectionValues> at(double omega) const;
+  [[nodiscard]] std::size_t n_nodes() const { return log_omega_.size(); }
+
+ private:
+  const ch02::Ship* ship_;
+  const std::vector<ch03::LewisForm>* forms_;
+  Options options_;
+  std::vector<double> m11_;         // surge added mass, frequency independent
+  std::vector<double> log_omega_;   // table nodes
+  // [section][quantity][node]: value and spline second derivative; quantities m22 .. n42 (10)
+  std::vector<std::vector<std::vector<double>>> value_, second_;
+};
+
+/// A, B, C of the ship at one speed and one encounter frequency.
+struct EncounterCoefficients {
+  double omega_e = 0.0;   ///< |omega_e| the coefficients belong to (after the floor) [rad/s]
+  bool floored = false;   ///< true: some |omega_e| below the floor was raised to it
+  Matrix6d A = Matrix6d::Zero();  ///< added mass a_kj [kg, kg m, kg m^2]
+  Matrix6d B = Matrix6d::Zero();  ///< damping b_kj [kg/s, kg m/s, kg m^2/s]
+  Matrix6d C = Matrix6d::Zero();  ///< restoring c_kj [N/m, N, N m]
+  std::vector<SectionValues> sections;  ///< the 2-D values used, per section (ch06 needs them)
+};
+
+struct ShipCoefficients {
+  std::vector<double> speeds_ms;   ///< [m/s]
+  std::size_t n_headings = 0;      ///< of the run
+  std::size_t n_frequencies = 0;   ///< wave frequencies of the run
+  double omega_e_floor = 0.0;      ///< [rad/s]
+  Matrix6d mass = Matrix6d::Zero();  ///< rigid-body mass matrix about G (ch02) [kg, kg m^2]
+  std::vector<std::vector<EncounterCoefficients>> values;  ///< [speed][entry], increasing omega_e
+  std::vector<double> omega_e;     ///< signed encounter frequency [flat(s, h, w)] [rad/s]
+  std::vector<std::size_t> entry;  ///< index into values[s] [flat(s, h, w)]
+
+  [[nodiscard]] std::size_t n_speeds() const { return speeds_ms.size(); }
+  [[nodiscard]] std::size_t flat(std::size_t s, std::size_t h, std::size_t w) const {
+    return (s * n_headings + h) * n_frequencies + w;
+  }
+  [[nodiscard]] const EncounterCoefficients& at(std::size_t s, std::size_t h, std::size_t w) const {
+    return values[s][entry[flat(s, h, w)]];
+  }
+  [[nodiscard]] double encounter_frequency(std::size_t s, std::size_t h, std::size_t w) const {
+    return omega_e[flat(s, h, w)];
+  }
+};
+
+/// Strip integration of given sectional values at speed V [R815 ch.5] (exposed for tests).
+EncounterCoefficients strip_coefficients(const ch02::Ship& ship, const std::vector<SectionValues>& sections,
+                                         double speed, const Options& options);
+
+/// All speeds and encounter frequencies of the run. Floored or negative encounter frequencies give
+/// a diagnostic; a non-finite coefficient throws CalcError (chapter, speed, frequency).
+ShipCoefficients ship_coefficients(const ch02::Ship& ship, const std::vector<ch03::LewisForm>& forms,
+                                   const ch02::Conditions& conditions, const Options& options,
+                                   Diagnostics& diag);
+
+/// Simpson weights of ch02::integrate_along_length for the stations (sum w_i f_i = int f dx).
+std::vector<double> length_weights(const std::vector<double>& x);
+
+/// The encounter frequency floor floor_factor * sqrt(g / L) [rad/s].
+double encounter_floor(const ch02::Ship& ship, const Options& options);
+
+}  // namespace seastrip::ch05

@@ -1,0 +1,188 @@
+// cli/section_tool.cpp — `seastrip section`: 2-D potential coefficients of one Lewis section
+// (R815 ch.3.2-3.4) at a list of frequencies, as CSV.
+#include "cli/section_tool.hpp"
+
+#include <cmath>
+#include <cstdlib>
+#include <exception>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "ch03_potential_2d/lewis.hpp"
+#include "ch03_potential_2d/multipole.hpp"
+#include "core/constants.hpp"
+#include "core/error.hpp"
+
+namespace seastrip::cli {
+
+namespace {
+
+constexpr const char* usage_text =
+    "usage: seastrip section --breadth B --draught T --area-coefficient S --omega LIST\n"
+    "                        [--rho R] [--g G] [--multipoles N]\n"
+    "\n"
+    "2-D potential added mass and damping of one Lewis section, deep water, zero speed\n"
+    "(Ursell-Tasai multipole method, report 815 ch.3.2-3.4). CSV on stdout:\n"
+    "  omega,xi,mode,added_mass,damping,wave_amplitude_ratio\n"
+    "one row per frequency and mode, modes in the order sway,heave,roll,sway_roll,roll_sway.\n"
+    "SI per unit length; roll and the couplings about the waterline point O, ship axes\n"
+    "(y port, z up). For the couplings sway_roll (M42', N42') and roll_sway (M24', N24') the\n"
+    "wave_amplitude_ratio column is empty. xi = omega^2 B/(2 g).\n"
+    "\n"
+    "  --breadth B            waterline breadth [m], > 0\n"
+    "  --draught T            draught [m], > 0\n"
+    "  --area-coefficient S   sectional area / (B T) [-], > 0\n"
+    "  --omega LIST           frequencies [rad/s], >= 0: comma-separated values, or FROM:TO:STEP\n"
+    "                         (TO included when within half a step)\n"
+    "  --rho R                water density [kg/m^3], default 1025\n"
+    "  --g G                  acceleration of gravity [m/s^2], default 9.81\n"
+    "  --multipoles N         number of multipoles (default: chosen from xi, adaptive)\n"
+    "  --help                 this text\n";
+
+struct BadArgument {
+  std::string message;
+};
+
+double parse_number(const std::string& option, const std::string& text, const char* expected) {
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(v)) {
+    throw BadArgument{fmt::format("{}: expected {}, found '{}'", option, expected, text)};
+  }
+  return v;
+}
+
+double parse_positive(const std::string& option, const std::string& text, const char* expected) {
+  const double v = parse_number(option, text, expected);
+  if (!(v > 0.0)) throw BadArgument{fmt::format("{}: expected {}, found '{}'", option, expected, text)};
+  return v;
+}
+
+std::vector<double> parse_omega_list(const std::string& text) {
+  const char* expected = "frequencies in rad/s >= 0 as 'w1,w2,...' or 'FROM:TO:STEP' with STEP > 0";
+  std::vector<double> out;
+  if (text.find(':') != std::string::npos) {
+    std::vector<std::string> parts;
+    std::size_t start = 0;
+    while (true) {
+      const auto p = text.find(':', start);
+      parts.push_back(text.substr(start, p == std::string::npos ? std::string::npos : p - start));
+      if (p == std::string::npos) break;
+      start = p + 1;
+    }
+    if (parts.size() != 3) throw BadArgument{fmt::format("--omega: expected {}, found '{}'", expected, text)};
+    const double from = parse_number("--omega", parts[0], expected);
+    const double to = parse_number("--omega", parts[1], expected);
+    const double step = parse_number("--omega", parts[2], expected);
+    if (!(step > 0.0) || from < 0.0 || to < from) {
+      throw BadArgument{fmt::format("--omega: expected {} and FROM <= TO, found '{}'", expected, text)};
+    }
+    const double count = std::floor((to - from) / step + 0.5);
+    if (count > 1e6) throw BadArgument{fmt::format("--omega: expected at most 1e6 frequencies, found '{}'", text)};
+    for (int i = 0; i <= static_cast<int>(count); ++i) out.push_back(from + i * step);
+    return out;
+  }
+  std::size_t start = 0;
+  while (true) {
+    const auto p = text.find(',', start);
+    const std::string item = text.substr(start, p == std::string::npos ? std::string::npos : p - start);
+    const double v = parse_number("--omega", item, expected);
+    if (v < 0.0) throw BadArgument{fmt::format("--omega: expected {}, found '{}'", expected, item)};
+    out.push_back(v);
+    if (p == std::string::npos) break;
+    start = p + 1;
+  }
+  return out;
+}
+
+}  // namespace
+
+int run_section_tool(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+  double breadth = -1.0, draught = -1.0, sigma = -1.0;
+  double rho = default_water_density, g = default_gravity;
+  std::vector<double> omegas;
+  ch03::MultipoleOptions options;
+  try {
+    bool have_omega = false;
+    for (std::size_t i = 0; i < args.size(); ++i) {
+      const std::string& a = args[i];
+      if (a == "--help" || a == "-h") {
+        out << usage_text;
+        return 0;
+      }
+      auto value = [&]() -> const std::string& {
+        if (i + 1 >= args.size()) throw BadArgument{fmt::format("{}: expected a value, found nothing", a)};
+        return args[++i];
+      };
+      if (a == "--breadth") {
+        breadth = parse_positive(a, value(), "a waterline breadth in m > 0");
+      } else if (a == "--draught") {
+        draught = parse_positive(a, value(), "a draught in m > 0");
+      } else if (a == "--area-coefficient") {
+        sigma = parse_positive(a, value(), "an area coefficient A/(B T) > 0 [-]");
+      } else if (a == "--rho") {
+        rho = parse_positive(a, value(), "a water density in kg/m^3 > 0");
+      } else if (a == "--g") {
+        g = parse_positive(a, value(), "an acceleration of gravity in m/s^2 > 0");
+      } else if (a == "--omega") {
+        omegas = parse_omega_list(value());
+        have_omega = true;
+      } else if (a == "--multipoles") {
+        const std::string& v = value();
+        const double n = parse_number(a, v, "an integer number of multipoles 1 .. 64");
+        if (n != std::floor(n) || n < 1 || n > 64) {
+          throw BadArgument{fmt::format("{}: expected an integer number of multipoles 1 .. 64, found '{}'", a, v)};
+        }
+        options.n_multipoles = static_cast<int>(n);
+      } else {
+        throw BadArgument{fmt::format("unknown option '{}' (see seastrip section --help)", a)};
+      }
+    }
+    if (breadth < 0.0) throw BadArgument{"--breadth: expected a waterline breadth in m > 0, found nothing"};
+    if (draught < 0.0) throw BadArgument{"--draught: expected a draught in m > 0, found nothing"};
+    if (sigma < 0.0) throw BadArgument{"--area-coefficient: expected an area coefficient A/(B T) > 0 [-], found nothing"};
+    if (!have_omega) throw BadArgument{"--omega: expected a list of frequencies in rad/s, found nothing"};
+  } catch (const BadArgument& e) {
+    err << "seastrip section: " << e.message << "\n";
+    return static_cast<int>(ExitCode::usage);
+  }
+
+  const ch03::LewisForm form = ch03::lewis_form(breadth, draught, sigma * breadth * draught);
+  if (form.clip != ch03::LewisClip::none) {
+    err << fmt::format(
+        "seastrip section: warning: Lewis form clipped ({}): mapped with B = {:.6g} m, T = {:.6g} m, "
+        "area coefficient {:.6g} instead of {:.6g}\n",
+        ch03::name(form.clip), form.breadth, form.draught, form.sigma, form.sigma_input);
+  }
+  out << "omega,xi,mode,added_mass,damping,wave_amplitude_ratio\n";
+  try {
+    for (const double w : omegas) {
+      const ch03::SectionHydrodynamics r = ch03::solve_section(form, w, rho, g, options);
+      const double xi = w * w * breadth / (2.0 * g);
+      auto row = [&](const char* mode, double m, double n, const std::string& ratio) {
+        out << fmt::format("{:.10g},{:.10g},{},{:.10g},{:.10g},{}\n", w, xi, mode, m, n, ratio);
+      };
+      auto num = [](double v) { return fmt::format("{:.10g}", v); };
+      row("sway", r.sway.added_mass, r.sway.damping, num(r.sway.wave_amplitude_ratio));
+      row("heave", r.heave.added_mass, r.heave.damping, num(r.heave.wave_amplitude_ratio));
+      row("roll", r.roll.added_mass, r.roll.damping, num(r.roll.wave_amplitude_ratio));
+      row("sway_roll", r.sway_roll_added_mass, r.sway_roll_damping, "");
+      row("roll_sway", r.roll_sway_added_mass, r.roll_sway_damping, "");
+      if (r.energy_error > 1e-3 || r.fit_residual > 1e-2) {
+        err << fmt::format(
+            "seastrip section: warning: omega = {:.6g} rad/s: multipole fit poor (energy-balance "
+            "error {:.2g}, relative residual {:.2g}, N = {})\n",
+            w, r.energy_error, r.fit_residual, r.n_multipoles);
+      }
+    }
+  } catch (const CalcError& e) {
+    err << "seastrip section: " << e.what() << "\n";
+    return static_cast<int>(ExitCode::calculation);
+  }
+  return 0;
+}
+
+}  // namespace seastrip::cli

@@ -1,0 +1,31 @@
+// deck/parse.hpp — deck text -> Deck (phase 1: syntax and per-value ranges) and cross-card
+// checks of meaning (phase 2). Errors are collected; the caller stops if there are any.
+#pragma once
+
+#include <map>
+#include <string>
+
+#include "core/diagnostics.hpp"
+#include "deck/card_reader.hpp"
+#include "deck/deck.hpp"
+
+namespace seastrip::deck {
+
+struct ParseContext {
+  Deck& deck;
+  Diagnostics& diag;
+  const CardSet& cards;
+  std::map<std::string, SourceLoc> first_seen;  ///< keyword -> where it was first given
+};
+
+/// Read and check a deck file. Throws IoError if the file cannot be read; all deck problems
+/// are in diag (the returned Deck is only meaningful when diag has no errors).
+Deck read_deck(const std::string& path, Diagnostics& diag);
+
+/// Same, from text in memory.
+Deck read_deck_from_text(const std::string& name, const std::string& text, Diagnostics& diag);
+
+/// Phase 2: cross-card checks of meaning (stations against draught and depth, ...).
+void validate(const Deck& deck, const CardSet& cards, Diagnostics& diag);
+
+}  // namespace seastrip::deck

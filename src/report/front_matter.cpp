@@ -1,0 +1,54 @@
+// report/front_matter.cpp — banner, conventions and the echo of the input.
+#include <chrono>
+#include <ctime>
+
+#include <fmt/format.h>
+
+#include "report/report.hpp"
+
+namespace seastrip::report {
+
+namespace {
+const std::string double_rule = std::string(100, '=') + "\n";
+}
+
+std::string banner(const Results& r, const deck::Deck& deck, const ReportOptions& options) {
+  std::string out = double_rule;
+  out += " SEASTRIP - ship motions in waves by ordinary strip theory (after J.M.J. Journee, SEAWAY, report 815)\n";
+  if (options.reproducible) {
+    out += " seastrip version (reproducible output: version and date omitted)\n";
+  } else {
+    const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+    std::tm tm{};
+    gmtime_r(&now, &tm);
+    out += fmt::format(" seastrip version {}\n", SEASTRIP_VERSION);
+    out += fmt::format(" Run date {:04d}-{:02d}-{:02d} {:02d}:{:02d}:{:02d} UTC\n", tm.tm_year + 1900, tm.tm_mon + 1,
+                       tm.tm_mday, tm.tm_hour, tm.tm_min, tm.tm_sec);
+  }
+  out += fmt::format(" Deck  : {}\n", options.deck_name);
+  out += fmt::format(" Title : {}\n", r.ship.title);
+  out += double_rule;
+  (void)deck;
+  return out;
+}
+
+std::string conventions_block() {
+  return "\n CONVENTIONS\n"
+         "   Axes     : right-handed; x forward, y to port, z up. Input offsets: x from the aft perpendicular,\n"
+         "              z from the base line. Motions are those of the centre of gravity G.\n"
+         "   Rotations: roll positive starboard down, pitch positive bow down, yaw positive bow to port.\n"
+         "   Heading  : mu = 180 deg head seas, 90 deg beam seas from starboard, 0 deg following seas.\n"
+         "   Phases   : x = x_a cos(omega_e t + eps); eps in deg, relative to the wave elevation at G.\n"
+         "   Units    : SI (m, kg, s, N); angles printed in deg, computed in rad.\n"
+         "   2-D axes : Tasai's section axes (y down) are used inside ch.3 only; coefficients are printed\n"
+         "              in ship axes, per unit length, roll about the waterline point of the section.\n";
+}
+
+std::string echo_part(const deck::Deck& deck) {
+  std::string out = "\n" + double_rule + " 0. INPUT ECHO (" + deck.path + ")\n" + double_rule;
+  int n = 0;
+  for (const auto& line : deck.lines) out += fmt::format(" {:5d} | {}\n", ++n, line);
+  return out;
+}
+
+}  // namespace seastrip::report

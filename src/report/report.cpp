@@ -1,0 +1,114 @@
+// report/report.cpp — assembling the report and writing the files of a run.
+#include "report/report.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <ctime>
+#include <fstream>
+#include <stdexcept>
+#include <system_error>
+#include <unistd.h>
+
+#include <fmt/format.h>
+
+#include "core/error.hpp"
+
+namespace seastrip::report {
+
+namespace fs = std::filesystem;
+
+std::string csv_number(double v) {
+  if (!std::isfinite(v)) throw std::logic_error("a non-finite number reached a CSV file");
+  if (v == 0.0) return "0";
+  return fmt::format("{:.10g}", v);
+}
+
+namespace {
+
+bool wants(const deck::Deck& deck, const char* part, bool by_default) {
+  if (!deck.output_parts.given) return by_default;
+  for (const auto& w : deck.output_parts.value)
+    if (w == part || w == "all") return true;
+  return false;
+}
+
+std::string diagnostics_part(const Diagnostics& diag) {
+  std::string out = "\n WARNINGS AND NOTES OF THIS RUN\n";
+  if (diag.all().empty()) return out + "   none\n";
+  for (const auto& d : diag.all()) {
+    std::string text = render(d);
+    // keep only the message line(s), indented
+    std::size_t pos = 0;
+    while (pos < text.size()) {
+      const std::size_t end = text.find('\n', pos);
+      out += "   " + text.substr(pos, end - pos) + "\n";
+      if (end == std::string::npos) break;
+      pos = end + 1;
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<OutputFile> render_outputs(const Results& results, const deck::Deck& deck,
+                                       const Diagnostics& diag, const ReportOptions& options) {
+  std::string out = banner(results, deck, options);
+  out += conventions_block();
+  if (wants(deck, "echo", true)) out += echo_part(deck);
+  out += ch02_part(results);
+  if (wants(deck, "lewis", true)) out += ch03_lewis_part(results);
+  if (wants(deck, "coefficients_2d", false)) out += ch03_coefficients_part(results);
+  out += diagnostics_part(diag);
+  out += "\n END OF REPORT\n";
+  std::vector<OutputFile> files;
+  files.push_back({options.deck_name + ".out", out});
+  files.push_back({"hydrostatics.csv", hydrostatics_csv(results)});
+  files.push_back({"sections.csv", sections_csv(results)});
+  files.push_back({"section_coefficients.csv", section_coefficients_csv(results)});
+  return files;
+}
+
+void prepare_output_dir(const fs::path& dir) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw IoError(fmt::format("{}: cannot create the output folder: {}", dir.string(), ec.message()));
+  if (!fs::is_directory(dir)) throw IoError(fmt::format("{}: output path exists and is not a folder", dir.string()));
+  const fs::path probe = dir / fmt::format(".seastrip-probe-{}", static_cast<long>(::getpid()));
+  {
+    std::ofstream f(probe);
+    if (!f) throw IoError(fmt::format("{}: the output folder cannot be written", dir.string()));
+  }
+  fs::remove(probe, ec);
+}
+
+void write_atomically(const fs::path& dir, const std::vector<OutputFile>& files) {
+  std::vector<std::pair<fs::path, fs::path>> staged;
+  const long pid = static_cast<long>(::getpid());
+  auto cleanup = [&] {
+    std::error_code ec;
+    for (const auto& [tmp, final_path] : staged) fs::remove(tmp, ec);
+  };
+  for (const auto& f : files) {
+    const fs::path final_path = dir / f.name;
+    const fs::path tmp = dir / fmt::format(".{}.tmp-{}", f.name, pid);
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    out << f.content;
+    out.close();
+    staged.emplace_back(tmp, final_path);
+    if (!out) {
+      cleanup();
+      throw IoError(fmt::format("{}: cannot write", tmp.string()));
+    }
+  }
+  for (const auto& [tmp, final_path] : staged) {
+    std::error_code ec;
+    fs::rename(tmp, final_path, ec);
+    if (ec) {
+      cleanup();
+      throw IoError(fmt::format("{}: cannot rename into place: {}", final_path.string(), ec.message()));
+    }
+  }
+}
+
+}  // namespace seastrip::report

@@ -1,0 +1,51 @@
+// report/report.hpp — the fixed-format report (<deck>.out) and the CSV files of a run.
+// Writers compute nothing new: they format the chapter results.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "core/diagnostics.hpp"
+#include "deck/deck.hpp"
+#include "pipeline.hpp"
+
+namespace seastrip::report {
+
+struct ReportOptions {
+  bool reproducible = false;  ///< fixed banner: no date, no host (for golden outputs)
+  std::string deck_name;      ///< stem of the deck file, names the .out file
+};
+
+struct OutputFile {
+  std::string name;     ///< file name inside the output folder
+  std::string content;  ///< complete text
+};
+
+/// Everything a run writes, rendered in memory.
+std::vector<OutputFile> render_outputs(const Results& results, const deck::Deck& deck,
+                                       const Diagnostics& diag, const ReportOptions& options);
+
+/// Create `dir` if needed and check that it can be written. Throws IoError before any computing.
+void prepare_output_dir(const std::filesystem::path& dir);
+
+/// Write all files to temporary names in `dir`, then rename each into place, so that a failed
+/// run leaves earlier results intact. Throws IoError.
+void write_atomically(const std::filesystem::path& dir, const std::vector<OutputFile>& files);
+
+// Parts, one per report chapter (used by render_outputs; exposed for tests).
+std::string banner(const Results& r, const deck::Deck& deck, const ReportOptions& options);
+std::string conventions_block();
+std::string echo_part(const deck::Deck& deck);
+std::string ch02_part(const Results& r);
+std::string ch03_lewis_part(const Results& r);
+std::string ch03_coefficients_part(const Results& r);
+
+std::string hydrostatics_csv(const Results& r);
+std::string sections_csv(const Results& r);
+std::string section_coefficients_csv(const Results& r);
+
+/// CSV number: shortest form that reads back to 10 significant digits; throws on NaN/Inf.
+std::string csv_number(double v);
+
+}  // namespace seastrip::report

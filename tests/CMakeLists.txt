@@ -1,0 +1,62 @@
+find_package(doctest REQUIRED)
+include(${doctest_DIR}/doctest.cmake)
+
+# All doctest unit and identity tests in one executable; one CTest entry per TEST_CASE.
+file(GLOB_RECURSE SEASTRIP_UNIT_SOURCES CONFIGURE_DEPENDS
+     ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/identities/*.cpp)
+add_executable(unit_tests doctest_main.cpp ${SEASTRIP_UNIT_SOURCES})
+target_link_libraries(unit_tests PRIVATE seastrip::core doctest::doctest seastrip_warnings)
+target_compile_definitions(unit_tests PRIVATE
+  SEASTRIP_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  SEASTRIP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+doctest_discover_tests(unit_tests PROPERTIES LABELS unit)
+
+# The numeric comparator for golden outputs (our own numdiff).
+add_executable(numcompare tools/numcompare.cpp)
+target_link_libraries(numcompare PRIVATE seastrip_warnings)
+
+# Golden outputs: run every deck and compare with reference_output/<deck>/ within tolerances.
+file(GLOB SEASTRIP_DECK_DIRS LIST_DIRECTORIES true ${PROJECT_SOURCE_DIR}/decks/*)
+foreach(dir ${SEASTRIP_DECK_DIRS})
+  if(IS_DIRECTORY ${dir})
+    get_filename_component(case ${dir} NAME)
+    if(EXISTS ${dir}/${case}.dat)
+      add_test(NAME parse.${case} COMMAND seastrip --check ${dir}/${case}.dat)
+      set_tests_properties(parse.${case} PROPERTIES LABELS parse)
+      if(EXISTS ${PROJECT_SOURCE_DIR}/reference_output/${case})
+        add_test(NAME golden.${case}
+                 COMMAND ${CMAKE_COMMAND} -DSEASTRIP=$<TARGET_FILE:seastrip>
+                         -DCOMPARE=$<TARGET_FILE:numcompare> -DDECK=${dir}/${case}.dat
+                         -DREF=${PROJECT_SOURCE_DIR}/reference_output/${case}
+                         -DWORK=${CMAKE_CURRENT_BINARY_DIR}/golden/${case} -DMODE=COMPARE
+                         -P ${CMAKE_CURRENT_SOURCE_DIR}/run_golden.cmake)
+        set_tests_properties(golden.${case} PROPERTIES LABELS golden)
+      endif()
+      add_custom_target(bless-${case}
+        COMMAND ${CMAKE_COMMAND} -DSEASTRIP=$<TARGET_FILE:seastrip> -DDECK=${dir}/${case}.dat
+                -DREF=${PROJECT_SOURCE_DIR}/reference_output/${case}
+                -DWORK=${CMAKE_CURRENT_BINARY_DIR}/golden/${case} -DMODE=BLESS
+                -P ${CMAKE_CURRENT_SOURCE_DIR}/run_golden.cmake
+        DEPENDS seastrip)
+      list(APPEND SEASTRIP_BLESS_TARGETS bless-${case})
+    endif()
+  endif()
+endforeach()
+add_custom_target(bless-all DEPENDS ${SEASTRIP_BLESS_TARGETS})
+
+# Bad decks: every tests/bad_decks/<name>.dat has <name>.err with the exact expected diagnostics.
+file(GLOB SEASTRIP_BAD_DECKS ${CMAKE_CURRENT_SOURCE_DIR}/bad_decks/*.dat)
+foreach(deck ${SEASTRIP_BAD_DECKS})
+  get_filename_component(name ${deck} NAME_WE)
+  add_test(NAME deck_errors.${name}
+           COMMAND ${CMAKE_COMMAND} -DSEASTRIP=$<TARGET_FILE:seastrip> -DDECK=${name}.dat
+                   -DDIR=${CMAKE_CURRENT_SOURCE_DIR}/bad_decks
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/run_bad_deck.cmake)
+  set_tests_properties(deck_errors.${name} PROPERTIES LABELS deck-errors)
+endforeach()
+
+# Architecture rule: a chapter folder includes only core/ and earlier chapters.
+add_test(NAME architecture.include_rules
+         COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR}/src
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_includes.cmake)
+set_tests_properties(architecture.include_rules PROPERTIES LABELS architecture)

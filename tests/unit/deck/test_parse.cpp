@@ -1,0 +1,120 @@
+// Tests of the deck reader: syntax, keywords, continuation lines, includes, did-you-mean.
+#include <doctest/doctest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "deck/keywords.hpp"
+#include "deck/parse.hpp"
+
+using namespace seastrip;
+
+namespace {
+const char* minimal =
+    "TITLE  a test deck\n"
+    "LPP 10\nBREADTH 2\nDRAUGHT 1\nKG 0.5\n"
+    "STATION 0   0 0  1 0  1 1\n"
+    "STATION 5   0 0  1 0\n"
+    "            1 1           # continuation line\n"
+    "STATION 10  0 0  1 0  1 1\n";
+
+deck::Deck parse(const std::string& text, Diagnostics& diag) { return deck::read_deck_from_text("t.dat", text, diag); }
+/// The minimal deck plus more cards (built with += : GCC 12 warns falsely on operator+ here).
+std::string with(const char* extra) {
+  std::string s(minimal);
+  s += extra;
+  return s;
+}
+}  // namespace
+
+TEST_CASE("deck: a minimal deck reads without diagnostics") {
+  Diagnostics diag;
+  const auto d = parse(minimal, diag);
+  CHECK(diag.n_errors() == 0);
+  CHECK(d.title.value == "a test deck");
+  CHECK(d.lpp.value == 10.0);
+  REQUIRE(d.stations.size() == 3);
+  CHECK(d.stations[1].points.size() == 3);
+  CHECK(d.stations[1].points[2].z == 1.0);
+  CHECK(d.stations[1].points[2].loc.line == 8);
+}
+
+TEST_CASE("deck: keywords are case-insensitive, Windows line ends and comments are accepted") {
+  Diagnostics diag;
+  std::string text = "lpp 10 ! length\r\nBreadth 2\r\ndraught 1\r\nkg 0.5\r\n"
+                     "station 0 0 0 1 0 1 1\r\nstation 5 0 0 1 0 1 1\r\nstation 10 0 0 1 0 1 1\r\n"
+                     "speeds froude 0 0.2\r\nheadings 180 90\r\nlambda_l 0.5 1 2\r\n";
+  const auto d = parse(text, diag);
+  CHECK(diag.n_errors() == 0);
+  CHECK(d.speed_unit == deck::SpeedUnit::froude);
+  CHECK(d.headings_deg.value.size() == 2);
+  CHECK(d.frequency_kind == deck::FrequencyKind::wave_length_ratio);
+}
+
+TEST_CASE("deck: unknown keyword gets a did-you-mean and all errors are reported at once") {
+  Diagnostics diag;
+  const auto d = parse(with("HEADING 180\nSPEDS KNOTS 10\nDENSITY abc\n"), diag);
+  CHECK(diag.n_errors() == 3);
+  const std::string out = diag.render();
+  CHECK(out.find("t.dat:10:1: error: unknown keyword \"HEADING\"; did you mean \"HEADINGS\"?") != std::string::npos);
+  CHECK(out.find("did you mean \"SPEEDS\"?") != std::string::npos);
+  CHECK(out.find("t.dat:12:9: error: DENSITY: water density rho must be a number; found \"abc\"") != std::string::npos);
+}
+
+TEST_CASE("deck: reserved keywords are rejected with the chapter they serve") {
+  Diagnostics diag;
+  parse(with("SPECTRUM JONSWAP 3 8\n"), diag);
+  CHECK(diag.render().find("keyword SPECTRUM is reserved for ch.10") != std::string::npos);
+}
+
+TEST_CASE("deck: OMEGA_RANGE includes its end point") {
+  Diagnostics diag;
+  const auto d = parse(with("OMEGA_RANGE 0.2 1.0 0.1\n"), diag);
+  REQUIRE(diag.n_errors() == 0);
+  REQUIRE(d.frequencies.value.size() == 9);
+  CHECK(d.frequencies.value.back() == doctest::Approx(1.0));
+}
+
+TEST_CASE("deck: INCLUDE reads another file relative to the including one") {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / "seastrip_include_test";
+  fs::create_directories(dir);
+  { std::ofstream(dir / "hull.inc") << "STATION 0 0 0 1 0 1 1\nSTATION 5 0 0 1 0 1 1\nSTATION 10 0 0 1 0 1 1\n"; }
+  { std::ofstream(dir / "main.dat") << "LPP 10\nBREADTH 2\nDRAUGHT 1\nKG 0.5\nINCLUDE hull.inc\n"; }
+  Diagnostics diag;
+  const auto d = deck::read_deck((dir / "main.dat").string(), diag);
+  CHECK(diag.n_errors() == 0);
+  CHECK(d.stations.size() == 3);
+  CHECK(d.stations[0].loc.file == (dir / "hull.inc").string());
+  fs::remove_all(dir);
+}
+
+TEST_CASE("deck: the deck reference lists every keyword of the table") {
+  const std::string md = deck::deck_reference_markdown();
+  for (const auto& k : deck::keyword_table()) {
+    std::string quoted = "`";
+    quoted += k.name;
+    quoted += '`';
+    CHECK(md.find(quoted) != std::string::npos);
+  }
+}
+
+TEST_CASE("deck: manual/deck_reference.md is current (regenerate with seastrip --deck-reference)") {
+  std::ifstream f(std::filesystem::path(SEASTRIP_SOURCE_DIR) / "manual" / "deck_reference.md");
+  REQUIRE(f.good());
+  const std::string on_disk((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  CHECK(on_disk == deck::deck_reference_markdown());
+}
+
+TEST_CASE("deck: numbers accept Fortran exponents and reject junk") {
+  double v = 0;
+  CHECK(deck::parse_number("1.5D+01", v));
+  CHECK(v == 15.0);
+  CHECK(deck::parse_number("-2e-3", v));
+  CHECK(deck::parse_number("+3", v));
+  CHECK_FALSE(deck::parse_number("18O", v));
+  CHECK_FALSE(deck::parse_number("nan", v));
+  CHECK_FALSE(deck::parse_number("inf", v));
+  CHECK_FALSE(deck::parse_number("", v));
+}
