@@ -1,0 +1,101 @@
+// Tests of the report writers and of writing the outputs safely.
+#include <doctest/doctest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "core/error.hpp"
+#include "deck/parse.hpp"
+#include "pipeline.hpp"
+#include "report/report.hpp"
+
+using namespace seastrip;
+namespace fs = std::filesystem;
+
+namespace {
+std::string read(const fs::path& p) {
+  std::ifstream f(p, std::ios::binary);
+  std::ostringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+const char* box_deck =
+    "TITLE box\nLPP 10\nBREADTH 2\nDRAUGHT 1\nKG 0.5\nGYRADII 0.7 2.5 2.5\n"
+    "STATION 0 0 0 1 0 1 1\nSTATION 5 0 0 1 0 1 1\nSTATION 10 0 0 1 0 1 1\nOMEGA 1 2\n";
+}  // namespace
+
+TEST_CASE("report: every part of the report is present and the CSV headers are exact") {
+  Diagnostics diag;
+  const auto d = deck::read_deck_from_text("box.dat", box_deck, diag);
+  REQUIRE(diag.n_errors() == 0);
+  const Results r = run_case(d, diag);
+  report::ReportOptions opt;
+  opt.reproducible = true;
+  opt.deck_name = "box";
+  const auto files = report::render_outputs(r, d, diag, opt);
+  REQUIRE(files.size() >= 4);
+  CHECK(files[0].name == "box.out");
+  const std::string& out = files[0].content;
+  for (const char* part : {"CONVENTIONS", "0. INPUT ECHO", "2. SHIP DEFINITION AND HYDROSTATICS",
+                           "3. LEWIS CONFORMAL MAPPING", "END OF REPORT", "mu = 180 deg head seas"})
+    CHECK(out.find(part) != std::string::npos);
+  CHECK(out.find("Run date") == std::string::npos);  // reproducible banner
+  for (const auto& f : files) {
+    if (f.name == "sections.csv")
+      CHECK(f.content.rfind("station,x,breadth,draught,area,area_coefficient,h0,a1,a3,form\n", 0) == 0);
+    if (f.name == "section_coefficients.csv")
+      CHECK(f.content.rfind("station,x,omega_e,mode,added_mass,damping,wave_amplitude_ratio\n", 0) == 0);
+    CHECK(f.content.find("nan") == std::string::npos);
+    CHECK(f.content.find("inf") == std::string::npos);
+  }
+}
+
+TEST_CASE("report: outputs are written atomically and an unwritable folder is an I/O error") {
+  const fs::path dir = fs::temp_directory_path() / "seastrip_atomic_test";
+  fs::remove_all(dir);
+  report::prepare_output_dir(dir);
+  report::write_atomically(dir, {{"a.txt", "first\n"}});
+  CHECK(read(dir / "a.txt") == "first\n");
+  report::write_atomically(dir, {{"a.txt", "second\n"}});
+  CHECK(read(dir / "a.txt") == "second\n");
+  int n = 0;
+  for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir)) ++n;
+  CHECK(n == 1);  // no temporary files left behind
+  // A file where the folder should be.
+  CHECK_THROWS_AS(report::prepare_output_dir(dir / "a.txt"), IoError);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("report: a non-finite number never reaches a CSV file") {
+  CHECK_THROWS(report::csv_number(std::numeric_limits<double>::quiet_NaN()));
+  CHECK_THROWS(report::csv_number(std::numeric_limits<double>::infinity()));
+  CHECK(report::csv_number(0.0) == "0");
+  CHECK(report::csv_number(-0.0) == "0");
+}
+
+TEST_CASE("manual: every output excerpt in manual/*.md appears verbatim in its golden file") {
+  // An excerpt is a fenced block right after a line "<!-- excerpt: reference_output/<deck>/<file> -->".
+  const fs::path root(SEASTRIP_SOURCE_DIR);
+  int n_excerpts = 0;
+  for (const auto& e : fs::directory_iterator(root / "manual")) {
+    if (e.path().extension() != ".md") continue;
+    std::istringstream in(read(e.path()));
+    std::string line, source;
+    while (std::getline(in, line)) {
+      const std::string tag = "<!-- excerpt: ";
+      if (line.rfind(tag, 0) != 0) continue;
+      source = line.substr(tag.size(), line.find(" -->") - tag.size());
+      std::getline(in, line);  // opening fence
+      std::string block;
+      while (std::getline(in, line) && line.rfind("```", 0) != 0) block += line + "\n";
+      const std::string golden = read(root / source);
+      INFO("excerpt in " << e.path().filename().string() << " from " << source);
+      CHECK(!golden.empty());
+      CHECK(golden.find(block) != std::string::npos);
+      ++n_excerpts;
+    }
+  }
+  CHECK(n_excerpts >= 1);
+}
