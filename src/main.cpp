@@ -1,5 +1,8 @@
 // main.cpp — the command line only: arguments -> read deck -> run_case -> report -> exit code.
+#include <algorithm>
 #include <cstdio>
+#include <fstream>
+#include <unistd.h>
 #include <exception>
 #include <filesystem>
 #include <iostream>
@@ -9,6 +12,7 @@
 #include <fmt/format.h>
 
 #include "cli/section_tool.hpp"
+#include "cli/template.hpp"
 #include "core/error.hpp"
 #include "deck/keywords.hpp"
 #include "deck/parse.hpp"
@@ -21,14 +25,18 @@ using namespace seastrip;
 namespace fs = std::filesystem;
 
 const char* usage_text =
-    "usage: seastrip DECK [--out DIR] [--check] [--reproducible] [--quiet]\n"
+    "usage: seastrip DECK... [--out DIR] [--check] [--reproducible] [--quiet]\n"
+    "       seastrip batch LIST [--out DIR] [options]      (LIST: one deck path per line)\n"
+    "       seastrip template [FILE]                       (a commented starter deck)\n"
     "       seastrip section --breadth B --draught T --area-coefficient S --omega LIST [options]\n"
     "       seastrip --deck-reference | --version | --help\n"
     "\n"
     "Ship motions in waves by ordinary strip theory, after J.M.J. Journee's SEAWAY (report 815, 1988).\n"
     "\n"
-    "  DECK              card deck to run (see manual/deck_reference.md)\n"
-    "  --out DIR         output folder (default: a folder named after the deck, in the current directory)\n"
+    "  DECK...           card deck(s) to run (see manual/deck_reference.md); several decks run one after\n"
+    "                    the other, each into its own folder, with a summary of failures\n"
+    "  --out DIR         output folder (default: a folder named after the deck, in the current directory);\n"
+    "                    with several decks, DIR/<deck name> for each\n"
     "  --check           read and check the deck only; compute nothing, write nothing\n"
     "  --reproducible    omit version and date from the report banner (for golden outputs)\n"
     "  --quiet           print errors only\n"
@@ -36,17 +44,17 @@ const char* usage_text =
     "  --deck-reference  print the deck keyword reference (Markdown)\n"
     "\n"
     "Exit codes: 0 success, 2 bad command line, 3 file cannot be read or written, 4 errors in the deck,\n"
-    "5 numerical failure.\n";
+    "5 numerical failure; for several decks, the largest code of any deck.\n";
 
 struct Args {
-  std::string deck;
+  std::vector<std::string> decks;
   std::string out;
   bool check = false;
   bool reproducible = false;
   bool quiet = false;
 };
 
-Args parse_args(const std::vector<std::string>& a) {
+Args parse_args(const std::vector<std::string>& a, bool require_deck = true) {
   Args args;
   for (std::size_t i = 0; i < a.size(); ++i) {
     const std::string& w = a[i];
@@ -61,19 +69,106 @@ Args parse_args(const std::vector<std::string>& a) {
       args.quiet = true;
     } else if (!w.empty() && w[0] == '-') {
       throw UsageError(fmt::format("unknown option \"{}\" (see seastrip --help)", w));
-    } else if (args.deck.empty()) {
-      args.deck = w;
     } else {
-      throw UsageError(fmt::format("only one deck may be given; got \"{}\" and \"{}\"", args.deck, w));
+      args.decks.push_back(w);
     }
   }
-  if (args.deck.empty()) throw UsageError("no deck given (see seastrip --help)");
+  if (require_deck && args.decks.empty()) throw UsageError("no deck given (see seastrip --help)");
+  if (!require_deck && !args.decks.empty())
+    throw UsageError(fmt::format("batch takes its decks from the list; unexpected \"{}\"", args.decks.front()));
   return args;
 }
 
 void print_summary(const Diagnostics& diag, const char* what) {
   std::fprintf(stderr, "seastrip: %d error%s, %d warning%s; %s\n", diag.n_errors(), diag.n_errors() == 1 ? "" : "s",
                diag.n_warnings(), diag.n_warnings() == 1 ? "" : "s", what);
+}
+
+/// Read, check, run and report one deck. Returns its exit code; messages go to stderr.
+int run_deck(const std::string& path, const fs::path& out_dir, const Args& args) {
+  Diagnostics diag;
+  const deck::Deck deck = deck::read_deck(path, diag);
+  if (diag.n_errors() > 0) {
+    std::fputs(diag.render().c_str(), stderr);
+    print_summary(diag, "no calculation was run (exit code 4)");
+    return static_cast<int>(ExitCode::deck);
+  }
+  const std::string stem = fs::path(path).stem().string();
+  if (args.check) {
+    // Building the ship also checks hydrostatic sanity (GM, LCG, mass); it is cheap.
+    const auto ship = ch02::build_ship(deck, diag);
+    if (!args.quiet) std::fputs(diag.render().c_str(), stderr);
+    if (!args.quiet) std::printf("seastrip: %s: deck is valid (%zu stations)\n", path.c_str(), ship.n_sections());
+    return 0;
+  }
+  report::prepare_output_dir(out_dir);  // fail before computing
+
+  const Results results = run_case(deck, diag);
+  report::ReportOptions options;
+  options.reproducible = args.reproducible;
+  options.deck_name = stem;
+  const auto files = report::render_outputs(results, deck, diag, options);
+  report::write_atomically(out_dir, files);
+  if (!args.quiet) {
+    std::fputs(diag.render().c_str(), stderr);
+    std::printf("seastrip: report written to %s\n", (out_dir / (stem + ".out")).string().c_str());
+  }
+  return 0;
+}
+
+/// run_deck with the program's exception policy (used for every deck of a batch).
+int run_deck_guarded(const std::string& path, const fs::path& out_dir, const Args& args) {
+  try {
+    return run_deck(path, out_dir, args);
+  } catch (const seastrip::Error& e) {
+    std::fprintf(stderr, "seastrip: error: %s\n", e.what());
+    return static_cast<int>(e.exit_code());
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "seastrip: internal error: %s: %s\n", path.c_str(), e.what());
+    return static_cast<int>(ExitCode::internal);
+  }
+}
+
+std::vector<std::string> read_list(const std::string& list) {
+  std::ifstream f(list);
+  if (!f) throw IoError(fmt::format("{}: cannot open the list of decks", list));
+  std::vector<std::string> decks;
+  std::string line;
+  const fs::path base = fs::path(list).parent_path();
+  while (std::getline(f, line)) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    const auto hash = line.find('#');
+    if (hash != std::string::npos) line.erase(hash);
+    line.erase(0, line.find_first_not_of(" \t"));
+    line.erase(line.find_last_not_of(" \t") + 1);
+    if (line.empty()) continue;
+    fs::path p = line;
+    if (p.is_relative()) p = base / p;
+    decks.push_back(p.string());
+  }
+  if (decks.empty()) throw UsageError(fmt::format("{}: the list of decks is empty", list));
+  return decks;
+}
+
+int run_many(const std::vector<std::string>& decks, const Args& args) {
+  const bool tty = ::isatty(2) != 0;
+  int worst = 0;
+  std::vector<std::pair<std::string, int>> failed;
+  Args quiet = args;
+  quiet.quiet = true;
+  for (std::size_t i = 0; i < decks.size(); ++i) {
+    const std::string stem = fs::path(decks[i]).stem().string();
+    const fs::path dir = args.out.empty() ? fs::path(stem) : fs::path(args.out) / stem;
+    if (tty) std::fprintf(stderr, "\r[%zu/%zu] %-40s", i + 1, decks.size(), stem.c_str());
+    const int rc = run_deck_guarded(decks[i], dir, quiet);
+    if (rc != 0) failed.emplace_back(decks[i], rc);
+    worst = std::max(worst, rc);
+  }
+  if (tty) std::fprintf(stderr, "\n");
+  std::printf("seastrip: %zu decks, %zu succeeded, %zu failed\n", decks.size(), decks.size() - failed.size(),
+              failed.size());
+  for (const auto& [d, rc] : failed) std::printf("  failed: %s (exit code %d)\n", d.c_str(), rc);
+  return worst;
 }
 
 int run(const std::vector<std::string>& a) {
@@ -92,37 +187,28 @@ int run(const std::vector<std::string>& a) {
     std::fputs(deck::deck_reference_markdown().c_str(), stdout);
     return 0;
   }
-  const Args args = parse_args(a);
-
-  Diagnostics diag;
-  const deck::Deck deck = deck::read_deck(args.deck, diag);
-  if (diag.n_errors() > 0) {
-    std::fputs(diag.render().c_str(), stderr);
-    print_summary(diag, "no calculation was run (exit code 4)");
-    return static_cast<int>(ExitCode::deck);
-  }
-  const std::string stem = fs::path(args.deck).stem().string();
-  if (args.check) {
-    // Building the ship also checks hydrostatic sanity (GM, LCG, mass); it is cheap.
-    const auto ship = ch02::build_ship(deck, diag);
-    if (!args.quiet) std::fputs(diag.render().c_str(), stderr);
-    if (!args.quiet) std::printf("seastrip: %s: deck is valid (%zu stations)\n", args.deck.c_str(), ship.n_sections());
+  if (!a.empty() && a[0] == "template") {
+    if (a.size() > 2) throw UsageError("template takes at most one file name");
+    const std::string text = cli::starter_deck();
+    if (a.size() == 1) {
+      std::fputs(text.c_str(), stdout);
+      return 0;
+    }
+    const fs::path p = a[1];
+    report::write_atomically(p.has_parent_path() ? p.parent_path() : fs::path("."), {{p.filename().string(), text}});
+    std::printf("seastrip: starter deck written to %s\n", p.string().c_str());
     return 0;
   }
-  const fs::path out_dir = args.out.empty() ? fs::path(stem) : fs::path(args.out);
-  report::prepare_output_dir(out_dir);  // fail before computing
-
-  const Results results = run_case(deck, diag);
-  report::ReportOptions options;
-  options.reproducible = args.reproducible;
-  options.deck_name = stem;
-  const auto files = report::render_outputs(results, deck, diag, options);
-  report::write_atomically(out_dir, files);
-  if (!args.quiet) {
-    std::fputs(diag.render().c_str(), stderr);
-    std::printf("seastrip: report written to %s\n", (out_dir / (stem + ".out")).string().c_str());
+  if (!a.empty() && a[0] == "batch") {
+    if (a.size() < 2) throw UsageError("batch expects a file listing one deck per line");
+    const Args args = parse_args(std::vector<std::string>(a.begin() + 2, a.end()), false);
+    return run_many(read_list(a[1]), args);
   }
-  return 0;
+  const Args args = parse_args(a);
+  if (args.decks.size() > 1) return run_many(args.decks, args);
+  const std::string& path = args.decks.front();
+  const fs::path out_dir = args.out.empty() ? fs::path(fs::path(path).stem()) : fs::path(args.out);
+  return run_deck(path, out_dir, args);
 }
 
 }  // namespace

@@ -60,3 +60,22 @@ add_test(NAME architecture.include_rules
          COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR}/src
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_includes.cmake)
 set_tests_properties(architecture.include_rules PROPERTIES LABELS architecture)
+
+# Fuzzing (clang + libFuzzer): the deck reader and validator, seeded from decks/ and tests/bad_decks/.
+if(SEASTRIP_FUZZ)
+  add_executable(fuzz_deck fuzz/fuzz_deck.cpp)
+  target_link_libraries(fuzz_deck PRIVATE seastrip::core seastrip_warnings)
+  target_compile_options(fuzz_deck PRIVATE -fsanitize=fuzzer)
+  target_link_options(fuzz_deck PRIVATE -fsanitize=fuzzer)
+  add_test(NAME fuzz.deck_reader
+           COMMAND ${CMAKE_COMMAND} -DFUZZER=$<TARGET_FILE:fuzz_deck> -DSRC=${PROJECT_SOURCE_DIR}
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/fuzz -DSECONDS=${SEASTRIP_FUZZ_SECONDS}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzz.cmake)
+  set_tests_properties(fuzz.deck_reader PROPERTIES LABELS fuzz TIMEOUT 600)
+endif()
+
+# Command line: template, batch, determinism, nothing lost on failure, exit codes.
+add_test(NAME cli.behaviour
+         COMMAND ${CMAKE_COMMAND} -DSEASTRIP=$<TARGET_FILE:seastrip> -DSRC=${PROJECT_SOURCE_DIR}
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli -P ${CMAKE_CURRENT_SOURCE_DIR}/run_cli.cmake)
+set_tests_properties(cli.behaviour PROPERTIES LABELS cli)
