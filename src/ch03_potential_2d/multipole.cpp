@@ -14,14 +14,14 @@
 //  * Householder QR of the multipole matrix; sway and roll share it (only the right-hand side and
 //    the column of the unknown P0 differ; P0 is eliminated by projection onto the complement of
 //    the multipole columns), so it is factored once for both;
-//  * number of multipoles N from xi_b (rule at choose_n_multipoles()).
+//  * number of multipoles N from xi_b, refined adaptively (rule above choose_default());
+//  * two "tail" columns per family represent the algebraically decaying multipole tail.
 #include "ch03_potential_2d/multipole.hpp"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <complex>
-#include <memory>
 #include <vector>
 
 #include "ch03_potential_2d/detail_wave_function.hpp"
