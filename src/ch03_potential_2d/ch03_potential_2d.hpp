@@ -29,9 +29,11 @@ struct SectionCoefficients {
   [[nodiscard]] std::size_t n_frequencies() const { return omegas.size(); }
 };
 
-/// Solve every non-degenerate section at every frequency (> 0). A poor fit gives a warning
-/// naming section and frequency; a non-finite result throws CalcError.
+/// Solve every non-degenerate section at every frequency (> 0), on `threads` threads (the
+/// result does not depend on the count). A poor fit gives one warning per section naming the
+/// worst frequency; a non-finite result throws CalcError naming section and frequency.
 SectionCoefficients section_coefficients(const ch02::Ship& ship, const std::vector<LewisForm>& forms,
-                                         const std::vector<double>& omegas, Diagnostics& diag);
+                                         const std::vector<double>& omegas, Diagnostics& diag,
+                                         unsigned threads = 1);
 
 }  // namespace seastrip::ch03

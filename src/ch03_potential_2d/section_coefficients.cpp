@@ -5,6 +5,7 @@
 
 #include "ch03_potential_2d/ch03_potential_2d.hpp"
 #include "core/error.hpp"
+#include "core/parallel.hpp"
 
 namespace seastrip::ch03 {
 
@@ -51,25 +52,31 @@ std::vector<LewisForm> lewis_forms(const ch02::Ship& ship, Diagnostics& diag) {
 }
 
 SectionCoefficients section_coefficients(const ch02::Ship& ship, const std::vector<LewisForm>& forms,
-                                         const std::vector<double>& omegas, Diagnostics& diag) {
+                                         const std::vector<double>& omegas, Diagnostics& diag,
+                                         unsigned threads) {
   SectionCoefficients out;
   out.omegas = omegas;
   out.values.resize(forms.size());
+  for (auto& v : out.values) v.resize(omegas.size());
+  // Independent solves: one work item per (section, frequency), each writing its own slot.
+  const std::size_t n_omega = omegas.size();
+  parallel_for(forms.size() * n_omega, threads, [&](std::size_t k) {
+    const std::size_t i = k / n_omega, j = k % n_omega;
+    try {
+      out.values[i][j] = solve_section(forms[i], omegas[j], ship.rho, ship.g);
+    } catch (const CalcError& e) {
+      CalcContext where = e.where();
+      where.section = static_cast<int>(i) + 1;
+      where.omega = omegas[j];
+      throw CalcError(where, e.detail());
+    }
+  });
   for (std::size_t i = 0; i < forms.size(); ++i) {
-    out.values[i].resize(omegas.size());
     int n_poor = 0;
     std::size_t worst = 0;
     double worst_residual = 0.0;
-    for (std::size_t j = 0; j < omegas.size(); ++j) {
-      SectionHydrodynamics r;
-      try {
-        r = solve_section(forms[i], omegas[j], ship.rho, ship.g);
-      } catch (const CalcError& e) {
-        CalcContext where = e.where();
-        where.section = static_cast<int>(i) + 1;
-        where.omega = omegas[j];
-        throw CalcError(where, e.detail());
-      }
+    for (std::size_t j = 0; j < n_omega; ++j) {
+      const auto& r = out.values[i][j];
       if (r.energy_error > poor_energy_error || r.fit_residual > poor_fit_residual) {
         ++n_poor;
         if (r.fit_residual >= worst_residual) {
@@ -77,7 +84,6 @@ SectionCoefficients section_coefficients(const ch02::Ship& ship, const std::vect
           worst = j;
         }
       }
-      out.values[i][j] = r;
     }
     if (n_poor > 0) {
       const auto& w = out.values[i][worst];
@@ -85,7 +91,7 @@ SectionCoefficients section_coefficients(const ch02::Ship& ship, const std::vect
                    fmt::format("section {} (x = {:.4f} m): the multipole fit is poor at {} of {} frequencies; worst "
                                "at omega = {:.4f} rad/s (xi = {:.3f}): relative residual {:.2e}, energy balance "
                                "error {:.2e}; its 2-D coefficients are uncertain there [R815 ch.3]",
-                               i + 1, ship.sections[i].x, n_poor, omegas.size(), w.omega, w.xi, w.fit_residual,
+                               i + 1, ship.sections[i].x, n_poor, n_omega, w.omega, w.xi, w.fit_residual,
                                w.energy_error));
     }
   }
