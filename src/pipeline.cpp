@@ -1,7 +1,94 @@
 // pipeline.cpp — one call per Report 815 chapter, in report order; no hidden steps.
 #include "pipeline.hpp"
 
+#include "core/constants.hpp"
+
 namespace seastrip {
+
+namespace {
+/// ch.4 options from the deck's ROLL_DAMPING, BILGE_KEEL, ROLL_DECAY, ROLL_AMPLITUDE, RESISTANCE.
+ch04::Options ch04_options(const deck::Deck& deck, const ch02::Ship& ship) {
+  ch04::Options o;
+  o.method = deck.roll_damping.value == deck::RollDampingChoice::decay  ? ch04::RollDampingMethod::decay
+             : deck.roll_damping.value == deck::RollDampingChoice::none ? ch04::RollDampingMethod::none
+                                                                        : ch04::RollDampingMethod::ikeda;
+  if (!ship.loading.free_modes[3]) o.method = ch04::RollDampingMethod::none;  // roll held
+  o.roll_amplitude = deg_to_rad(deck.roll_amplitude_deg.value);
+  double x_mid = 0.0, largest = -1.0;  // default keel middle: the largest section
+  for (const auto& s : ship.sections) {
+    if (s.area > largest) {
+      largest = s.area;
+      x_mid = s.x;
+    }
+  }
+  for (const auto& k : deck.bilge_keels)
+    o.bilge_keels.push_back({k.length, k.breadth, k.x_given ? k.x_centre : x_mid});
+  for (const auto& d : deck.roll_decays) {
+    ch04::DecayCurve c{d.speed_ms, {}};
+    for (const auto& [amp_deg, kappa] : d.points) c.points.emplace_back(deg_to_rad(amp_deg), kappa);
+    o.decay.push_back(std::move(c));
+  }
+  const auto& r = deck.resistance.value;
+  for (std::size_t i = 0; i + 1 < r.size(); i += 2) o.resistance.emplace_back(r[i], r[i + 1]);
+  o.form_factor = deck.form_factor.value;
+  return o;
+}
+
+// ---- ch.10-11 (spectra and statistics) ----
+/// SPECTRUM and SPREADING cards as ch.10 sea states.
+std::vector<ch10::SeaStateSpec> sea_states(const deck::Deck& deck) {
+  std::vector<ch10::SeaStateSpec> out;
+  for (const auto& c : deck.spectra) {
+    ch10::SeaStateSpec s;
+    s.name = c.name;
+    s.kind = c.type == deck::SpectrumType::neumann         ? ch10::SpectrumKind::neumann
+             : c.type == deck::SpectrumType::bretschneider ? ch10::SpectrumKind::bretschneider
+             : c.type == deck::SpectrumType::jonswap       ? ch10::SpectrumKind::jonswap
+                                                           : ch10::SpectrumKind::table;
+    s.h13 = c.h13;
+    s.period = c.period;
+    s.period_kind = c.period_kind == deck::SpectrumPeriod::t1   ? ch10::PeriodKind::t1
+                    : c.period_kind == deck::SpectrumPeriod::t2 ? ch10::PeriodKind::t2
+                                                                : ch10::PeriodKind::tp;
+    s.gamma = c.gamma;
+    s.table_omegas = c.table_omegas;
+    s.table_density = c.table_density;
+    s.spreading_n = deck.spreading_n.value;
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+
+/// ch.11: statistics of the six motions of G and green water / slamming at the POINTs (a point
+/// above the still-water line counts green water, one below it slamming).
+ch11::Statistics statistics_of_motions(const deck::Deck& deck, const ch02::Ship& ship, const ch02::Conditions& cond,
+                                       const ch07::Rao& rao, const ch07::PointMotions& pm,
+                                       const std::vector<ch10::WaveSpectrum>& spectra) {
+  if (spectra.empty()) return {};
+  const ch11::Water water{ship.g, cond.water_depth};
+  ch11::Statistics st = ch11::statistics(ch11::motion_transfer_functions(rao), spectra, water);
+  if (pm.points.empty()) return st;
+  std::vector<double> x, b;
+  for (const auto& s : ship.sections) {
+    x.push_back(s.x);
+    b.push_back(s.breadth);
+  }
+  ch11::EventOptions o;
+  o.swell = {deck.swell_up.value[0], deck.swell_up.value[1]};
+  o.breadth = ship.breadth;
+  o.entrance_length = ch11::entrance_length(x, b, ship.lpp);
+  o.critical_velocity = ch11::ochi_critical_velocity(ship.lpp, ship.g, deck.slam_threshold.value);
+  std::vector<ch11::EventSite> sites;
+  for (const auto& p : pm.points) {
+    const bool above = p.z > ship.draught;
+    sites.push_back({p.name, p.x, above ? p.z - ship.draught : ship.draught - p.z, above,
+                     above && p.x >= ship.lpp - o.entrance_length});
+  }
+  st.events = ch11::events(ch11::relative_motion_transfer_functions(rao, pm), sites, spectra, water, o);
+  return st;
+}
+// ---- end ch.10-11 ----
+}  // namespace
 
 Results run_case(const deck::Deck& deck, Diagnostics& diag) {
   ch02::Ship ship = ch02::build_ship(deck, diag);                            // ch.2
@@ -9,7 +96,29 @@ Results run_case(const deck::Deck& deck, Diagnostics& diag) {
   std::vector<ch03::LewisForm> lewis = ch03::lewis_forms(ship, diag);        // ch.3 intro
   ch03::SectionCoefficients sections_2d =                                    // ch.3.2-3.4
       ch03::section_coefficients(ship, lewis, conditions.frequencies.omegas, diag);
-  return Results{std::move(ship), std::move(conditions), std::move(lewis), std::move(sections_2d)};
+  ch04::ViscousDamping viscous =                                             // ch.4
+      ch04::viscous_damping(ship, lewis, conditions.speeds, ch04_options(deck, ship), diag);
+  ch05::Options ch05_options;                                                // ch.5 (deck: END_TERMS)
+  ch05_options.end_terms = deck.end_terms.value;
+  ch05::ShipCoefficients coefficients = ch05::ship_coefficients(ship, lewis, conditions, ch05_options, diag);
+  ch06::Options ch06_options;                                                // ch.6 (deck: ORBITAL_VELOCITY)
+  ch06_options.end_terms = deck.end_terms.value;
+  ch06_options.orbital = deck.orbital_velocity.value == deck::OrbitalVelocity::equivalent_elevation
+                             ? ch06::OrbitalVelocity::equivalent_elevation
+                             : ch06::OrbitalVelocity::area_mean;
+  ch06::WaveLoads wave_loads = ch06::wave_loads(ship, lewis, conditions, coefficients, ch06_options);
+  ch07::Rao rao = ch07::motions(ship, coefficients, wave_loads);            // ch.7.1
+  std::vector<ch07::PointOfInterest> points;                                // ch.7.2-7.3 (deck: POINT)
+  for (const auto& p : deck.points) points.push_back({p.name, p.x, p.y, p.z});
+  ch07::PointMotions point_motions = ch07::point_motions(ship, rao, points);
+  std::vector<ch10::WaveSpectrum> spectra =                                  // ch.10
+      ch10::wave_spectra(sea_states(deck), conditions.frequencies.omegas);
+  ch11::Statistics statistics =                                              // ch.11
+      statistics_of_motions(deck, ship, conditions, rao, point_motions, spectra);
+  return Results{std::move(ship),         std::move(conditions), std::move(lewis),
+                 std::move(sections_2d),  std::move(viscous), std::move(coefficients), std::move(wave_loads),
+                 std::move(rao),          std::move(point_motions),
+                 std::move(spectra),      std::move(statistics)};
 }
 
 }  // namespace seastrip

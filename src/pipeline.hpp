@@ -5,6 +5,12 @@
 
 #include "ch02_ship/ch02_ship.hpp"
 #include "ch03_potential_2d/ch03_potential_2d.hpp"
+#include "ch04_viscous_damping/ch04_viscous_damping.hpp"  // ch.4 (viscous damping)
+#include "ch05_hydromechanics/ch05_hydromechanics.hpp"  // ch.5-7 (motions engineer)
+#include "ch06_wave_loads/ch06_wave_loads.hpp"
+#include "ch07_motions/ch07_motions.hpp"
+#include "ch10_wave_spectra/ch10_wave_spectra.hpp"  // ch.10-11 (spectra and statistics)
+#include "ch11_statistics/ch11_statistics.hpp"
 #include "core/diagnostics.hpp"
 #include "deck/deck.hpp"
 
@@ -15,6 +21,13 @@ struct Results {
   ch02::Conditions conditions;               // ch.2 (the loop axes)
   std::vector<ch03::LewisForm> lewis;        // ch.3 introduction
   ch03::SectionCoefficients sections_2d;     // ch.3.2-3.4
+  ch04::ViscousDamping viscous;              // ch.4
+  ch05::ShipCoefficients coefficients;       // ch.5
+  ch06::WaveLoads wave_loads;                // ch.6
+  ch07::Rao rao;                             // ch.7.1
+  ch07::PointMotions point_motions;          // ch.7.2-7.3
+  std::vector<ch10::WaveSpectrum> spectra;   // ch.10 (one per SPECTRUM card)
+  ch11::Statistics statistics;               // ch.11 (empty without SPECTRUM cards)
 };
 
 /// Run the whole chain for a checked deck. Warnings go to diag; numerical failures throw CalcError.

@@ -6,6 +6,7 @@
 // ten coefficients. ln(omega) is the natural variable: the heave added mass is ~ ln(omega) at low
 // frequency, and the nodes are dense where the coefficients change fastest per octave.
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "ch03_potential_2d/surge.hpp"
@@ -53,7 +54,6 @@ std::vector<double> spline_second(const std::vector<double>& t, const std::vecto
   return y2;
 }
 
-std::vector<double> column(const std::vector<SectionValues>&, std::size_t) = delete;
 
 }  // namespace
 

@@ -38,6 +38,51 @@ struct StationCard {
 
 enum class SpeedUnit { knots, metres_per_second, froude };
 enum class FrequencyKind { omega, omega_range, wave_length_ratio };
+// ---- ch.5-7 cards (motions engineer) ----
+enum class OrbitalVelocity { area_mean, equivalent_elevation };  ///< ORBITAL_VELOCITY choices
+
+struct PointCard {
+  std::string name;
+  double x = 0.0;  ///< forward of the AP [m]
+  double y = 0.0;  ///< to port [m]
+  double z = 0.0;  ///< above the base line [m]
+  SourceLoc loc;   ///< of the POINT keyword
+};
+// ---- end ch.5-7 cards ----
+// ---- ch.4 cards (viscous damping) ----
+enum class RollDampingChoice { ikeda, decay, none };  ///< ROLL_DAMPING choices
+
+struct BilgeKeelCard {
+  double length = 0.0;    ///< length of one keel (one of the port/starboard pair) [m]
+  double breadth = 0.0;   ///< breadth (height) of the keel normal to the hull [m]
+  double x_centre = 0.0;  ///< middle of the keel forward of the AP [m] (x_given = false: midship)
+  bool x_given = false;
+  SourceLoc loc;          ///< of the BILGE_KEEL keyword
+};
+
+struct RollDecayCard {
+  double speed_ms = 0.0;  ///< ship speed of the free-rolling test [m/s]
+  std::vector<std::pair<double, double>> points;  ///< (mean amplitude [deg], extinction kappa [-])
+  SourceLoc loc;          ///< of the ROLL_DECAY keyword
+};
+// ---- end ch.4 cards ----
+
+// ---- ch.10-11 cards (spectra and statistics) ----
+enum class SpectrumType { neumann, bretschneider, jonswap, table };  ///< SPECTRUM types
+enum class SpectrumPeriod { t1, t2, tp };                            ///< which period is given
+
+struct SpectrumCard {
+  std::string name;                          ///< sea-state label
+  SpectrumType type = SpectrumType::jonswap;
+  double h13 = 0.0;                          ///< significant wave height H_1/3 [m]
+  double period = 0.0;                       ///< [s]
+  SpectrumPeriod period_kind = SpectrumPeriod::tp;
+  double gamma = 3.3;                        ///< JONSWAP peak enhancement [-]
+  std::vector<double> table_omegas;          ///< TABLE frequencies [rad/s]
+  std::vector<double> table_density;         ///< TABLE S_zeta [m^2 s/rad]
+  SourceLoc loc;                             ///< of the SPECTRUM keyword
+};
+// ---- end ch.10-11 cards ----
 
 struct Deck {
   std::string path;                   ///< deck file as given
@@ -63,6 +108,25 @@ struct Deck {
   Given<double> water_depth{std::numeric_limits<double>::infinity()};  ///< [m]; inf = deep
   Given<std::array<bool, 6>> free_modes{{true, true, true, true, true, true}};
   Given<std::vector<std::string>> output_parts;  ///< OUTPUT card words (lower case)
+  // ---- ch.5-7 cards (motions engineer) ----
+  Given<bool> end_terms{true};                    ///< END_TERMS ON|OFF: transom terms of the strip integrals
+  Given<OrbitalVelocity> orbital_velocity{OrbitalVelocity::area_mean};  ///< ORBITAL_VELOCITY
+  std::vector<PointCard> points;                  ///< POINT cards, in deck order
+  // ---- end ch.5-7 cards ----
+  // ---- ch.4 cards (viscous damping) ----
+  Given<RollDampingChoice> roll_damping{RollDampingChoice::ikeda};  ///< ROLL_DAMPING
+  std::vector<BilgeKeelCard> bilge_keels;                          ///< BILGE_KEEL cards (pairs)
+  std::vector<RollDecayCard> roll_decays;                          ///< ROLL_DECAY cards
+  Given<double> roll_amplitude_deg{5.0};  ///< ROLL_AMPLITUDE: amplitude for the linearisation [deg]
+  Given<std::vector<double>> resistance;  ///< RESISTANCE pairs V [m/s], R [N] (converted from kN)
+  Given<double> form_factor{-1.0};        ///< RESISTANCE ITTC57 [k]: form factor; < 0: empirical
+  // ---- end ch.4 cards ----
+  // ---- ch.10-11 cards (spectra and statistics) ----
+  std::vector<SpectrumCard> spectra;           ///< SPECTRUM cards, in deck order
+  Given<double> spreading_n{0.0};              ///< SPREADING: cos^n exponent; 0 = long-crested
+  Given<std::array<double, 2>> swell_up{{0.75, 1.0}};  ///< SWELL_UP: C_static, C_dynamic [-]
+  Given<double> slam_threshold{0.093};         ///< SLAM_THRESHOLD: v_cr / sqrt(g L_pp) [-]
+  // ---- end ch.10-11 cards ----
 };
 
 }  // namespace seastrip::deck

@@ -358,8 +358,280 @@ void on_output(const Card& card, ParseContext& c) {
   c.deck.output_parts = {words, card.keyword.loc, true};
 }
 
+// ---- ch.5-7 cards (motions engineer) ----
+void on_end_terms(const Card& card, ParseContext& c) {
+  if (!expect_count(c, card, 1, "ON or OFF")) return;
+  const std::string w = lower(card.values[0].text);
+  if (w != "on" && w != "off") {
+    error_at(c, card.values[0], fmt::format("END_TERMS: expected ON or OFF; found \"{}\"", card.values[0].text));
+    return;
+  }
+  c.deck.end_terms = {w == "on", card.values[0].loc, true};
+}
+
+void on_orbital_velocity(const Card& card, ParseContext& c) {
+  if (!expect_count(c, card, 1, "AREA_MEAN or EQUIVALENT_ELEVATION")) return;
+  const std::string w = lower(card.values[0].text);
+  OrbitalVelocity v = OrbitalVelocity::area_mean;
+  if (w == "equivalent_elevation") {
+    v = OrbitalVelocity::equivalent_elevation;
+  } else if (w != "area_mean") {
+    error_at(c, card.values[0],
+             fmt::format("ORBITAL_VELOCITY: expected AREA_MEAN or EQUIVALENT_ELEVATION; found \"{}\"",
+                         card.values[0].text));
+    return;
+  }
+  c.deck.orbital_velocity = {v, card.values[0].loc, true};
+}
+
+void on_point(const Card& card, ParseContext& c) {
+  if (!expect_count(c, card, 4, "name, x [m] forward of the AP, y [m] to port, z [m] above the base line")) return;
+  PointCard p;
+  p.name = card.values[0].text;
+  p.loc = card.keyword.loc;
+  bool ok = number(c, card, card.values[1], "point x", p.x);
+  ok = number(c, card, card.values[2], "point y", p.y) && ok;
+  ok = number(c, card, card.values[3], "point z", p.z) && ok;
+  if (ok) c.deck.points.push_back(std::move(p));
+}
+// ---- end ch.5-7 cards ----
+
+// ---- ch.4 cards (viscous damping) ----
+void on_roll_damping(const Card& card, ParseContext& c) {
+  if (!expect_count(c, card, 1, "IKEDA, DECAY or NONE")) return;
+  const std::string w = lower(card.values[0].text);
+  RollDampingChoice v = RollDampingChoice::ikeda;
+  if (w == "decay") {
+    v = RollDampingChoice::decay;
+  } else if (w == "none") {
+    v = RollDampingChoice::none;
+  } else if (w != "ikeda") {
+    error_at(c, card.values[0],
+             fmt::format("ROLL_DAMPING: expected IKEDA, DECAY or NONE; found \"{}\"", card.values[0].text));
+    return;
+  }
+  c.deck.roll_damping = {v, card.values[0].loc, true};
+}
+
+void on_bilge_keel(const Card& card, ParseContext& c) {
+  if (card.values.size() != 2 && card.values.size() != 3) {
+    c.diag.error(card.keyword.loc,
+                 fmt::format("BILGE_KEEL expects 2 or 3 values (length [m], breadth [m], optional x of the "
+                             "keel's middle [m]); got {}",
+                             card.values.size()),
+                 c.cards.text_of(card.keyword), width(card.keyword));
+    return;
+  }
+  BilgeKeelCard k;
+  k.loc = card.keyword.loc;
+  bool ok = number_in(c, card, card.values[0], "bilge keel length", "m", 0.0, true, inf, k.length);
+  ok = number_in(c, card, card.values[1], "bilge keel breadth", "m", 0.0, true, inf, k.breadth) && ok;
+  if (card.values.size() == 3) {
+    ok = number(c, card, card.values[2], "x of the bilge keel's middle", k.x_centre) && ok;
+    k.x_given = true;
+  }
+  if (ok) c.deck.bilge_keels.push_back(k);
+}
+
+void on_roll_decay(const Card& card, ParseContext& c) {
+  const std::size_t n = card.values.size();
+  if (n < 5 || (n - 1) % 2 != 0) {
+    c.diag.error(card.keyword.loc,
+                 fmt::format("ROLL_DECAY expects the speed [m/s] and at least two pairs (mean amplitude "
+                             "[deg], extinction coefficient kappa [-]); got {} value{}",
+                             n, n == 1 ? "" : "s"),
+                 c.cards.text_of(card.keyword), width(card.keyword));
+    return;
+  }
+  RollDecayCard d;
+  d.loc = card.keyword.loc;
+  bool ok = number_in(c, card, card.values[0], "speed of the decay test", "m/s", 0.0, false, inf, d.speed_ms);
+  for (std::size_t i = 1; i + 1 < n; i += 2) {
+    double amp = 0.0, kappa = 0.0;
+    ok = number_in(c, card, card.values[i], "mean roll amplitude", "deg", 0.0, true, 60.0, amp) && ok;
+    ok = number_in(c, card, card.values[i + 1], "extinction coefficient kappa", "-", 0.0, false, 1.0, kappa) &&
+         ok;
+    d.points.emplace_back(amp, kappa);
+  }
+  if (ok) c.deck.roll_decays.push_back(std::move(d));
+}
+
+void on_roll_amplitude(const Card& card, ParseContext& c) {
+  set_scalar(c, card, c.deck.roll_amplitude_deg, "roll amplitude for the linearisation", "deg", 0.0, true, 60.0);
+}
+
+void on_resistance(const Card& card, ParseContext& c) {
+  if (!card.values.empty() && lower(card.values[0].text) == "ittc57") {
+    if (card.values.size() > 2) {
+      error_at(c, card.values[2], "RESISTANCE ITTC57 expects at most one value (form factor k [-])");
+      return;
+    }
+    double k = -1.0;
+    if (card.values.size() == 2 &&
+        !number_in(c, card, card.values[1], "form factor k", "-", 0.0, false, 2.0, k))
+      return;
+    c.deck.form_factor = {k, card.values[0].loc, true};
+    return;
+  }
+  const std::size_t n = card.values.size();
+  if (n < 4 || n % 2 != 0) {
+    c.diag.error(card.keyword.loc,
+                 fmt::format("RESISTANCE expects ITTC57 [k] or at least two pairs (speed [m/s], "
+                             "resistance [kN]); got {} value{}",
+                             n, n == 1 ? "" : "s"),
+                 c.cards.text_of(card.keyword), width(card.keyword));
+    return;
+  }
+  std::vector<double> v;
+  bool ok = true;
+  double last_speed = -1.0;
+  for (std::size_t i = 0; i + 1 < n; i += 2) {
+    double speed = 0.0, r = 0.0;
+    const bool ok_v = number_in(c, card, card.values[i], "speed", "m/s", 0.0, false, inf, speed);
+    ok = number_in(c, card, card.values[i + 1], "resistance", "kN", 0.0, false, inf, r) && ok && ok_v;
+    if (ok_v && speed <= last_speed) {
+      error_at(c, card.values[i], fmt::format("RESISTANCE: speeds must increase; {} m/s follows {} m/s",
+                                              card.values[i].text, last_speed));
+      ok = false;
+    }
+    last_speed = speed;
+    v.push_back(speed);
+    v.push_back(r * 1000.0);  // kN -> N
+  }
+  if (ok) c.deck.resistance = {v, card.values[0].loc, true};
+}
+// ---- end ch.4 cards ----
+
+// ---- ch.10-11 cards (spectra and statistics) ----
+bool spectrum_number(ParseContext& c, const Card& card, std::size_t i, std::string_view what, std::string_view unit,
+                     double hi, double& v) {
+  if (i >= card.values.size()) {
+    c.diag.error(card.keyword.loc, fmt::format("SPECTRUM {}: missing {} [{}]", card.values[0].text, what, unit),
+                 c.cards.text_of(card.keyword), width(card.keyword));
+    return false;
+  }
+  return number_in(c, card, card.values[i], what, unit, 0.0, true, hi, v);
+}
+
+void on_spectrum(const Card& card, ParseContext& c) {
+  constexpr std::string_view forms =
+      "<name> NEUMANN <H1/3> [T1|T2|TP] <T>, <name> BRETSCHNEIDER <H1/3> <T1|T2|TP> <T>, "
+      "<name> JONSWAP <H1/3> <Tp> [gamma] or <name> TABLE <w1> <S1> <w2> <S2> ...";
+  double dummy = 0.0;
+  if (card.values.size() < 2 || parse_number(card.values[0].text, dummy)) {
+    c.diag.error(card.keyword.loc, fmt::format("SPECTRUM expects {}", forms), c.cards.text_of(card.keyword),
+                 width(card.keyword));
+    return;
+  }
+  SpectrumCard s;
+  s.name = card.values[0].text;
+  s.loc = card.keyword.loc;
+  for (const auto& other : c.deck.spectra)
+    if (lower(other.name) == lower(s.name)) {
+      error_at(c, card.values[0], fmt::format("SPECTRUM: sea state \"{}\" is defined twice", s.name));
+      c.diag.note(other.loc, fmt::format("\"{}\" was first defined here", other.name));
+      return;
+    }
+  const std::string type = lower(card.values[1].text);
+  auto period_word = [&](std::size_t i, SpectrumPeriod& k) {
+    if (i >= card.values.size()) return false;
+    const std::string w = lower(card.values[i].text);
+    if (w == "t1") k = SpectrumPeriod::t1;
+    else if (w == "t2") k = SpectrumPeriod::t2;
+    else if (w == "tp") k = SpectrumPeriod::tp;
+    else return false;
+    return true;
+  };
+  bool ok = true;
+  std::size_t used = 0;
+  if (type == "neumann" || type == "bretschneider") {
+    s.type = type == "neumann" ? SpectrumType::neumann : SpectrumType::bretschneider;
+    ok = spectrum_number(c, card, 2, "significant wave height H1/3", "m", 30.0, s.h13);
+    std::size_t i = 3;
+    if (period_word(3, s.period_kind)) {
+      i = 4;
+    } else if (s.type == SpectrumType::neumann) {
+      s.period_kind = SpectrumPeriod::t2;
+    } else {
+      if (card.values.size() > 3)
+        error_at(c, card.values[3],
+                 fmt::format("SPECTRUM {}: BRETSCHNEIDER needs the kind of period, T1, T2 or TP; found \"{}\"",
+                             s.name, card.values[3].text));
+      else
+        c.diag.error(card.keyword.loc, fmt::format("SPECTRUM {}: BRETSCHNEIDER needs T1, T2 or TP and a period", s.name),
+                     c.cards.text_of(card.keyword), width(card.keyword));
+      return;
+    }
+    ok = spectrum_number(c, card, i, "period", "s", 40.0, s.period) && ok;
+    used = i + 1;
+  } else if (type == "jonswap") {
+    s.type = SpectrumType::jonswap;
+    s.period_kind = SpectrumPeriod::tp;
+    ok = spectrum_number(c, card, 2, "significant wave height H1/3", "m", 30.0, s.h13);
+    ok = spectrum_number(c, card, 3, "peak period Tp", "s", 40.0, s.period) && ok;
+    used = 4;
+    if (card.values.size() > 4) {
+      ok = number_in(c, card, card.values[4], "peak enhancement factor gamma", "-", 1.0, false, 20.0, s.gamma) && ok;
+      used = 5;
+    }
+  } else if (type == "table") {
+    s.type = SpectrumType::table;
+    const std::size_t n = card.values.size() - 2;
+    if (n < 4 || n % 2 != 0) {
+      c.diag.error(card.keyword.loc,
+                   fmt::format("SPECTRUM {}: TABLE expects pairs of omega [rad/s] and S [m^2 s/rad], at least two; "
+                               "got {} value{}",
+                               s.name, n, n == 1 ? "" : "s"),
+                   c.cards.text_of(card.keyword), width(card.keyword));
+      return;
+    }
+    for (std::size_t i = 2; i + 1 < card.values.size(); i += 2) {
+      double om = 0.0, sd = 0.0;
+      const bool a = number_in(c, card, card.values[i], "table frequency", "rad/s", 0.0, true, 100.0, om);
+      const bool b = number_in(c, card, card.values[i + 1], "table density", "m^2 s/rad", 0.0, false, inf, sd);
+      if (a && !s.table_omegas.empty() && om <= s.table_omegas.back()) {
+        error_at(c, card.values[i], fmt::format("SPECTRUM {}: table frequencies must increase; {} follows {}", s.name,
+                                                card.values[i].text, s.table_omegas.back()));
+        ok = false;
+      }
+      ok = ok && a && b;
+      s.table_omegas.push_back(om);
+      s.table_density.push_back(sd);
+    }
+    used = card.values.size();
+  } else {
+    error_at(c, card.values[1], fmt::format("SPECTRUM {}: type must be NEUMANN, BRETSCHNEIDER, JONSWAP or TABLE; "
+                                            "found \"{}\"",
+                                            s.name, card.values[1].text));
+    return;
+  }
+  if (ok && used < card.values.size()) {
+    error_at(c, card.values[used], fmt::format("SPECTRUM {}: unexpected \"{}\" (forms: {})", s.name,
+                                               card.values[used].text, forms));
+    ok = false;
+  }
+  if (ok) c.deck.spectra.push_back(std::move(s));
+}
+
+void on_spreading(const Card& card, ParseContext& c) {
+  set_scalar(c, card, c.deck.spreading_n, "spreading exponent n of cos^n", "-", 0.0, false, 100.0);
+}
+
+void on_swell_up(const Card& card, ParseContext& c) {
+  if (!expect_count(c, card, 2, "static coefficient C_static [-], dynamic factor C_dynamic [-]")) return;
+  std::array<double, 2> v{};
+  bool ok = number_in(c, card, card.values[0], "static swell-up coefficient C_static", "-", 0.0, false, 10.0, v[0]);
+  ok = number_in(c, card, card.values[1], "dynamic swell-up factor C_dynamic", "-", 0.5, false, 3.0, v[1]) && ok;
+  if (ok) c.deck.swell_up = {v, card.values[0].loc, true};
+}
+
+void on_slam_threshold(const Card& card, ParseContext& c) {
+  set_scalar(c, card, c.deck.slam_threshold, "slamming velocity coefficient v_cr/sqrt(g L_pp)", "-", 0.0, false, 1.0);
+}
+// ---- end ch.10-11 cards ----
+
 // clang-format off
-constexpr std::array<KeywordSpec, 38> table{{
+constexpr std::array<KeywordSpec, 40> table{{
   {"TITLE", "TITLE <text>", "-", "(empty)", "all",
    "Title of the run, printed in the banner of every report page.", false, on_title},
   {"DENSITY", "DENSITY <rho>", "kg/m^3", "1025", "ch.2",
@@ -416,21 +688,60 @@ constexpr std::array<KeywordSpec, 38> table{{
   {"INCLUDE", "INCLUDE <file>", "-", "-", "all",
    "Read the cards of another file here (relative to the including file).", true, nullptr},
   // Reserved for later chapters: accepted names, rejected with a clear message until implemented.
-  {"ROLL_DAMPING", "ROLL_DAMPING <method> ...", "-", "-", "ch.4", "Roll damping method (reserved).", false, nullptr},
-  {"BILGE_KEEL", "BILGE_KEEL ...", "m", "-", "ch.4", "Bilge keel dimensions (reserved).", true, nullptr},
-  {"ROLL_DECAY", "ROLL_DECAY ...", "-", "-", "ch.4", "Free-rolling test coefficients (reserved).", true, nullptr},
-  {"ROLL_AMPLITUDE", "ROLL_AMPLITUDE <deg>", "deg", "-", "ch.4", "Roll amplitude for linearisation (reserved).", false, nullptr},
+  {"ROLL_DAMPING", "ROLL_DAMPING <IKEDA|DECAY|NONE>", "-", "IKEDA", "ch.4",
+   "Viscous roll damping added to the potential damping: IKEDA = Ikeda-Himeno-Tanaka components (friction, "
+   "eddy making, hull lift, bilge keels); DECAY = from free-rolling (ROLL_DECAY) extinction coefficients; "
+   "NONE = potential damping only. Equivalent linear at the amplitude of ROLL_AMPLITUDE.", false, on_roll_damping},
+  {"BILGE_KEEL", "BILGE_KEEL <length> <breadth> [<x_mid>]", "m", "none; x_mid: x of the largest section", "ch.4",
+   "A pair of bilge keels (port and starboard): length of ONE keel, breadth (height normal to the hull), and "
+   "the x of the keel's middle forward of the AP. The keel sits at the bilge, at the 45-degree point of the "
+   "bilge circle of each section (radius estimated from the offsets, see manual/ch04_viscous_damping.md); "
+   "it must lie between the first and last station.", true, on_bilge_keel},
+  {"ROLL_DECAY", "ROLL_DECAY <V> <phi1> <kappa1> <phi2> <kappa2> ...", "m/s, deg, -", "none", "ch.4",
+   "Free-rolling test at speed V: pairs of mean amplitude phi (deg) and extinction coefficient kappa "
+   "(non-dimensional damping, = log decrement per half cycle / pi), fitted by kappa = kappa1 + kappa2 phi. "
+   "Two pairs give the report's a + b phi form exactly. Used when ROLL_DAMPING DECAY; other speeds are "
+   "interpolated linearly (constant outside).", true, on_roll_decay},
+  {"ROLL_AMPLITUDE", "ROLL_AMPLITUDE <phi_a>", "deg", "5", "ch.4",
+   "Roll amplitude at which the amplitude-dependent roll damping is linearised (until the motions are "
+   "iterated).", false, on_roll_amplitude},
   {"WAVE_AMPLITUDE", "WAVE_AMPLITUDE <m>", "m", "-", "ch.4", "Wave amplitude for roll linearisation (reserved).", false, nullptr},
-  {"RESISTANCE", "RESISTANCE ...", "kN", "-", "ch.4", "Still-water resistance curve (reserved).", false, nullptr},
+  {"RESISTANCE", "RESISTANCE <V1> <R1> <V2> <R2> ... | ITTC57 [<k>]", "m/s, kN", "ITTC57", "ch.4",
+   "Still-water resistance curve for the viscous surge damping N11 = dR/dV: pairs of speed (m/s, increasing) "
+   "and total resistance (kN); R(0) = 0 is added. ITTC57: R = 1/2 rho S V^2 (1 + k) C_F with the ITTC-1957 "
+   "line and S from the section girths; k defaults to the empirical estimate of the manual.", false, on_resistance},
   {"SURGE_METHOD", "SURGE_METHOD ...", "-", "-", "ch.3", "Surge added mass method (reserved).", false, nullptr},
-  {"END_TERMS", "END_TERMS <ON|OFF>", "-", "-", "ch.5", "Transom end terms (reserved).", false, nullptr},
-  {"ORBITAL_VELOCITY", "ORBITAL_VELOCITY ...", "-", "-", "ch.6", "Equivalent orbital velocity definition (reserved).", false, nullptr},
-  {"POINT", "POINT <name> <x> <y> <z>", "m", "-", "ch.7", "Point of interest on the ship (reserved).", true, nullptr},
+  {"END_TERMS", "END_TERMS <ON|OFF>", "-", "ON", "ch.5",
+   "Keep (ON) or drop (OFF) the end terms [g M']_A^F of the strip integrals of d/dx terms (speed terms at a "
+   "transom). Without a transom (M' = 0 at both ends) the choice makes no difference.", false, on_end_terms},
+  {"ORBITAL_VELOCITY", "ORBITAL_VELOCITY <AREA_MEAN|EQUIVALENT_ELEVATION>", "-", "AREA_MEAN", "ch.6",
+   "Equivalent orbital motion for the diffraction part of the wave loads: AREA_MEAN = mean orbital "
+   "acceleration over the sectional area; EQUIVALENT_ELEVATION = vertical zeta* = Z_FK'/(2 rho g y_w) "
+   "(Smith effect form). Horizontal components use the area mean in both.", false, on_orbital_velocity},
+  {"POINT", "POINT <name> <x> <y> <z>", "m", "none", "ch.7",
+   "Point of interest on the ship: x forward of the AP, y to port, z above the base line. Its motions, "
+   "accelerations (with the gravity component) and vertical relative motion are reported.", true, on_point},
   {"MASS_DISTRIBUTION", "MASS_DISTRIBUTION ...", "t, m", "-", "ch.8", "Weight per station interval (reserved).", true, nullptr},
   {"CUTS", "CUTS ...", "m", "-", "ch.8", "Positions of the cuts for the loads (reserved).", false, nullptr},
   {"TORSION_AXIS", "TORSION_AXIS <z>", "m", "-", "ch.8", "Reference height for torsion (reserved).", false, nullptr},
-  {"SPECTRUM", "SPECTRUM <type> ...", "m, s", "-", "ch.10", "Sea state (reserved).", true, nullptr},
-  {"SPREADING", "SPREADING <n>", "-", "-", "ch.10", "Short-crestedness cos^n (reserved).", false, nullptr},
+  {"SPECTRUM", "SPECTRUM <name> <NEUMANN|BRETSCHNEIDER|JONSWAP|TABLE> ...", "m, s, rad/s", "none", "ch.10",
+   "One sea state (irregular waves): NEUMANN <H1/3> [T1|T2|TP] <T> (period T2 when no kind is given), "
+   "BRETSCHNEIDER <H1/3> <T1|T2|TP> <T>, JONSWAP <H1/3> <Tp> [gamma] (mean JONSWAP gamma = 3.3), or "
+   "TABLE <w1> <S1> <w2> <S2> ... (S_zeta in m^2 s/rad at increasing omega, linear between, zero outside). "
+   "Parametric forms are normalised so that 4 sqrt(m0) = H1/3; the report prints H1/3, Tp, T1, T2 from "
+   "each spectrum's own moments. The name (not a number) labels the sea state in the report and CSV files; "
+   "statistics are computed for every sea state, speed and heading.", true, on_spectrum},
+  {"SPREADING", "SPREADING <n>", "-", "0 (long-crested)", "ch.10",
+   "Short-crested seas for all sea states: energy spread over wave directions mu + theta, |theta| < 90 deg, "
+   "with D(theta) = C_n cos^n(theta), summed over the deck's HEADINGS (each heading takes the directions "
+   "nearest to it; port-starboard symmetry folds directions into 0-180 deg).", false, on_spreading},
+  {"SWELL_UP", "SWELL_UP <C_static> <C_dynamic>", "-", "0.75 1.0", "ch.11",
+   "Bow swell-up for green water at points in the entrance (x >= L_pp - L_E): static swell-up "
+   "C_static (B/L_E) V^2/g lowers the freeboard, the relative motion is multiplied by C_dynamic (Tasaki 1963; "
+   "constants not recovered from report 815, see manual/ch11_statistics.md).", false, on_swell_up},
+  {"SLAM_THRESHOLD", "SLAM_THRESHOLD <c>", "-", "0.093", "ch.11",
+   "Ochi's (1964) threshold relative velocity for slamming, v_cr = c sqrt(g L_pp), at POINTs below the "
+   "still-water line.", false, on_slam_threshold},
   {"SECTION_METHOD", "SECTION_METHOD <LEWIS|CLOSE_FIT>", "-", "-", "ch.3", "2-D method (reserved).", false, nullptr},
 }};
 // clang-format on

@@ -59,6 +59,12 @@ std::vector<OutputFile> render_outputs(const Results& results, const deck::Deck&
   out += ch02_part(results);
   if (wants(deck, "lewis", true)) out += ch03_lewis_part(results);
   if (wants(deck, "coefficients_2d", false)) out += ch03_coefficients_part(results);
+  out += ch04_part(results);  // ch.4 (viscous damping)
+  out += ch05_part(results);  // ch.5-7 (motions engineer)
+  out += ch06_part(results);
+  out += ch07_part(results);
+  if (!results.spectra.empty()) out += ch10_part(results);  // ch.10-11 (spectra and statistics)
+  if (!results.statistics.responses.empty()) out += ch11_part(results);
   out += diagnostics_part(diag);
   out += "\n END OF REPORT\n";
   std::vector<OutputFile> files;
@@ -66,6 +72,17 @@ std::vector<OutputFile> render_outputs(const Results& results, const deck::Deck&
   files.push_back({"hydrostatics.csv", hydrostatics_csv(results)});
   files.push_back({"sections.csv", sections_csv(results)});
   files.push_back({"section_coefficients.csv", section_coefficients_csv(results)});
+  files.push_back({"roll_damping.csv", roll_damping_csv(results)});  // ch.4
+  files.push_back({"coefficients.csv", coefficients_csv(results)});  // ch.5-7 (motions engineer)
+  files.push_back({"wave_loads.csv", wave_loads_csv(results)});
+  files.push_back({"rao.csv", rao_csv(results)});
+  if (!results.point_motions.points.empty()) {
+    files.push_back({"points.csv", points_csv(results)});
+    files.push_back({"relative_motions.csv", relative_motions_csv(results)});
+  }
+  if (!results.spectra.empty()) files.push_back({"spectra.csv", spectra_csv(results)});  // ch.10-11
+  if (!results.statistics.responses.empty()) files.push_back({"statistics.csv", statistics_csv(results)});
+  if (!results.statistics.events.empty()) files.push_back({"events.csv", events_csv(results)});
   return files;
 }
 

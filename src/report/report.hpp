@@ -2,6 +2,7 @@
 // Writers compute nothing new: they format the chapter results.
 #pragma once
 
+#include <complex>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -44,6 +45,27 @@ std::string ch03_coefficients_part(const Results& r);
 std::string hydrostatics_csv(const Results& r);
 std::string sections_csv(const Results& r);
 std::string section_coefficients_csv(const Results& r);
+std::string ch04_part(const Results& r);         // ch.4 (viscous damping)
+std::string roll_damping_csv(const Results& r);  // ch.4
+
+// ch.5-7 (motions engineer)
+std::string ch05_part(const Results& r);
+std::string ch06_part(const Results& r);
+std::string ch07_part(const Results& r);
+std::string coefficients_csv(const Results& r);
+std::string wave_loads_csv(const Results& r);
+std::string rao_csv(const Results& r);
+std::string points_csv(const Results& r);
+std::string relative_motions_csv(const Results& r);
+/// Phase [deg] in (-180, 180] of a complex amplitude; 0 when |v| <= 1e-12 amplitude_scale.
+double phase_deg(std::complex<double> v, double amplitude_scale);
+
+// ch.10-11 (spectra and statistics)
+std::string ch10_part(const Results& r);
+std::string ch11_part(const Results& r);
+std::string spectra_csv(const Results& r);
+std::string statistics_csv(const Results& r);
+std::string events_csv(const Results& r);
 
 /// CSV number: shortest form that reads back to 10 significant digits; throws on NaN/Inf.
 std::string csv_number(double v);

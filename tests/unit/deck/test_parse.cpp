@@ -64,8 +64,8 @@ TEST_CASE("deck: unknown keyword gets a did-you-mean and all errors are reported
 
 TEST_CASE("deck: reserved keywords are rejected with the chapter they serve") {
   Diagnostics diag;
-  parse(with("SPECTRUM JONSWAP 3 8\n"), diag);
-  CHECK(diag.render().find("keyword SPECTRUM is reserved for ch.10") != std::string::npos);
+  parse(with("CUTS 10 20\n"), diag);  // SPECTRUM (the earlier example) is implemented now (ch.10)
+  CHECK(diag.render().find("keyword CUTS is reserved for ch.8") != std::string::npos);
 }
 
 TEST_CASE("deck: OMEGA_RANGE includes its end point") {

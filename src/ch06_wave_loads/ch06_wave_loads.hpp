@@ -1,0 +1,93 @@
+// ch06_wave_loads/ch06_wave_loads.hpp — Report 815 ch.6: wave exciting forces and moments on the
+// restrained ship in regular waves, any heading and speed, arbitrary water depth.
+//
+// Report chapter: 6 (principle in ch.2.6 and the report's introduction; the chapter text itself is
+// not in our copy). Relative-motion concept: the sectional wave load is the Froude-Krylov load of
+// the undisturbed wave plus the diffraction load modelled by the 2-D radiation coefficients acting
+// on an equivalent orbital motion of the water [Journee 1988; Korvin-Kroukovsky & Jacobs 1957],
+//   F_w' = (D/Dt)[M' zeta_dot*] + N' zeta_dot* + F_FK',
+// justified by the Haskind/Newman relations.
+//
+// Inputs: ch02::Ship, ch03 Lewis forms (the section contour used for the pressure integrals, for
+// consistency with the radiation coefficients), ch02::Conditions (headings, frequencies, depth),
+// ch05::ShipCoefficients (2-D values at omega_e per speed), Options.
+// Outputs: WaveLoads — per speed x heading x omega: Vector6cd F (surge..yaw; per unit wave
+// amplitude; complex amplitude of Re{F e^{i omega_e t}}, phase relative to the wave elevation at G).
+//
+// Assumptions and choices (manual/ch06_wave_forces.md):
+//  * Incident wave for depth h: omega^2 = g k tanh kh; pressure depth function
+//    cosh k(h+z)/cosh kh; the 2-D coefficients stay deep-water (keel clearance >= 40-50 % of T).
+//  * Equivalent orbital motion (deck card ORBITAL_VELOCITY): area_mean (default) = the mean over
+//    the sectional area of the undisturbed orbital acceleration (this makes the FK terms exact),
+//    or equivalent_elevation = the classical vertical "Smith effect" definition
+//    zeta*_z = Z_FK'/(2 rho g y_w) (Journee & Massie 2001). Horizontal: area mean in both.
+//  * Orbital velocity from acceleration with the WAVE frequency omega (earth-fixed derivative).
+//  * The speed term -V M'_x zeta_dot* uses M'_x from the quadratic through neighbouring stations
+//    (ch03 surge.hpp station_derivative); end terms as in ch05 (Options::end_terms false subtracts
+//    the boundary value [g M' zeta_dot*]_A^F).
+//  * Roll diffraction through the sway-roll coupling M42'^O (theory ch06.3); no rotational term.
+#pragma once
+
+#include <complex>
+#include <vector>
+
+#include <Eigen/Dense>
+
+#include "ch02_ship/ch02_ship.hpp"
+#include "ch03_potential_2d/ch03_potential_2d.hpp"
+#include "ch05_hydromechanics/ch05_hydromechanics.hpp"
+
+namespace seastrip::ch06 {
+
+using Vector6cd = Eigen::Matrix<std::complex<double>, 6, 1>;
+
+enum class OrbitalVelocity {
+  area_mean,             ///< mean of the orbital acceleration over the section (default)
+  equivalent_elevation,  ///< vertical: zeta*_z = Z_FK'/(2 rho g y_w) (Smith effect form)
+};
+
+struct Options {
+  OrbitalVelocity orbital = OrbitalVelocity::area_mean;
+  bool end_terms = true;  ///< as ch05::Options::end_terms
+  int n_contour = 24;     ///< Gauss-Legendre points on the Lewis contour (keel to waterline)
+};
+
+/// Froude-Krylov loads and equivalent orbital accelerations of one section, per unit wave
+/// amplitude, WITHOUT the factor E(x) = exp(-i k x_b cos mu) [theory ch06.1/6.2].
+struct SectionExcitation {
+  std::complex<double> x_fk, y_fk, z_fk, k_fk_o;  ///< X_FK', Y_FK', Z_FK', K_FK' about O [N/m, N]
+  std::complex<double> acc_x, acc_y, acc_z;        ///< equivalent orbital accelerations [m/s^2]
+};
+
+/// One section (Lewis contour) in a wave of number k, heading mu, depth h (inf = deep).
+SectionExcitation section_excitation(const ch03::LewisForm& form, double k, double omega, double heading_rad,
+                                     double depth, double rho, double g, const Options& options);
+
+struct WaveLoads {
+  std::vector<double> speeds_ms;    ///< [m/s]
+  std::vector<double> headings_rad; ///< [rad]
+  std::vector<double> omegas;       ///< wave frequencies [rad/s]
+  std::vector<double> wave_numbers; ///< k per omega [rad/m]
+  std::vector<double> omega_e;      ///< signed encounter frequency [flat] [rad/s]
+  std::vector<Vector6cd> force;     ///< [flat]: X, Y, Z [N/m], K, M, N [N m/m] per unit amplitude
+  OrbitalVelocity orbital = OrbitalVelocity::area_mean;  ///< definition used
+  bool end_terms = true;            ///< end terms kept
+
+  [[nodiscard]] std::size_t n_speeds() const { return speeds_ms.size(); }
+  [[nodiscard]] std::size_t n_headings() const { return headings_rad.size(); }
+  [[nodiscard]] std::size_t n_frequencies() const { return omegas.size(); }
+  [[nodiscard]] std::size_t flat(std::size_t s, std::size_t h, std::size_t w) const {
+    return (s * n_headings() + h) * n_frequencies() + w;
+  }
+  [[nodiscard]] const Vector6cd& at(std::size_t s, std::size_t h, std::size_t w) const {
+    return force[flat(s, h, w)];
+  }
+};
+
+/// All speeds, headings and frequencies of the run [R815 ch.6]. Throws CalcError on a
+/// non-finite load.
+WaveLoads wave_loads(const ch02::Ship& ship, const std::vector<ch03::LewisForm>& forms,
+                     const ch02::Conditions& conditions, const ch05::ShipCoefficients& coefficients,
+                     const Options& options);
+
+}  // namespace seastrip::ch06

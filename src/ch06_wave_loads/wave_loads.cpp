@@ -1,0 +1,216 @@
+// ch06_wave_loads/wave_loads.cpp — Froude-Krylov and diffraction loads by the relative-motion
+// concept [R815 ch.6; theory ch06.1-6.3]. Local names follow the report: X_FK', Y_FK', Z_FK',
+// K_FK' (about O), zeta_ddot* (equivalent orbital acceleration), E(x) = exp(-i k x_b cos mu).
+#include <cmath>
+#include <map>
+
+#include "ch03_potential_2d/surge.hpp"
+#include "ch06_wave_loads/ch06_wave_loads.hpp"
+#include "core/constants.hpp"
+#include "core/dof.hpp"
+#include "core/error.hpp"
+
+namespace seastrip::ch06 {
+
+namespace {
+
+using cd = std::complex<double>;
+constexpr cd I{0.0, 1.0};
+
+struct GaussRule {
+  std::vector<double> t, w;  // nodes and weights on (0, pi/2)
+};
+
+/// Gauss-Legendre rule with n points on (0, pi/2) (Newton on P_n; Golub-Welsch not needed).
+GaussRule make_rule(int n) {
+  GaussRule r;
+  const auto un = static_cast<std::size_t>(n);
+  r.t.resize(un);
+  r.w.resize(un);
+  for (int i = 0; i < n; ++i) {
+    double x = std::cos(pi * (i + 0.75) / (n + 0.5));
+    double dp = 0.0;
+    for (int it = 0; it < 100; ++it) {
+      double p0 = 1.0, p1 = x;
+      for (int m = 2; m <= n; ++m) {
+        const double p2 = ((2.0 * m - 1.0) * x * p1 - (m - 1.0) * p0) / m;
+        p0 = p1;
+        p1 = p2;
+      }
+      dp = n * (x * p1 - p0) / (x * x - 1.0);
+      const double step = p1 / dp;
+      x -= step;
+      if (std::abs(step) < 1e-15) break;
+    }
+    const auto ui = static_cast<std::size_t>(i);
+    r.t[ui] = 0.25 * pi * (1.0 + x);
+    r.w[ui] = 0.25 * pi * 2.0 / ((1.0 - x * x) * dp * dp);
+  }
+  return r;
+}
+
+const GaussRule& rule(int n) {
+  thread_local std::map<int, GaussRule> cache;
+  auto it = cache.find(n);
+  if (it == cache.end()) it = cache.emplace(n, make_rule(n)).first;
+  return it->second;
+}
+
+/// sin(t)/t, exact near 0.
+double sinc(double t) {
+  if (std::abs(t) < 1e-4) return 1.0 - t * t / 6.0;
+  return std::sin(t) / t;
+}
+
+}  // namespace
+
+SectionExcitation section_excitation(const ch03::LewisForm& form, double k, double omega, double heading_rad,
+                                     double depth, double rho, double g, const Options& options) {
+  SectionExcitation out{};
+  if (form.is_degenerate()) return out;
+  const double s = std::sin(heading_rad), c = std::cos(heading_rad);
+  const double M = form.scale, a1 = form.a1, a3 = form.a3;  // Lewis M, a_1, a_3 [R815 ch.3]
+  const bool deep = !std::isfinite(depth) || k * depth > 40.0;
+  const double den = deep ? 1.0 : 1.0 + std::exp(-2.0 * k * depth);
+  double I_S = 0, I_Y = 0, I_Z = 0, I_K = 0, I_W = 0, area = 0;
+  const GaussRule& r = rule(options.n_contour);
+  for (std::size_t j = 0; j < r.t.size(); ++j) {
+    const double th = r.t[j];
+    // Lewis contour, theta from the keel (0) to the waterline (pi/2); y half-breadth, z up.
+    const double y = M * ((1.0 + a1) * std::sin(th) - a3 * std::sin(3.0 * th));
+    const double z = -M * ((1.0 - a1) * std::cos(th) + a3 * std::cos(3.0 * th));
+    const double dy = M * ((1.0 + a1) * std::cos(th) - 3.0 * a3 * std::cos(3.0 * th));
+    const double dz = M * ((1.0 - a1) * std::sin(th) + 3.0 * a3 * std::sin(3.0 * th));
+    // Depth functions [R815 ch.2.2]: cosh k(h+z)/cosh kh and sinh k(h+z)/cosh kh, overflow-free.
+    const double ekz = std::exp(k * z);
+    const double mirror = deep ? 0.0 : std::exp(-k * (2.0 * depth + z));
+    const double Fp = (ekz + mirror) / den;
+    const double Fs = (ekz - mirror) / den;
+    const double Sy = 2.0 * y * sinc(k * s * y);  // 2 sin(k y sin mu)/(k sin mu)
+    const double sn = std::sin(k * s * y), cs = std::cos(k * s * y);
+    const double wj = r.w[j];
+    I_S += wj * Fp * Sy * dz;
+    I_Y += wj * Fp * sn * dz;
+    I_Z += wj * Fp * cs * dy;
+    I_K += wj * Fp * sn * (y * dy + z * dz);
+    I_W += wj * Fs * Sy * dz;
+    area += wj * 2.0 * y * dz;
+  }
+  const double rg = rho * g;
+  out.x_fk = I * k * c * rg * I_S;   // X_FK' = i k cos mu rho g int F_p 2 sin(k y_b sin mu)/(k sin mu) dz
+  out.y_fk = 2.0 * I * rg * I_Y;     // Y_FK' = 2 i rho g int F_p sin(k y_b sin mu) dz
+  out.z_fk = 2.0 * rg * I_Z;         // Z_FK' = 2 rho g int F_p cos(k y_b sin mu) dy_b
+  out.k_fk_o = -2.0 * I * rg * I_K;  // K_FK,O' = -2 i rho g int F_p sin(..)(y_b dy_b + z dz)
+  if (area <= 0.0) return out;
+  // Equivalent orbital accelerations [theory ch06.2]: area means of the undisturbed motion.
+  out.acc_x = out.x_fk / (rho * area);
+  out.acc_y = out.y_fk / (rho * area);
+  if (options.orbital == OrbitalVelocity::area_mean) {
+    out.acc_z = -g * k * I_W / area;  // = [Z_FK' - rho g S(y_w)]/(rho A_s)
+  } else {
+    // zeta*_z = Z_FK'/(2 rho g y_w), zeta_ddot* = -omega^2 zeta* (Journee & Massie 2001, ch.6)
+    out.acc_z = -omega * omega * out.z_fk / (rg * form.breadth);
+  }
+  return out;
+}
+
+WaveLoads wave_loads(const ch02::Ship& ship, const std::vector<ch03::LewisForm>& forms,
+                     const ch02::Conditions& conditions, const ch05::ShipCoefficients& coefficients,
+                     const Options& options) {
+  WaveLoads out;
+  out.speeds_ms = conditions.speeds.speeds_ms;
+  out.headings_rad = conditions.headings.headings_rad;
+  out.omegas = conditions.frequencies.omegas;
+  out.orbital = options.orbital;
+  out.end_terms = options.end_terms;
+  const std::size_t ns = out.n_speeds(), nh = out.n_headings(), nw = out.n_frequencies();
+  const std::size_t n = ship.n_sections();
+  out.force.assign(ns * nh * nw, Vector6cd::Zero());
+  out.omega_e.assign(ns * nh * nw, 0.0);
+  for (double w : out.omegas) out.wave_numbers.push_back(ch02::wave_number(w, ship.g, conditions.water_depth));
+
+  const double xg = ship.loading.xg;
+  const double zG = ship.loading.kg - ship.draught;  // called z_G in [R815 ch.5/6]
+  std::vector<double> x(n), zr(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    x[i] = ship.sections[i].x - xg;
+    zr[i] = (ship.sections[i].z_centroid - ship.draught) - zG;  // z_b' - z_G
+  }
+  const std::vector<double> wt = ch05::length_weights(x);
+  const double e_end = options.end_terms ? 0.0 : 1.0;  // 1: subtract the boundary terms
+
+  std::vector<SectionExcitation> exc(n);
+  std::vector<cd> E(n);
+  std::vector<double> m22(n), m33(n), m42(n);
+  for (std::size_t h = 0; h < nh; ++h) {
+    const double mu = out.headings_rad[h];
+    for (std::size_t j = 0; j < nw; ++j) {
+      const double omega = out.omegas[j];
+      const double k = out.wave_numbers[j];
+      // Speed-independent part: FK loads and orbital accelerations of every section.
+      for (std::size_t i = 0; i < n; ++i) {
+        exc[i] = section_excitation(forms[i], k, omega, mu, conditions.water_depth, ship.rho, ship.g, options);
+        E[i] = std::exp(-I * k * x[i] * std::cos(mu));  // E(x) = e^{-i k x_b cos mu}
+      }
+      for (std::size_t s = 0; s < ns; ++s) {
+        const double V = out.speeds_ms[s];
+        const auto& co = coefficients.at(s, h, j);
+        for (std::size_t i = 0; i < n; ++i) {
+          m22[i] = co.sections[i].m22;
+          m33[i] = co.sections[i].m33;
+          m42[i] = co.sections[i].m42;
+        }
+        const std::vector<double> m22x = ch03::station_derivative(x, m22);
+        const std::vector<double> m33x = ch03::station_derivative(x, m33);
+        const std::vector<double> m42x = ch03::station_derivative(x, m42);
+        Vector6cd F = Vector6cd::Zero();
+        std::vector<cd> vy(n), vz(n);  // zeta_dot*_y, zeta_dot*_z
+        for (std::size_t i = 0; i < n; ++i) {
+          const auto& sv = co.sections[i];
+          const SectionExcitation& q = exc[i];
+          const cd ax = q.acc_x * E[i], ay = q.acc_y * E[i], az = q.acc_z * E[i];  // zeta_ddot*
+          const cd ux = ax / (I * omega);  // zeta_dot* = zeta_ddot*/(i omega) [theory ch06.2]
+          vy[i] = ay / (I * omega);
+          vz[i] = az / (I * omega);
+          // Sectional loads [theory ch06.3]: F_w' = F_FK' + M' zeta_ddot* + (N' - V M'_x) zeta_dot*.
+          const cd Xw = q.x_fk * E[i] + sv.m11 * ax + sv.n11 * ux;
+          const cd Yw = q.y_fk * E[i] + sv.m22 * ay + (sv.n22 - V * m22x[i]) * vy[i];
+          const cd Zw = q.z_fk * E[i] + sv.m33 * az + (sv.n33 - V * m33x[i]) * vz[i];
+          const cd Kow = q.k_fk_o * E[i] + sv.m42 * ay + (sv.n42 - V * m42x[i]) * vy[i];
+          const double w = wt[i];
+          F(idx(Dof::surge)) += w * Xw;
+          F(idx(Dof::sway)) += w * Yw;
+          F(idx(Dof::heave)) += w * Zw;
+          F(idx(Dof::roll)) += w * (Kow + zG * Yw);        // K_w' = K_w,O' + z_G Y_w'
+          F(idx(Dof::pitch)) += w * (-x[i] * Zw + zr[i] * Xw);  // M_w' = -x Z_w' + (z_b' - z_G) X_w'
+          F(idx(Dof::yaw)) += w * (x[i] * Yw);                 // N_w' = x Y_w'
+        }
+        if (e_end != 0.0 && n > 1) {
+          // Dropped end terms: -V int g M'_x q dx -> -V(int g M'_x q dx - [g M' q]_A^F).
+          auto bracket = [&](const std::vector<double>& m, const std::vector<cd>& qv, double gA, double gF) {
+            return gF * m[n - 1] * qv[n - 1] - gA * m[0] * qv[0];
+          };
+          F(idx(Dof::sway)) += V * bracket(m22, vy, 1.0, 1.0);
+          F(idx(Dof::heave)) += V * bracket(m33, vz, 1.0, 1.0);
+          F(idx(Dof::roll)) += V * (bracket(m42, vy, 1.0, 1.0) + zG * bracket(m22, vy, 1.0, 1.0));
+          F(idx(Dof::pitch)) += V * bracket(m33, vz, -x[0], -x[n - 1]);
+          F(idx(Dof::yaw)) += V * bracket(m22, vy, x[0], x[n - 1]);
+        }
+        if (!F.allFinite()) {
+          CalcContext where;
+          where.chapter = "ch.6 (wave loads)";
+          where.omega = omega;
+          where.heading_deg = rad_to_deg(mu);
+          where.speed_ms = V;
+          throw CalcError(where, "a wave load is not finite");
+        }
+        const std::size_t f = out.flat(s, h, j);
+        out.force[f] = F;
+        out.omega_e[f] = coefficients.encounter_frequency(s, h, j);
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace seastrip::ch06

@@ -1,0 +1,103 @@
+// ch07_motions/ch07_motions.hpp — Report 815 ch.7: the equations of motion in regular waves and the
+// transfer functions of the ship motions.
+//
+// Report chapter: 7 (7.1 solution, 7.2 local motions, 7.3 vertical relative motions) with the
+// equations of ch.2.5: for every speed, heading and wave frequency the 6x6 complex system
+//   [ -omega_e^2 (m + A) + i omega_e B + C ] s = F_w,
+// solved for the motions s of G per unit wave amplitude (surge, sway, heave [m/m]; roll, pitch,
+// yaw [rad/m]); s_j = Re{s_hat_j e^{i omega_e t}} = s_ja cos(omega_e t + eps_j), phases relative to
+// the wave elevation at G.
+//
+// Inputs: ch02::Ship (mass matrix, free modes), ch05::ShipCoefficients, ch06::WaveLoads, points
+// of interest. Outputs: Rao (motions of G; velocity i omega_e s, acceleration -omega_e^2 s),
+// PointMotions (local motions, accelerations, vertical relative motion at the points).
+//
+// Assumptions and choices (manual/ch07_transfer_functions.md):
+//  * Restrained modes (FREE_MODES) are held at zero: their rows and columns are removed.
+//  * Signed omega_e in the equation (negative in following seas); the coefficients are those at
+//    |omega_e| (floored, ch05); for omega_e < 0 the phase eps refers to cos(omega_e t + eps), i.e.
+//    x = x_a cos(|omega_e| t - eps).
+//  * Singular or ill-conditioned systems (scaled residual > residual_threshold, or a pivot that
+//    vanishes) throw CalcError naming chapter, speed, heading and omega; no NaN/Inf escapes.
+//  * Scaled residual (LAPACK style): |K s - F|_inf / (|K|_inf |s|_inf eps + |F|_inf eps), after
+//    row/column equilibration of K. Threshold 30 (LAPACK TESTING's THRESH).
+//  * No viscous roll damping yet (ch04): roll near resonance is overestimated.
+//  * Felt accelerations include the gravity component of the tilted ship axes (theory ch07.2):
+//    a_x = -omega_e^2 x_P - g theta, a_y = -omega_e^2 y_P + g phi.
+#pragma once
+
+#include <array>
+#include <complex>
+#include <string>
+#include <vector>
+
+#include <Eigen/Dense>
+
+#include "ch02_ship/ch02_ship.hpp"
+#include "ch05_hydromechanics/ch05_hydromechanics.hpp"
+#include "ch06_wave_loads/ch06_wave_loads.hpp"
+#include "core/error.hpp"
+
+namespace seastrip::ch07 {
+
+using Vector6cd = Eigen::Matrix<std::complex<double>, 6, 1>;
+using Vector3cd = Eigen::Matrix<std::complex<double>, 3, 1>;
+
+inline constexpr double residual_threshold = 30.0;
+
+struct Rao {
+  std::vector<double> speeds_ms, froude;  ///< [m/s], [-]
+  std::vector<double> headings_rad;       ///< [rad]
+  std::vector<double> omegas;             ///< wave frequencies [rad/s]
+  std::vector<double> wave_numbers;       ///< [rad/m]
+  std::vector<double> omega_e;            ///< signed encounter frequency [flat] [rad/s]
+  std::vector<Vector6cd> motion;          ///< s_hat per unit wave amplitude [flat]
+  std::vector<double> residual;           ///< scaled residual of the solve [flat] [-]
+
+  [[nodiscard]] std::size_t n_speeds() const { return speeds_ms.size(); }
+  [[nodiscard]] std::size_t n_headings() const { return headings_rad.size(); }
+  [[nodiscard]] std::size_t n_frequencies() const { return omegas.size(); }
+  [[nodiscard]] std::size_t flat(std::size_t s, std::size_t h, std::size_t w) const {
+    return (s * n_headings() + h) * n_frequencies() + w;
+  }
+  [[nodiscard]] const Vector6cd& at(std::size_t s, std::size_t h, std::size_t w) const { return motion[flat(s, h, w)]; }
+  /// Velocity i omega_e s_hat and acceleration -omega_e^2 s_hat of G [R815 ch.7.1].
+  [[nodiscard]] Vector6cd velocity(std::size_t s, std::size_t h, std::size_t w) const;
+  [[nodiscard]] Vector6cd acceleration(std::size_t s, std::size_t h, std::size_t w) const;
+};
+
+/// Solve the equations of motion for every speed, heading and frequency [R815 ch.7.1].
+Rao motions(const ch02::Ship& ship, const ch05::ShipCoefficients& coefficients, const ch06::WaveLoads& loads);
+
+/// Solve one system; restrained modes zero. Throws CalcError (with `where`) if singular.
+Vector6cd solve_motion(const ch05::Matrix6d& mass, const ch05::EncounterCoefficients& c, double omega_e,
+                       const Vector6cd& force, const std::array<bool, 6>& free_modes, const seastrip::CalcContext& where,
+                       double* scaled_residual = nullptr);
+
+/// A point of interest on the ship (POINT card): hull axes.
+struct PointOfInterest {
+  std::string name;
+  double x = 0.0;  ///< forward of the AP [m]
+  double y = 0.0;  ///< to port [m]
+  double z = 0.0;  ///< above the base line [m]
+};
+
+/// Local motions at one point, per unit wave amplitude [flat index of the Rao].
+struct PointResponse {
+  Vector3cd displacement;       ///< x_P, y_P, z_P [m/m] (theory ch07.2)
+  Vector3cd acceleration;       ///< kinematic -omega_e^2 (x_P, y_P, z_P) [m/s^2/m]
+  Vector3cd felt_acceleration;  ///< with the gravity component: x - g theta, y + g phi, z [m/s^2/m]
+  std::complex<double> relative_motion;  ///< s_P = zeta(x_P, y_P) - z_P, water up = + [m/m] (ch07.3)
+};
+
+struct PointMotions {
+  std::vector<PointOfInterest> points;
+  std::vector<std::vector<PointResponse>> response;  ///< [point][flat of the Rao]
+};
+
+PointMotions point_motions(const ch02::Ship& ship, const Rao& rao, const std::vector<PointOfInterest>& points);
+
+/// Displacement of a point at (x_b, y_b, z_b) from G for the motions s (ch02.1 kinematics).
+Vector3cd local_displacement(const Vector6cd& s, double xb, double yb, double zb);
+
+}  // namespace seastrip::ch07

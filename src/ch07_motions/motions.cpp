@@ -1,0 +1,152 @@
+// ch07_motions/motions.cpp — equations of motion, transfer functions, local and relative motions
+// [R815 ch.7; ch.2.5 equations; theory ch07]. Local names: omega_e, s (motions), F (wave loads),
+// K = -omega_e^2 (m + a) + i omega_e b + c (called the coefficient matrix of ch.2.5).
+#include <cmath>
+#include <limits>
+
+#include <fmt/format.h>
+
+#include "ch07_motions/ch07_motions.hpp"
+#include "core/constants.hpp"
+#include "core/dof.hpp"
+#include "core/error.hpp"
+
+namespace seastrip::ch07 {
+
+namespace {
+using cd = std::complex<double>;
+constexpr cd I{0.0, 1.0};
+}  // namespace
+
+Vector6cd Rao::velocity(std::size_t s, std::size_t h, std::size_t w) const {
+  return (I * omega_e[flat(s, h, w)]) * at(s, h, w);
+}
+Vector6cd Rao::acceleration(std::size_t s, std::size_t h, std::size_t w) const {
+  const double we = omega_e[flat(s, h, w)];
+  return (-we * we) * at(s, h, w);
+}
+
+Vector6cd solve_motion(const ch05::Matrix6d& mass, const ch05::EncounterCoefficients& c, double omega_e,
+                       const Vector6cd& force, const std::array<bool, 6>& free_modes, const CalcContext& where,
+                       double* scaled_residual) {
+  // ch.2.5: [-omega_e^2 (m + a) + i omega_e b + c] s = F_w  (signed omega_e, see header).
+  std::array<int, 6> map{};
+  int nf = 0;
+  for (int j = 0; j < 6; ++j)
+    if (free_modes[static_cast<std::size_t>(j)]) map[static_cast<std::size_t>(nf++)] = j;
+  Vector6cd s = Vector6cd::Zero();
+  if (nf == 0) return s;
+  Eigen::MatrixXcd K(nf, nf);
+  Eigen::VectorXcd F(nf);
+  for (int p = 0; p < nf; ++p) {
+    const int r = map[static_cast<std::size_t>(p)];
+    F(p) = force(r);
+    for (int q = 0; q < nf; ++q) {
+      const int cc = map[static_cast<std::size_t>(q)];
+      K(p, q) = cd(-omega_e * omega_e * (mass(r, cc) + c.A(r, cc)) + c.C(r, cc), omega_e * c.B(r, cc));
+    }
+  }
+  // Equilibrate (translations in N/m, rotations in N m/rad differ by L^2): D K D y = D F, s = D y.
+  Eigen::VectorXd d(nf);
+  for (int p = 0; p < nf; ++p) {
+    const double a = std::abs(K(p, p));
+    d(p) = a > 0.0 && std::isfinite(a) ? 1.0 / std::sqrt(a) : 1.0;
+  }
+  const Eigen::MatrixXcd Ks = d.asDiagonal() * K * d.asDiagonal();
+  const Eigen::VectorXcd Fs = d.asDiagonal() * F;
+  const Eigen::FullPivLU<Eigen::MatrixXcd> lu(Ks);
+  const double eps = std::numeric_limits<double>::epsilon();
+  const double k_norm = Ks.cwiseAbs().rowwise().sum().maxCoeff();
+  const bool singular = !std::isfinite(k_norm) || k_norm == 0.0 || lu.rank() < nf ||
+                        std::abs(lu.matrixLU()(nf - 1, nf - 1)) < 1e3 * eps * k_norm;
+  if (singular) {
+    throw CalcError(where, fmt::format("the equations of motion are singular (free modes {}, ||K|| = {:.3e}); "
+                                       "a free mode without restoring at omega_e = {:.4g} rad/s?",
+                                       nf, k_norm, omega_e));
+  }
+  const Eigen::VectorXcd y = lu.solve(Fs);
+  const double y_norm = y.cwiseAbs().maxCoeff();
+  const double r_norm = (Ks * y - Fs).cwiseAbs().maxCoeff();
+  const double f_norm = Fs.cwiseAbs().maxCoeff();
+  const double denom = (k_norm * y_norm + f_norm) * eps;
+  const double ratio = denom > 0.0 ? r_norm / denom : 0.0;
+  if (scaled_residual != nullptr) *scaled_residual = ratio;
+  if (!y.allFinite() || !(ratio <= residual_threshold)) {
+    throw CalcError(where, fmt::format("the equations of motion could not be solved accurately: scaled residual "
+                                       "{:.3g} > {} (ill-conditioned system)",
+                                       ratio, residual_threshold));
+  }
+  for (int p = 0; p < nf; ++p) s(map[static_cast<std::size_t>(p)]) = d(p) * y(p);
+  return s;
+}
+
+Rao motions(const ch02::Ship& ship, const ch05::ShipCoefficients& coefficients, const ch06::WaveLoads& loads) {
+  Rao rao;
+  rao.speeds_ms = loads.speeds_ms;
+  for (double v : rao.speeds_ms) rao.froude.push_back(v / std::sqrt(ship.g * ship.lpp));
+  rao.headings_rad = loads.headings_rad;
+  rao.omegas = loads.omegas;
+  rao.wave_numbers = loads.wave_numbers;
+  const std::size_t n = loads.force.size();
+  rao.omega_e.assign(n, 0.0);
+  rao.motion.assign(n, Vector6cd::Zero());
+  rao.residual.assign(n, 0.0);
+  const double floor = coefficients.omega_e_floor;
+  for (std::size_t s = 0; s < rao.n_speeds(); ++s)
+    for (std::size_t h = 0; h < rao.n_headings(); ++h)
+      for (std::size_t w = 0; w < rao.n_frequencies(); ++w) {
+        const std::size_t f = rao.flat(s, h, w);
+        const double we = loads.omega_e[f];
+        // In the floored band the equation is solved at the floor frequency with the sign of omega_e.
+        const double we_eq = std::abs(we) < floor ? (we < 0.0 ? -floor : floor) : we;
+        CalcContext where;
+        where.chapter = "ch.7 (equations of motion)";
+        where.omega = rao.omegas[w];
+        where.heading_deg = rad_to_deg(rao.headings_rad[h]);
+        where.speed_ms = rao.speeds_ms[s];
+        rao.omega_e[f] = we;
+        rao.motion[f] = solve_motion(coefficients.mass, coefficients.at(s, h, w), we_eq, loads.force[f],
+                                     ship.loading.free_modes, where, &rao.residual[f]);
+      }
+  return rao;
+}
+
+Vector3cd local_displacement(const Vector6cd& s, double xb, double yb, double zb) {
+  // ch02.1: x_P = x - y_b psi + z_b theta, y_P = y + x_b psi - z_b phi, z_P = z - x_b theta + y_b phi.
+  const cd x = s(idx(Dof::surge)), y = s(idx(Dof::sway)), z = s(idx(Dof::heave));
+  const cd phi = s(idx(Dof::roll)), theta = s(idx(Dof::pitch)), psi = s(idx(Dof::yaw));
+  return Vector3cd(x - yb * psi + zb * theta, y + xb * psi - zb * phi, z - xb * theta + yb * phi);
+}
+
+PointMotions point_motions(const ch02::Ship& ship, const Rao& rao, const std::vector<PointOfInterest>& points) {
+  PointMotions out;
+  out.points = points;
+  const double g = ship.g;
+  for (const auto& p : points) {
+    const double xb = p.x - ship.loading.xg, yb = p.y, zb = p.z - ship.loading.kg;  // G-system
+    std::vector<PointResponse> resp(rao.motion.size());
+    for (std::size_t s = 0; s < rao.n_speeds(); ++s)
+      for (std::size_t h = 0; h < rao.n_headings(); ++h)
+        for (std::size_t w = 0; w < rao.n_frequencies(); ++w) {
+          const std::size_t f = rao.flat(s, h, w);
+          const Vector6cd& m = rao.motion[f];
+          const double we = rao.omega_e[f];
+          PointResponse r;
+          r.displacement = local_displacement(m, xb, yb, zb);
+          r.acceleration = (-we * we) * r.displacement;
+          // Specific force in ship axes, gravity (g theta, -g phi, -g) in the tilted axes [theory ch07.2].
+          r.felt_acceleration = r.acceleration;
+          r.felt_acceleration(0) -= g * m(idx(Dof::pitch));
+          r.felt_acceleration(1) += g * m(idx(Dof::roll));
+          // ch07.3: s_P = zeta(x_P, y_P) - z_P, zeta = e^{-i k (x_b cos mu + y_b sin mu)} per unit amplitude.
+          const double k = rao.wave_numbers[w], mu = rao.headings_rad[h];
+          const cd zeta = std::exp(-I * k * (xb * std::cos(mu) + yb * std::sin(mu)));
+          r.relative_motion = zeta - r.displacement(2);
+          resp[f] = r;
+        }
+    out.response.push_back(std::move(resp));
+  }
+  return out;
+}
+
+}  // namespace seastrip::ch07

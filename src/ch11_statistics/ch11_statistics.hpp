@@ -1,0 +1,241 @@
+// ch11_statistics/ch11_statistics.hpp — Report 815 ch.11: response spectra and statistics in
+// irregular waves.
+//
+// Report chapter: 11 (11.1 response spectra in the encounter domain, 11.2 statistics, 11.4
+// relative motion, 11.5 shipping of green water, 11.6 slamming, 11.8 added resistance in
+// irregular waves; forms from /work/shared/theory/ch11_statistics.md, sources in
+// manual/ch11_statistics.md).
+// What: spectral moments m0, m1, m2, m4 of a linear response in the ENCOUNTER frequency,
+// significant amplitude 2 sqrt(m0), mean periods T1 = 2 pi m0/m1 and T2 = 2 pi sqrt(m0/m2)
+// (encounter time), Rayleigh exceedance and number per hour, green water (Tasaki swell-up),
+// slamming (Ochi 1964), the mean added resistance 2 int R_aw/zeta_a^2 S_zeta d omega, and the
+// folded response spectrum S_r(omega_e) for printing.
+// Inputs: transfer functions as plain data (TransferFunction: |H| on the wave-frequency grid per
+// heading, one speed) — any chapter's response can be fed in by a thin adapter; ch10
+// WaveSpectrum; Water (g, depth for the dispersion relation).
+// Outputs: ResponseStatistics, EventStatistics, Statistics (a flat table for the report).
+// Method [theory ch11.1, recommended there]: every moment is integrated over the WAVE frequency,
+//   m_n = int |omega_e(omega)|^n |H(omega)|^2 S_zeta(omega) d omega,
+// which is exact for following and quartering seas where omega_e(omega) is not monotonic (no
+// Jacobian, no singularity at omega_e,max). |H|^2 is interpolated linearly between the
+// transfer function's frequencies onto n_fine = 2001 points; S_zeta is evaluated exactly there;
+// trapezoid rule. Only the transfer function's frequency range is integrated: the fraction of
+// the wave energy inside it is reported (energy_fraction) so that a truncated result is visible.
+// Short-crested seas: sum over the run's headings with ch10::spreading_weights.
+// Validity: linear responses, Gaussian sea, narrow-band (Rayleigh) amplitude statistics.
+// Divergences / choices ([R] items of the theory file, see manual/ch11_statistics.md):
+//  * Tasaki swell-up constants were not recovered: static swell-up
+//    Delta f = C_static (B/L_E) V^2/g with C_static = 0.75 (default, flagged), dynamic swell-up
+//    factor C_dynamic on the relative-motion amplitude, default 1.0 (= no dynamic swell-up);
+//    both are deck inputs (SWELL_UP).
+//  * Slamming: Ochi's criteria with independent Gaussian relative motion and velocity; the
+//    relative motion WITHOUT swell-up; threshold 0.093 sqrt(g L_pp) by default.
+//  * An effective freeboard <= 0 gives probability 1 (deck wet in the mean).
+#pragma once
+
+#include <cstddef>
+#include <limits>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "ch07_motions/ch07_motions.hpp"
+#include "ch10_wave_spectra/ch10_wave_spectra.hpp"
+
+namespace seastrip::ch11 {
+
+/// |H| of one response at one speed, per heading, on the wave-frequency grid (plain data).
+struct TransferFunction {
+  std::string response;              ///< name, e.g. "heave", "relative motion at FP"
+  std::string unit;                  ///< amplitude per unit wave amplitude, e.g. "m/m", "rad/m"
+  double speed_ms = 0.0;             ///< ship speed V [m/s]
+  std::vector<double> headings_rad;  ///< wave headings mu [rad]; 180 deg = head seas
+  std::vector<double> omegas;        ///< wave frequencies [rad/s], increasing
+  std::vector<double> amplitude;     ///< |H| [flat: heading * n_frequencies() + omega]
+  [[nodiscard]] std::size_t n_headings() const { return headings_rad.size(); }
+  [[nodiscard]] std::size_t n_frequencies() const { return omegas.size(); }
+  [[nodiscard]] double at(std::size_t heading, std::size_t omega) const {
+    return amplitude[heading * n_frequencies() + omega];
+  }
+};
+
+/// The water, for omega_e = omega - k(omega) V cos(mu).
+struct Water {
+  double g = 9.81;                                       ///< [m/s^2]
+  double depth = std::numeric_limits<double>::infinity();  ///< [m]; infinity = deep
+};
+
+/// Signed encounter frequency [rad/s] of a wave of frequency omega [R815 ch.2.2].
+double encounter_frequency(double omega, double speed_ms, double heading_rad, const Water& water);
+
+/// Spectral moments of a response in the encounter frequency: m_n = int |omega_e|^n S_r.
+struct ResponseMoments {
+  double m0 = 0.0;  ///< [unit^2]
+  double m1 = 0.0;  ///< [unit^2 rad/s]
+  double m2 = 0.0;  ///< [unit^2 (rad/s)^2]
+  double m4 = 0.0;  ///< [unit^2 (rad/s)^4]
+};
+
+/// m_n = int |omega_e|^n h2 S d omega by the trapezoid rule on the given (possibly uneven) grid
+/// of WAVE frequencies; h2 = |H|^2, s = S_zeta, omega_e the signed encounter frequency at each
+/// omega. All spans have the same length.
+ResponseMoments response_moments(std::span<const double> omegas, std::span<const double> omega_e,
+                                 std::span<const double> h2, std::span<const double> s);
+
+struct ResponseStatistics {
+  ResponseMoments moments;
+  double significant_amplitude = 0.0;  ///< r_1/3 = 2 sqrt(m0) [unit]
+  double t1 = 0.0;                     ///< 2 pi m0/m1, encounter time [s] (0 if m1 = 0)
+  double t2 = 0.0;                     ///< 2 pi sqrt(m0/m2), encounter time [s] (0 if m2 = 0)
+  double energy_fraction = 0.0;        ///< wave m0 inside the integration range / wave m0 [-]
+};
+
+/// r_1/3, T1, T2 from the moments (energy_fraction left 0).
+ResponseStatistics statistics_from_moments(const ResponseMoments& m);
+
+/// The response spectrum on a fine grid of wave frequencies (for the folded S(omega_e)).
+struct ResponseSpectrum {
+  std::vector<double> omegas;   ///< wave frequencies [rad/s]
+  std::vector<double> omega_e;  ///< signed encounter frequencies [rad/s]
+  std::vector<double> density;  ///< S_r(omega) = |H|^2 S_zeta [unit^2 s/rad], per WAVE frequency
+};
+
+inline constexpr int n_fine = 2001;  ///< points of the fine wave-frequency grid
+
+/// S_r(omega) of `tf` at heading index `heading` (long-crested), `derivative` 0/1/2 for the
+/// response, its velocity (|H| |omega_e|) or acceleration (|H| omega_e^2).
+ResponseSpectrum response_spectrum(const TransferFunction& tf, std::size_t heading,
+                                   const ch10::WaveSpectrum& sea, const Water& water, int derivative = 0);
+
+/// Statistics of one response in one sea state, main wave direction = tf.headings_rad[heading].
+/// Long-crested when sea.spec.spreading_n == 0, otherwise cos^n spreading over tf's headings.
+ResponseStatistics response_statistics(const TransferFunction& tf, std::size_t heading,
+                                       const ch10::WaveSpectrum& sea, const Water& water, int derivative = 0);
+
+/// S_r(omega_e) on bins [edges[k], edges[k+1]] of |omega_e| (increasing edges): the energy of
+/// every wave-frequency interval is put on the |omega_e| interval it maps to, the branches of a
+/// following sea (omega < omega*, omega* < omega < g/(V cos mu), beyond) are summed, and an
+/// interval that crosses omega_e = 0 is split there. density[k] = energy in bin / bin width.
+struct EncounterSpectrum {
+  std::vector<double> edges;    ///< |omega_e| bin edges [rad/s]
+  std::vector<double> density;  ///< S_r(omega_e) [unit^2 s/rad], size edges.size() - 1
+  double outside = 0.0;         ///< energy mapped outside [edges.front(), edges.back()] [unit^2]
+};
+EncounterSpectrum fold_to_encounter(std::span<const double> omegas, std::span<const double> omega_e,
+                                    std::span<const double> s_response, std::span<const double> edges);
+
+// ---- 11.2 Rayleigh statistics -------------------------------------------------------------
+
+/// P{amplitude > a} = exp(-a^2 / (2 m0)) (1 for a <= 0).
+double exceedance_probability(double level, double m0);
+/// Mean number per hour of amplitudes above a: (3600 / T2) P, T2 = 2 pi sqrt(m0/m2).
+double exceedances_per_hour(double level, double m0, double m2);
+
+// ---- 11.5 green water, 11.6 slamming ------------------------------------------------------
+
+struct EventStatistics {
+  double probability = 0.0;  ///< per oscillation [-]
+  double per_hour = 0.0;     ///< mean number per hour [1/h]
+};
+
+/// Tasaki (1963) swell-up constants (deck card SWELL_UP).
+struct SwellUp {
+  double static_coefficient = 0.75;  ///< C_static in Delta f = C_static (B/L_E) V^2/g [-]
+  double dynamic_factor = 1.0;       ///< C_dynamic: s* = C_dynamic s [-] (1 = none)
+};
+
+/// Static swell-up Delta f = C_static (B / L_E) V^2 / g [m]. B breadth, L_E length of entrance.
+double static_swell_up(const SwellUp& swell, double breadth, double entrance_length, double speed_ms,
+                       double g);
+
+/// Length of entrance L_E [m]: from the FP (x = lpp) aft to the foremost station whose
+/// waterline breadth reaches 98 % of the largest; x increasing, breadths per station.
+double entrance_length(std::span<const double> x, std::span<const double> breadth, double lpp);
+
+/// Green water when the relative motion (moments of s, without swell-up) exceeds the effective
+/// freeboard f_e = freeboard - static_swell; the dynamic factor scales m0 and m2 by C_dynamic^2.
+EventStatistics green_water(const ResponseMoments& relative_motion, double freeboard, double static_swell,
+                            double dynamic_factor);
+
+/// Ochi's (1964) slamming criterion: relative motion exceeds the local draught AND the relative
+/// velocity exceeds v_critical: P = exp(-d^2/(2 m0) - v^2/(2 m2)), N = 3600/(2 pi) sqrt(m2/m0) P.
+EventStatistics slamming(const ResponseMoments& relative_motion, double local_draught, double v_critical);
+
+/// Ochi's threshold velocity c sqrt(g L) [m/s] (c = 0.093 for L = 160 m scaled by Froude).
+double ochi_critical_velocity(double lpp, double g, double c = 0.093);
+
+// ---- 11.8 added resistance ----------------------------------------------------------------
+
+/// R_aw mean = 2 int (R_aw/zeta_a^2) S_zeta d omega [N], trapezoid on the given grid.
+double mean_added_resistance(std::span<const double> omegas, std::span<const double> raw_per_zeta2,
+                             std::span<const double> s_zeta);
+/// Same with S_zeta from the spectrum on the fine grid (R_aw interpolated linearly).
+double mean_added_resistance(std::span<const double> omegas, std::span<const double> raw_per_zeta2,
+                             const ch10::WaveSpectrum& sea);
+
+// ---- a run's table of statistics ----------------------------------------------------------
+
+struct StatisticsEntry {
+  std::size_t sea_state = 0;  ///< index into the run's spectra
+  double speed_ms = 0.0;      ///< [m/s]
+  double heading_rad = 0.0;   ///< main wave direction [rad]
+  std::string response;       ///< TransferFunction::response
+  std::string unit;           ///< TransferFunction::unit with "/m" removed (amplitude unit)
+  ResponseStatistics stats;
+};
+
+struct EventEntry {
+  std::size_t sea_state = 0;
+  double speed_ms = 0.0;
+  double heading_rad = 0.0;
+  std::string point;  ///< name of the point or station
+  std::string event;  ///< "green_water" or "slamming"
+  double level = 0.0; ///< effective freeboard or local draught [m]
+  double significant_amplitude = 0.0;  ///< 2 sqrt(m0) of the relative motion, no swell-up [m]
+  EventStatistics stats;
+};
+
+struct Statistics {
+  std::vector<StatisticsEntry> responses;  ///< sea state x transfer function x heading
+  std::vector<EventEntry> events;
+};
+
+/// Statistics of every transfer function in every sea state and heading.
+Statistics statistics(const std::vector<TransferFunction>& responses, const std::vector<ch10::WaveSpectrum>& seas,
+                      const Water& water);
+
+/// A place where green water or slamming is counted.
+struct EventSite {
+  std::string name;           ///< = TransferFunction::response of its relative motion
+  double x = 0.0;             ///< forward of the AP [m]
+  double level = 0.0;         ///< green water: freeboard above the still water; slamming: depth of the
+                              ///< point below it (local draught) [m]
+  bool green_water = true;    ///< false: slamming (Ochi)
+  bool swell_applies = false; ///< green water: the point lies in the entrance (x >= L_pp - L_E)
+};
+
+struct EventOptions {
+  SwellUp swell;                             ///< Tasaki constants (deck SWELL_UP)
+  double breadth = 0.0;                      ///< B for the static swell-up [m]
+  double entrance_length = 0.0;              ///< L_E [m]
+  double critical_velocity = 0.0;            ///< Ochi's v_cr [m/s] (deck SLAM_THRESHOLD x sqrt(g L))
+};
+
+/// Green water and slamming per sea state, speed and heading; `relative` holds the vertical
+/// relative motion s_P of every site (matched by name), one TransferFunction per site and speed.
+std::vector<EventEntry> events(const std::vector<TransferFunction>& relative, const std::vector<EventSite>& sites,
+                               const std::vector<ch10::WaveSpectrum>& seas, const Water& water,
+                               const EventOptions& options);
+
+// ---- adapters from ch.7 (thin: |complex| onto the plain TransferFunction) -------------------
+
+/// The six motions of G, one TransferFunction per mode and speed (mode-major order); units
+/// m/m for surge, sway, heave and rad/m for roll, pitch, yaw.
+std::vector<TransferFunction> motion_transfer_functions(const ch07::Rao& rao);
+
+/// The vertical relative motion s_P at every point of interest, one per point and speed;
+/// response = point name, unit m/m.
+std::vector<TransferFunction> relative_motion_transfer_functions(const ch07::Rao& rao,
+                                                                 const ch07::PointMotions& points);
+
+}  // namespace seastrip::ch11

@@ -1,0 +1,87 @@
+// ch11_statistics/from_motions.cpp — ch.7 transfer functions as plain ch.11 data, and the green
+// water / slamming table [R815 ch.11.5-11.6].
+#include <cmath>
+
+#include "ch11_statistics/ch11_statistics.hpp"
+#include "core/dof.hpp"
+
+namespace seastrip::ch11 {
+
+namespace {
+
+TransferFunction empty_like(const ch07::Rao& rao, std::size_t speed, std::string response, std::string unit) {
+  TransferFunction tf;
+  tf.response = std::move(response);
+  tf.unit = std::move(unit);
+  tf.speed_ms = rao.speeds_ms[speed];
+  tf.headings_rad = rao.headings_rad;
+  tf.omegas = rao.omegas;
+  tf.amplitude.resize(rao.n_headings() * rao.n_frequencies());
+  return tf;
+}
+
+}  // namespace
+
+std::vector<TransferFunction> motion_transfer_functions(const ch07::Rao& rao) {
+  std::vector<TransferFunction> out;
+  for (Dof d : all_dofs)
+    for (std::size_t s = 0; s < rao.n_speeds(); ++s) {
+      TransferFunction tf = empty_like(rao, s, std::string(name(d)), is_rotation(d) ? "rad/m" : "m/m");
+      for (std::size_t h = 0; h < rao.n_headings(); ++h)
+        for (std::size_t w = 0; w < rao.n_frequencies(); ++w)
+          tf.amplitude[h * rao.n_frequencies() + w] = std::abs(rao.at(s, h, w)(idx(d)));
+      out.push_back(std::move(tf));
+    }
+  return out;
+}
+
+std::vector<TransferFunction> relative_motion_transfer_functions(const ch07::Rao& rao,
+                                                                 const ch07::PointMotions& points) {
+  std::vector<TransferFunction> out;
+  for (std::size_t p = 0; p < points.points.size(); ++p)
+    for (std::size_t s = 0; s < rao.n_speeds(); ++s) {
+      TransferFunction tf = empty_like(rao, s, points.points[p].name, "m/m");
+      for (std::size_t h = 0; h < rao.n_headings(); ++h)
+        for (std::size_t w = 0; w < rao.n_frequencies(); ++w)
+          tf.amplitude[h * rao.n_frequencies() + w] = std::abs(points.response[p][rao.flat(s, h, w)].relative_motion);
+      out.push_back(std::move(tf));
+    }
+  return out;
+}
+
+std::vector<EventEntry> events(const std::vector<TransferFunction>& relative, const std::vector<EventSite>& sites,
+                               const std::vector<ch10::WaveSpectrum>& seas, const Water& water,
+                               const EventOptions& options) {
+  std::vector<EventEntry> out;
+  for (std::size_t s = 0; s < seas.size(); ++s)
+    for (const auto& site : sites)
+      for (const auto& tf : relative) {
+        if (tf.response != site.name) continue;
+        for (std::size_t h = 0; h < tf.n_headings(); ++h) {
+          const ResponseStatistics st = response_statistics(tf, h, seas[s], water);
+          EventEntry e;
+          e.sea_state = s;
+          e.speed_ms = tf.speed_ms;
+          e.heading_rad = tf.headings_rad[h];
+          e.point = site.name;
+          e.significant_amplitude = st.significant_amplitude;
+          if (site.green_water) {
+            e.event = "green_water";
+            const double swell = site.swell_applies ? static_swell_up(options.swell, options.breadth,
+                                                                      options.entrance_length, tf.speed_ms, water.g)
+                                                    : 0.0;
+            const double c_dyn = site.swell_applies ? options.swell.dynamic_factor : 1.0;
+            e.level = site.level - swell;  // effective freeboard
+            e.stats = green_water(st.moments, site.level, swell, c_dyn);
+          } else {
+            e.event = "slamming";
+            e.level = site.level;
+            e.stats = slamming(st.moments, site.level, options.critical_velocity);
+          }
+          out.push_back(std::move(e));
+        }
+      }
+  return out;
+}
+
+}  // namespace seastrip::ch11

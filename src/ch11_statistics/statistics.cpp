@@ -1,0 +1,265 @@
+// ch11_statistics/statistics.cpp — response spectra integrated over the wave frequency,
+// folding into the encounter domain, Rayleigh statistics, green water, slamming and the mean
+// added resistance [R815 ch.11; theory ch11; manual/ch11_statistics.md].
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "ch02_ship/ch02_ship.hpp"
+#include "ch11_statistics/ch11_statistics.hpp"
+#include "core/constants.hpp"
+#include "core/error.hpp"
+
+namespace seastrip::ch11 {
+
+namespace {
+
+double trapezoid(std::span<const double> x, std::span<const double> f) {
+  double s = 0.0;
+  for (std::size_t i = 1; i < x.size(); ++i) s += 0.5 * (f[i] + f[i - 1]) * (x[i] - x[i - 1]);
+  return s;
+}
+
+/// Linear interpolation of y(x) at t, x increasing; constant beyond the ends.
+double lerp(std::span<const double> x, std::span<const double> y, double t) {
+  if (t <= x.front()) return y.front();
+  if (t >= x.back()) return y.back();
+  const auto it = std::upper_bound(x.begin(), x.end(), t);
+  const std::size_t i = static_cast<std::size_t>(it - x.begin());
+  const double u = (t - x[i - 1]) / (x[i] - x[i - 1]);
+  return y[i - 1] + u * (y[i] - y[i - 1]);
+}
+
+std::vector<double> fine_grid(double lo, double hi) {
+  std::vector<double> g(static_cast<std::size_t>(n_fine));
+  for (int i = 0; i < n_fine; ++i) g[static_cast<std::size_t>(i)] = lo + (hi - lo) * i / (n_fine - 1);
+  return g;
+}
+
+void check_tf(const TransferFunction& tf) {
+  if (tf.omegas.size() < 2 || tf.amplitude.size() != tf.n_headings() * tf.n_frequencies())
+    throw CalcError(CalcContext{"ch.11 (statistics)"},
+                    fmt::format("transfer function \"{}\": needs >= 2 frequencies and |H| for every heading "
+                                "and frequency",
+                                tf.response));
+}
+
+double fraction_of_wave_energy(const TransferFunction& tf, const ch10::WaveSpectrum& sea) {
+  const auto w = fine_grid(tf.omegas.front(), tf.omegas.back());
+  std::vector<double> s(w.size());
+  for (std::size_t i = 0; i < w.size(); ++i) s[i] = sea.at(w[i]);
+  return sea.moments.m0 > 0.0 ? trapezoid(w, s) / sea.moments.m0 : 0.0;
+}
+
+}  // namespace
+
+double encounter_frequency(double omega, double speed_ms, double heading_rad, const Water& water) {
+  const double k = ch02::wave_number(omega, water.g, water.depth);
+  return ch02::encounter_frequency(omega, k, speed_ms, heading_rad);
+}
+
+ResponseMoments response_moments(std::span<const double> omegas, std::span<const double> omega_e,
+                                 std::span<const double> h2, std::span<const double> s) {
+  SEASTRIP_ASSERT(omegas.size() == omega_e.size() && omegas.size() == h2.size() && omegas.size() == s.size(),
+                  "response_moments: spans of different lengths");
+  ResponseMoments m;
+  for (std::size_t i = 1; i < omegas.size(); ++i) {
+    const double dw = 0.5 * (omegas[i] - omegas[i - 1]);
+    for (std::size_t j : {i - 1, i}) {
+      const double sr = h2[j] * s[j] * dw;  // S_r(omega) d omega, trapezoid weight
+      const double we = std::abs(omega_e[j]);
+      m.m0 += sr;
+      m.m1 += sr * we;
+      m.m2 += sr * we * we;
+      m.m4 += sr * we * we * we * we;
+    }
+  }
+  return m;
+}
+
+ResponseStatistics statistics_from_moments(const ResponseMoments& m) {
+  ResponseStatistics r;
+  r.moments = m;
+  r.significant_amplitude = 2.0 * std::sqrt(std::max(0.0, m.m0));
+  r.t1 = m.m1 > 0.0 ? 2.0 * pi * m.m0 / m.m1 : 0.0;
+  r.t2 = m.m2 > 0.0 ? 2.0 * pi * std::sqrt(m.m0 / m.m2) : 0.0;
+  return r;
+}
+
+ResponseSpectrum response_spectrum(const TransferFunction& tf, std::size_t heading, const ch10::WaveSpectrum& sea,
+                                   const Water& water, int derivative) {
+  check_tf(tf);
+  SEASTRIP_ASSERT(heading < tf.n_headings(), "response_spectrum: heading index out of range");
+  const std::size_t nw = tf.n_frequencies();
+  std::vector<double> h2(nw);
+  for (std::size_t w = 0; w < nw; ++w) h2[w] = tf.at(heading, w) * tf.at(heading, w);
+  ResponseSpectrum r;
+  r.omegas = fine_grid(tf.omegas.front(), tf.omegas.back());
+  r.omega_e.resize(r.omegas.size());
+  r.density.resize(r.omegas.size());
+  const double mu = tf.headings_rad[heading];
+  for (std::size_t i = 0; i < r.omegas.size(); ++i) {
+    const double om = r.omegas[i];
+    const double we = encounter_frequency(om, tf.speed_ms, mu, water);
+    double factor = 1.0;
+    for (int d = 0; d < derivative; ++d) factor *= we * we;  // |omega_e|^(2 derivative)
+    r.omega_e[i] = we;
+    r.density[i] = lerp(tf.omegas, h2, om) * factor * sea.at(om);
+  }
+  return r;
+}
+
+ResponseStatistics response_statistics(const TransferFunction& tf, std::size_t heading, const ch10::WaveSpectrum& sea,
+                                       const Water& water, int derivative) {
+  check_tf(tf);
+  const std::vector<double> weights =
+      ch10::spreading_weights(tf.headings_rad, tf.headings_rad[heading], sea.spec.spreading_n);
+  ResponseMoments total;
+  for (std::size_t j = 0; j < weights.size(); ++j) {
+    if (weights[j] <= 0.0) continue;
+    // Long-crested: spreading_weights puts weight 1 on the main heading itself.
+    const ResponseSpectrum r = response_spectrum(tf, j, sea, water, derivative);
+    const std::vector<double> ones(r.omegas.size(), 1.0);
+    const ResponseMoments m = response_moments(r.omegas, r.omega_e, ones, r.density);
+    total.m0 += weights[j] * m.m0;
+    total.m1 += weights[j] * m.m1;
+    total.m2 += weights[j] * m.m2;
+    total.m4 += weights[j] * m.m4;
+  }
+  ResponseStatistics s = statistics_from_moments(total);
+  s.energy_fraction = fraction_of_wave_energy(tf, sea);
+  return s;
+}
+
+EncounterSpectrum fold_to_encounter(std::span<const double> omegas, std::span<const double> omega_e,
+                                    std::span<const double> s_response, std::span<const double> edges) {
+  SEASTRIP_ASSERT(edges.size() >= 2, "fold_to_encounter: needs at least one bin");
+  EncounterSpectrum out;
+  out.edges.assign(edges.begin(), edges.end());
+  std::vector<double> energy(edges.size() - 1, 0.0);
+  // Put energy e uniformly on [lo, hi] of |omega_e| (a point when lo == hi).
+  auto deposit = [&](double lo, double hi, double e) {
+    if (e == 0.0) return;
+    if (hi < lo) std::swap(lo, hi);
+    if (hi - lo <= 1e-14 * std::max(1.0, hi)) {
+      const auto it = std::upper_bound(edges.begin(), edges.end(), lo);
+      if (lo < edges.front() || lo > edges.back()) {
+        out.outside += e;
+        return;
+      }
+      std::size_t k = it == edges.end() ? energy.size() - 1 : static_cast<std::size_t>(it - edges.begin()) - 1;
+      energy[std::min(k, energy.size() - 1)] += e;
+      return;
+    }
+    double inside = 0.0;
+    for (std::size_t k = 0; k + 1 < edges.size(); ++k) {
+      const double a = std::max(lo, edges[k]), b = std::min(hi, edges[k + 1]);
+      if (b > a) {
+        const double part = e * (b - a) / (hi - lo);
+        energy[k] += part;
+        inside += part;
+      }
+    }
+    out.outside += e - inside;
+  };
+  for (std::size_t i = 1; i < omegas.size(); ++i) {
+    const double e = 0.5 * (s_response[i] + s_response[i - 1]) * (omegas[i] - omegas[i - 1]);
+    const double a = omega_e[i - 1], b = omega_e[i];
+    if (a * b < 0.0) {  // crosses omega_e = 0: split at the (linear) zero
+      const double t = a / (a - b);
+      deposit(0.0, std::abs(a), t * e);
+      deposit(0.0, std::abs(b), (1.0 - t) * e);
+    } else {
+      deposit(std::abs(a), std::abs(b), e);
+    }
+  }
+  out.density.resize(energy.size());
+  for (std::size_t k = 0; k < energy.size(); ++k) out.density[k] = energy[k] / (edges[k + 1] - edges[k]);
+  return out;
+}
+
+double exceedance_probability(double level, double m0) {
+  if (level <= 0.0) return 1.0;
+  if (!(m0 > 0.0)) return 0.0;
+  return std::exp(-level * level / (2.0 * m0));  // Rayleigh [Longuet-Higgins 1952]
+}
+
+double exceedances_per_hour(double level, double m0, double m2) {
+  if (!(m0 > 0.0) || !(m2 > 0.0)) return 0.0;
+  const double t2 = 2.0 * pi * std::sqrt(m0 / m2);  // called T_2 in [R815 ch.11]
+  return 3600.0 / t2 * exceedance_probability(level, m0);
+}
+
+double static_swell_up(const SwellUp& swell, double breadth, double entrance_length, double speed_ms, double g) {
+  if (!(entrance_length > 0.0)) return 0.0;
+  return swell.static_coefficient * breadth / entrance_length * speed_ms * speed_ms / g;  // [Tasaki 1963]
+}
+
+double entrance_length(std::span<const double> x, std::span<const double> breadth, double lpp) {
+  if (x.empty()) return 0.0;
+  const double b_max = *std::max_element(breadth.begin(), breadth.end());
+  for (std::size_t i = x.size(); i-- > 0;)
+    if (breadth[i] >= 0.98 * b_max) return std::max(0.0, lpp - x[i]);
+  return 0.0;
+}
+
+EventStatistics green_water(const ResponseMoments& s, double freeboard, double static_swell, double dynamic_factor) {
+  const double c2 = dynamic_factor * dynamic_factor;  // m0_s* = C_sw^2 m0_s [theory ch11.5]
+  const double f_e = freeboard - static_swell;        // effective freeboard
+  EventStatistics e;
+  e.probability = exceedance_probability(f_e, c2 * s.m0);
+  e.per_hour = exceedances_per_hour(f_e, c2 * s.m0, c2 * s.m2);
+  return e;
+}
+
+EventStatistics slamming(const ResponseMoments& s, double local_draught, double v_critical) {
+  EventStatistics e;
+  if (!(s.m0 > 0.0) || !(s.m2 > 0.0)) return e;
+  // [Ochi 1964] emergence of the keel and re-entry velocity above v_cr, independent Gaussians:
+  const double d = std::max(0.0, local_draught), v = std::max(0.0, v_critical);
+  e.probability = std::exp(-d * d / (2.0 * s.m0) - v * v / (2.0 * s.m2));
+  e.per_hour = 3600.0 / (2.0 * pi) * std::sqrt(s.m2 / s.m0) * e.probability;
+  return e;
+}
+
+double ochi_critical_velocity(double lpp, double g, double c) { return c * std::sqrt(g * lpp); }
+
+double mean_added_resistance(std::span<const double> omegas, std::span<const double> raw_per_zeta2,
+                             std::span<const double> s_zeta) {
+  std::vector<double> f(omegas.size());
+  for (std::size_t i = 0; i < f.size(); ++i) f[i] = raw_per_zeta2[i] * s_zeta[i];
+  return 2.0 * trapezoid(omegas, f);  // [R815 ch.11.8]
+}
+
+double mean_added_resistance(std::span<const double> omegas, std::span<const double> raw_per_zeta2,
+                             const ch10::WaveSpectrum& sea) {
+  const auto w = fine_grid(omegas.front(), omegas.back());
+  std::vector<double> r(w.size()), s(w.size());
+  for (std::size_t i = 0; i < w.size(); ++i) {
+    r[i] = lerp(omegas, raw_per_zeta2, w[i]);
+    s[i] = sea.at(w[i]);
+  }
+  return mean_added_resistance(w, r, s);
+}
+
+Statistics statistics(const std::vector<TransferFunction>& responses, const std::vector<ch10::WaveSpectrum>& seas,
+                      const Water& water) {
+  Statistics out;
+  for (std::size_t s = 0; s < seas.size(); ++s)
+    for (const auto& tf : responses)
+      for (std::size_t h = 0; h < tf.n_headings(); ++h) {
+        StatisticsEntry e;
+        e.sea_state = s;
+        e.speed_ms = tf.speed_ms;
+        e.heading_rad = tf.headings_rad[h];
+        e.response = tf.response;
+        e.unit = tf.unit;
+        if (e.unit.size() > 2 && e.unit.ends_with("/m")) e.unit.resize(e.unit.size() - 2);
+        e.stats = response_statistics(tf, h, seas[s], water);
+        out.responses.push_back(std::move(e));
+      }
+  return out;
+}
+
+}  // namespace seastrip::ch11

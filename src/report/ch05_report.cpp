@@ -1,0 +1,79 @@
+// report/ch05_report.cpp — "5. HYDROMECHANIC COEFFICIENTS" and coefficients.csv.
+#include <fmt/format.h>
+
+#include "core/dof.hpp"
+#include "report/report.hpp"
+#include "report/table.hpp"
+
+namespace seastrip::report {
+
+namespace {
+const std::string double_rule = std::string(100, '=') + "\n";
+}
+
+std::string ch05_part(const Results& r) {
+  const auto& co = r.coefficients;
+  std::string out = "\n" + double_rule +
+                    " 5. HYDROMECHANIC COEFFICIENTS OF THE SHIP (report 815, ch.5; ordinary strip theory)\n" +
+                    double_rule;
+  out += fmt::format("\n About G; 2-D coefficients at |omega_e| (floor {:.4f} rad/s); restoring = exact hydrostatics "
+                     "+ speed terms.\n a_kj, b_kj, c_kj: force in mode k per unit motion in mode j (1 surge ... 6 yaw).\n",
+                     co.omega_e_floor);
+  const Table tv({{"OMEGA_E", "rad/s", 9, 4, 'F'},
+                  {"A33", "kg", 11, 3, 'E'},
+                  {"B33", "kg/s", 11, 3, 'E'},
+                  {"A35", "kg.m", 11, 3, 'E'},
+                  {"B35", "kg.m/s", 11, 3, 'E'},
+                  {"C35", "N", 11, 3, 'E'},
+                  {"A53", "kg.m", 11, 3, 'E'},
+                  {"B53", "kg.m/s", 11, 3, 'E'},
+                  {"A55", "kg.m2", 11, 3, 'E'},
+                  {"B55", "kg.m2/s", 11, 3, 'E'},
+                  {"C55", "N.m", 11, 3, 'E'}});
+  const Table tl({{"OMEGA_E", "rad/s", 9, 4, 'F'},
+                  {"A22", "kg", 11, 3, 'E'},
+                  {"B22", "kg/s", 11, 3, 'E'},
+                  {"A24", "kg.m", 11, 3, 'E'},
+                  {"B24", "kg.m/s", 11, 3, 'E'},
+                  {"A26", "kg.m", 11, 3, 'E'},
+                  {"B26", "kg.m/s", 11, 3, 'E'},
+                  {"A44", "kg.m2", 11, 3, 'E'},
+                  {"B44", "kg.m2/s", 11, 3, 'E'},
+                  {"A66", "kg.m2", 11, 3, 'E'},
+                  {"B66", "kg.m2/s", 11, 3, 'E'}});
+  const int i2 = idx(Dof::sway), i3 = idx(Dof::heave), i4 = idx(Dof::roll), i5 = idx(Dof::pitch), i6 = idx(Dof::yaw);
+  for (std::size_t s = 0; s < co.n_speeds(); ++s) {
+    const auto& vals = co.values[s];
+    if (vals.empty()) continue;
+    const auto& C = vals.front().C;
+    out += fmt::format("\n SPEED {:.4f} m/s (Fn = {:.4f})   C33 = {:.4E} N/m   C44 = {:.4E} N.m   A11 = {:.4E} kg\n",
+                       co.speeds_ms[s], r.conditions.speeds.froude[s], C(i3, i3), C(i4, i4),
+                       vals.front().A(0, 0));
+    out += "\n VERTICAL PLANE (heave, pitch)\n";
+    out += tv.header();
+    for (const auto& e : vals)
+      out += tv.row({e.omega_e, e.A(i3, i3), e.B(i3, i3), e.A(i3, i5), e.B(i3, i5), e.C(i3, i5), e.A(i5, i3),
+                     e.B(i5, i3), e.A(i5, i5), e.B(i5, i5), e.C(i5, i5)});
+    out += "\n HORIZONTAL PLANE (sway, roll about G, yaw; potential roll damping only)\n";
+    out += tl.header();
+    for (const auto& e : vals)
+      out += tl.row({e.omega_e, e.A(i2, i2), e.B(i2, i2), e.A(i2, i4), e.B(i2, i4), e.A(i2, i6), e.B(i2, i6),
+                     e.A(i4, i4), e.B(i4, i4), e.A(i6, i6), e.B(i6, i6)});
+  }
+  return out;
+}
+
+std::string coefficients_csv(const Results& r) {
+  // omega_e = the |omega_e| (after the floor) the coefficients belong to; i, j = 1..6 (surge..yaw).
+  std::string out = "speed_ms,omega_e,i,j,added_mass,damping,restoring\n";
+  const auto& co = r.coefficients;
+  for (std::size_t s = 0; s < co.n_speeds(); ++s)
+    for (const auto& e : co.values[s])
+      for (int i = 0; i < 6; ++i)
+        for (int j = 0; j < 6; ++j)
+          out += fmt::format("{},{},{},{},{},{},{}\n", csv_number(co.speeds_ms[s]), csv_number(e.omega_e), i + 1,
+                             j + 1, csv_number(e.A(i, j)), csv_number(e.B(i, j)), csv_number(e.C(i, j)));
+  return out;
+}
+
+}  // namespace seastrip::report

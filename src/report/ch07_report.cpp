@@ -1,0 +1,156 @@
+// report/ch07_report.cpp — "7. TRANSFER FUNCTIONS OF THE SHIP MOTIONS", rao.csv, points.csv and
+// relative_motions.csv.
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "core/constants.hpp"
+#include "core/dof.hpp"
+#include "report/report.hpp"
+#include "report/table.hpp"
+
+namespace seastrip::report {
+
+namespace {
+const std::string double_rule = std::string(100, '=') + "\n";
+}
+
+std::string ch07_part(const Results& r) {
+  const auto& rao = r.rao;
+  std::string out = "\n" + double_rule + " 7. TRANSFER FUNCTIONS OF THE SHIP MOTIONS (report 815, ch.7)\n" + double_rule;
+  out += "\n Motions of G per unit wave amplitude: x = x_a cos(omega_e t + eps), eps relative to the wave elevation at G.\n"
+         " Rotations per wave slope k*zeta_a. For omega_e < 0 (following seas) x = x_a cos(|omega_e| t - eps).\n"
+         " Restrained modes are zero. No viscous roll damping (ch.4 not yet in the chain).\n";
+  const Table t({{"OMEGA", "rad/s", 8, 4, 'F'},
+                 {"OMEGA_E", "rad/s", 9, 4, 'F'},
+                 {"L/LPP", "-", 8, 3, 'F'},
+                 {"SURGE", "m/m", 9, 4, 'F'},
+                 {"EPS", "deg", 7, 1, 'F'},
+                 {"SWAY", "m/m", 9, 4, 'F'},
+                 {"EPS", "deg", 7, 1, 'F'},
+                 {"HEAVE", "m/m", 9, 4, 'F'},
+                 {"EPS", "deg", 7, 1, 'F'},
+                 {"ROLL", "-", 9, 4, 'F'},
+                 {"EPS", "deg", 7, 1, 'F'},
+                 {"PITCH", "-", 9, 4, 'F'},
+                 {"EPS", "deg", 7, 1, 'F'},
+                 {"YAW", "-", 9, 4, 'F'},
+                 {"EPS", "deg", 7, 1, 'F'}});
+  for (std::size_t s = 0; s < rao.n_speeds(); ++s)
+    for (std::size_t h = 0; h < rao.n_headings(); ++h) {
+      out += fmt::format("\n SPEED {:.4f} m/s (Fn = {:.4f})   WAVE HEADING {:.1f} deg   (ROLL, PITCH, YAW: "
+                         "amplitude / (k zeta_a))\n",
+                         rao.speeds_ms[s], rao.froude[s], rad_to_deg(rao.headings_rad[h]));
+      out += t.header();
+      for (std::size_t w = 0; w < rao.n_frequencies(); ++w) {
+        const auto& m = rao.at(s, h, w);
+        const double k = rao.wave_numbers[w];
+        const double lam = 2.0 * pi / k / r.ship.lpp;
+        auto a = [&](int j) { return std::abs(m(j)) / (j >= 3 ? k : 1.0); };
+        auto p = [&](int j) { return phase_deg(m(j), j >= 3 ? k : 1.0); };
+        out += t.row({rao.omegas[w], rao.omega_e[rao.flat(s, h, w)], lam, a(0), p(0), a(1), p(1), a(2), p(2), a(3),
+                      p(3), a(4), p(4), a(5), p(5)});
+      }
+    }
+  if (!r.point_motions.points.empty()) {
+    out += "\n LOCAL MOTIONS AT THE POINTS OF INTEREST (report 815, ch.7.2-7.3): see points.csv and "
+           "relative_motions.csv\n";
+    const Table tp({{"POINT", "", 12, 0, 'S'}, {"X", "m", 10, 3, 'F'}, {"Y", "m", 10, 3, 'F'}, {"Z", "m", 10, 3, 'F'}});
+    out += "\n";
+    out += tp.header();
+    for (const auto& pt : r.point_motions.points) out += tp.row({pt.name, pt.x, pt.y, pt.z});
+    const Table tr({{"OMEGA", "rad/s", 8, 4, 'F'},
+                    {"OMEGA_E", "rad/s", 9, 4, 'F'},
+                    {"Z_P", "m/m", 9, 4, 'F'},
+                    {"EPS", "deg", 7, 1, 'F'},
+                    {"AZ_P", "1/s2", 10, 4, 'F'},
+                    {"AY_FELT", "1/s2", 10, 4, 'F'},
+                    {"EPS", "deg", 7, 1, 'F'},
+                    {"S_REL", "m/m", 9, 4, 'F'},
+                    {"EPS", "deg", 7, 1, 'F'}});
+    for (std::size_t i = 0; i < r.point_motions.points.size(); ++i)
+      for (std::size_t s = 0; s < rao.n_speeds(); ++s)
+        for (std::size_t h = 0; h < rao.n_headings(); ++h) {
+          out += fmt::format("\n POINT {}   SPEED {:.4f} m/s   WAVE HEADING {:.1f} deg (per unit wave amplitude)\n",
+                             r.point_motions.points[i].name, rao.speeds_ms[s], rad_to_deg(rao.headings_rad[h]));
+          out += tr.header();
+          for (std::size_t w = 0; w < rao.n_frequencies(); ++w) {
+            const auto& q = r.point_motions.response[i][rao.flat(s, h, w)];
+            out += tr.row({rao.omegas[w], rao.omega_e[rao.flat(s, h, w)], std::abs(q.displacement(2)),
+                           phase_deg(q.displacement(2), 1.0), std::abs(q.acceleration(2)),
+                           std::abs(q.felt_acceleration(1)), phase_deg(q.felt_acceleration(1), 1.0),
+                           std::abs(q.relative_motion), phase_deg(q.relative_motion, 1.0)});
+          }
+        }
+  }
+  return out;
+}
+
+std::string rao_csv(const Results& r) {
+  // amplitude per metre wave amplitude (m/m; rad/m for rotations); phase_deg: x = x_a cos(omega_e t + eps)
+  // relative to the wave elevation at G; omega_e signed.
+  std::string out = "speed_ms,froude,heading_deg,omega,omega_e,wave_length,dof,amplitude,phase_deg\n";
+  const auto& rao = r.rao;
+  for (std::size_t s = 0; s < rao.n_speeds(); ++s)
+    for (std::size_t h = 0; h < rao.n_headings(); ++h)
+      for (std::size_t w = 0; w < rao.n_frequencies(); ++w) {
+        const auto& m = rao.at(s, h, w);
+        const double k = rao.wave_numbers[w];
+        for (Dof d : all_dofs) {
+          const auto v = m(idx(d));
+          out += fmt::format("{},{},{},{},{},{},{},{},{}\n", csv_number(rao.speeds_ms[s]), csv_number(rao.froude[s]),
+                             csv_number(rad_to_deg(rao.headings_rad[h])), csv_number(rao.omegas[w]),
+                             csv_number(rao.omega_e[rao.flat(s, h, w)]), csv_number(2.0 * pi / k), name(d),
+                             csv_number(std::abs(v)), csv_number(phase_deg(v, is_rotation(d) ? k : 1.0)));
+        }
+      }
+  return out;
+}
+
+std::string points_csv(const Results& r) {
+  // One row per point, speed, heading, frequency and component (x, y, z in ship axes):
+  // displacement [m/m], kinematic acceleration [m/s^2/m] and felt acceleration (with the gravity
+  // component -g theta in x, +g phi in y) [m/s^2/m], amplitude and phase [deg] relative to the wave at G.
+  std::string out =
+      "point,speed_ms,heading_deg,omega,omega_e,component,displacement,displacement_phase_deg,acceleration,"
+      "acceleration_phase_deg,felt_acceleration,felt_acceleration_phase_deg\n";
+  const auto& rao = r.rao;
+  const char* comp[3] = {"x", "y", "z"};
+  for (std::size_t i = 0; i < r.point_motions.points.size(); ++i)
+    for (std::size_t s = 0; s < rao.n_speeds(); ++s)
+      for (std::size_t h = 0; h < rao.n_headings(); ++h)
+        for (std::size_t w = 0; w < rao.n_frequencies(); ++w) {
+          const auto& q = r.point_motions.response[i][rao.flat(s, h, w)];
+          for (int c = 0; c < 3; ++c)
+            out += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{}\n", r.point_motions.points[i].name,
+                               csv_number(rao.speeds_ms[s]), csv_number(rad_to_deg(rao.headings_rad[h])),
+                               csv_number(rao.omegas[w]), csv_number(rao.omega_e[rao.flat(s, h, w)]), comp[c],
+                               csv_number(std::abs(q.displacement(c))), csv_number(phase_deg(q.displacement(c), 1.0)),
+                               csv_number(std::abs(q.acceleration(c))), csv_number(phase_deg(q.acceleration(c), 1.0)),
+                               csv_number(std::abs(q.felt_acceleration(c))),
+                               csv_number(phase_deg(q.felt_acceleration(c), 1.0)));
+        }
+  return out;
+}
+
+std::string relative_motions_csv(const Results& r) {
+  // Vertical relative motion s_P = zeta(x_P, y_P) - z_P (water rising relative to the point = +),
+  // amplitude [m/m] and phase [deg] relative to the wave at G; relative velocity amplitude |omega_e| s_a [1/s].
+  std::string out = "point,speed_ms,heading_deg,omega,omega_e,amplitude,phase_deg,velocity_amplitude\n";
+  const auto& rao = r.rao;
+  for (std::size_t i = 0; i < r.point_motions.points.size(); ++i)
+    for (std::size_t s = 0; s < rao.n_speeds(); ++s)
+      for (std::size_t h = 0; h < rao.n_headings(); ++h)
+        for (std::size_t w = 0; w < rao.n_frequencies(); ++w) {
+          const std::size_t f = rao.flat(s, h, w);
+          const auto& q = r.point_motions.response[i][f];
+          out += fmt::format("{},{},{},{},{},{},{},{}\n", r.point_motions.points[i].name, csv_number(rao.speeds_ms[s]),
+                             csv_number(rad_to_deg(rao.headings_rad[h])), csv_number(rao.omegas[w]),
+                             csv_number(rao.omega_e[f]), csv_number(std::abs(q.relative_motion)),
+                             csv_number(phase_deg(q.relative_motion, 1.0)),
+                             csv_number(std::abs(rao.omega_e[f]) * std::abs(q.relative_motion)));
+        }
+  return out;
+}
+
+}  // namespace seastrip::report
