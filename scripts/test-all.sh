@@ -1,7 +1,9 @@
 #!/bin/sh
 # Every test of seastrip, as CI runs it (after scripts/setup-debian.sh):
 #   1. the whole suite under AddressSanitizer + UndefinedBehaviorSanitizer (clang), with the deck
-#      fuzzer run for SEASTRIP_FUZZ_SECONDS (default 60 s) as one of its tests;
+#      fuzzer run for SEASTRIP_FUZZ_SECONDS (default 60 s) as one of its tests; the golden outputs
+#      are compared only in step 2 (they are GCC Release numbers; clang rounds differently in the
+#      last digits of quantities that are zero up to round-off);
 #   2. the Release build with warnings as errors (GCC) and the whole suite.
 # Exits non-zero if anything fails.
 set -e
@@ -11,7 +13,7 @@ cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPI
       -DSEASTRIP_SANITIZE=ON -DSEASTRIP_FUZZ=ON -DSEASTRIP_FUZZ_SECONDS="$FUZZ_SECONDS"
 cmake --build build-sanitize -j2
 ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-  ctest --test-dir build-sanitize --output-on-failure -j2
+  ctest --test-dir build-sanitize --output-on-failure -j2 -LE golden
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DSEASTRIP_WERROR=ON
 cmake --build build -j2
 ctest --test-dir build --output-on-failure -j2

@@ -88,6 +88,27 @@ ch11::Statistics statistics_of_motions(const deck::Deck& deck, const ch02::Ship&
   return st;
 }
 // ---- end ch.10-11 ----
+// ---- ch.8 (structural loads) ----
+/// Loads are computed for OUTPUT loads (or all) or when any ch.8 card is given.
+bool wants_loads(const deck::Deck& deck) {
+  bool out = !deck.mass_distribution.empty() || deck.cuts.given || deck.torsion_axis.given;
+  if (deck.output_parts.given)
+    for (const auto& w : deck.output_parts.value) out = out || w == "loads" || w == "all";
+  return out;
+}
+ch08::Options ch08_options(const deck::Deck& deck, const ch06::Options& wave, const ch04::ViscousDamping* viscous) {
+  ch08::Options o;
+  for (const auto& m : deck.mass_distribution) o.mass.push_back({m.x_aft, m.x_fore, m.mass, m.xg, m.zg, m.kxx, m.loc});
+  o.cuts = deck.cuts.value;
+  o.cuts_loc = deck.cuts.loc;
+  o.torsion_axis = deck.torsion_axis.value;
+  o.torsion_axis_given = deck.torsion_axis.given;
+  o.end_terms = deck.end_terms.value;
+  o.wave = wave;
+  o.viscous = viscous;
+  return o;
+}
+// ---- end ch.8 ----
 }  // namespace
 
 Results run_case(const deck::Deck& deck, Diagnostics& diag) {
@@ -107,18 +128,29 @@ Results run_case(const deck::Deck& deck, Diagnostics& diag) {
                              ? ch06::OrbitalVelocity::equivalent_elevation
                              : ch06::OrbitalVelocity::area_mean;
   ch06::WaveLoads wave_loads = ch06::wave_loads(ship, lewis, conditions, coefficients, ch06_options);
-  ch07::Rao rao = ch07::motions(ship, coefficients, wave_loads);            // ch.7.1
+  ch07::MotionOptions ch07_options;                                          // ch.7.1 (+ ch.4 damping)
+  ch07_options.viscous = &viscous;
+  ch07_options.wave_amplitude = deck.wave_amplitude.value;
+  ch07::Rao rao = ch07::motions(ship, coefficients, wave_loads, ch07_options);
   std::vector<ch07::PointOfInterest> points;                                // ch.7.2-7.3 (deck: POINT)
   for (const auto& p : deck.points) points.push_back({p.name, p.x, p.y, p.z});
   ch07::PointMotions point_motions = ch07::point_motions(ship, rao, points);
+  ch08::StructuralLoads structural_loads =                                   // ch.8 (structural loads)
+      wants_loads(deck) ? ch08::structural_loads(ship, conditions, lewis, coefficients, rao,
+                                                 ch08_options(deck, ch06_options, ch07_options.viscous), diag)
+                        : ch08::StructuralLoads{};
+  ch09::Options ch09_options;                                                // ch.9 (deck: END_TERMS)
+  ch09_options.end_terms = deck.end_terms.value;
+  ch09::AddedResistance added_resistance =
+      ch09::added_resistance(ship, lewis, conditions, coefficients, wave_loads, rao, ch09_options, diag);
   std::vector<ch10::WaveSpectrum> spectra =                                  // ch.10
       ch10::wave_spectra(sea_states(deck), conditions.frequencies.omegas);
   ch11::Statistics statistics =                                              // ch.11
       statistics_of_motions(deck, ship, conditions, rao, point_motions, spectra);
   return Results{std::move(ship),         std::move(conditions), std::move(lewis),
                  std::move(sections_2d),  std::move(viscous), std::move(coefficients), std::move(wave_loads),
-                 std::move(rao),          std::move(point_motions),
-                 std::move(spectra),      std::move(statistics)};
+                 std::move(rao),          std::move(point_motions), std::move(added_resistance),
+                 std::move(spectra),      std::move(statistics), std::move(structural_loads)};
 }
 
 }  // namespace seastrip

@@ -9,6 +9,8 @@
 #include "ch05_hydromechanics/ch05_hydromechanics.hpp"  // ch.5-7 (motions engineer)
 #include "ch06_wave_loads/ch06_wave_loads.hpp"
 #include "ch07_motions/ch07_motions.hpp"
+#include "ch08_structural_loads/ch08_structural_loads.hpp"  // ch.8 (structural loads)
+#include "ch09_added_resistance/ch09_added_resistance.hpp"  // ch.9 (added resistance)
 #include "ch10_wave_spectra/ch10_wave_spectra.hpp"  // ch.10-11 (spectra and statistics)
 #include "ch11_statistics/ch11_statistics.hpp"
 #include "core/diagnostics.hpp"
@@ -26,8 +28,10 @@ struct Results {
   ch06::WaveLoads wave_loads;                // ch.6
   ch07::Rao rao;                             // ch.7.1
   ch07::PointMotions point_motions;          // ch.7.2-7.3
+  ch09::AddedResistance added_resistance;    // ch.9 (added resistance)
   std::vector<ch10::WaveSpectrum> spectra;   // ch.10 (one per SPECTRUM card)
   ch11::Statistics statistics;               // ch.11 (empty without SPECTRUM cards)
+  ch08::StructuralLoads structural_loads;    // ch.8 (empty unless OUTPUT loads or a ch.8 card)
 };
 
 /// Run the whole chain for a checked deck. Warnings go to diag; numerical failures throw CalcError.

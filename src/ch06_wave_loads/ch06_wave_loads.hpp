@@ -89,5 +89,7 @@ struct WaveLoads {
 WaveLoads wave_loads(const ch02::Ship& ship, const std::vector<ch03::LewisForm>& forms,
                      const ch02::Conditions& conditions, const ch05::ShipCoefficients& coefficients,
                      const Options& options);
+/// Per section (ch.8, sectional.cpp): X_w', Y_w', Z_w', K_w,O' [N/m, N], zeta_dot*_y, zeta_dot*_z [m/s].
+std::vector<Vector6cd> sectional_wave_loads(const ch02::Ship& ship, const std::vector<ch03::LewisForm>& forms, double depth, const ch05::EncounterCoefficients& co, double speed, double heading_rad, double omega, const Options& options);
 
 }  // namespace seastrip::ch06

@@ -21,7 +21,11 @@
 //    vanishes) throw CalcError naming chapter, speed, heading and omega; no NaN/Inf escapes.
 //  * Scaled residual (LAPACK style): |K s - F|_inf / (|K|_inf |s|_inf eps + |F|_inf eps), after
 //    row/column equilibration of K. Threshold 30 (LAPACK TESTING's THRESH).
-//  * No viscous roll damping yet (ch04): roll near resonance is overestimated.
+//  * Viscous damping of ch.4 is added to the potential damping of ch.5: surge (b11, b15, b51, b55
+//    from the resistance curve) and roll (Ikeda components or the decay-test route). The roll part
+//    depends on the roll amplitude: with a wave amplitude (WAVE_AMPLITUDE) it is iterated at every
+//    speed, heading and frequency until the amplitude it was linearised at equals the computed roll
+//    amplitude (equivalent linearisation); otherwise it is evaluated at ROLL_AMPLITUDE.
 //  * Felt accelerations include the gravity component of the tilted ship axes (theory ch07.2):
 //    a_x = -omega_e^2 x_P - g theta, a_y = -omega_e^2 y_P + g phi.
 #pragma once
@@ -34,6 +38,7 @@
 #include <Eigen/Dense>
 
 #include "ch02_ship/ch02_ship.hpp"
+#include "ch04_viscous_damping/ch04_viscous_damping.hpp"
 #include "ch05_hydromechanics/ch05_hydromechanics.hpp"
 #include "ch06_wave_loads/ch06_wave_loads.hpp"
 #include "core/error.hpp"
@@ -53,6 +58,10 @@ struct Rao {
   std::vector<double> omega_e;            ///< signed encounter frequency [flat] [rad/s]
   std::vector<Vector6cd> motion;          ///< s_hat per unit wave amplitude [flat]
   std::vector<double> residual;           ///< scaled residual of the solve [flat] [-]
+  std::vector<double> roll_amplitude;     ///< roll amplitude the viscous roll damping was linearised at [flat] [rad]
+  std::vector<int> roll_iterations;       ///< iterations of the roll linearisation [flat] (0: not iterated)
+  std::size_t n_not_converged = 0;        ///< entries whose roll linearisation did not converge
+  double wave_amplitude = 0.0;            ///< regular-wave amplitude of the linearisation [m]; 0: fixed amplitude
 
   [[nodiscard]] std::size_t n_speeds() const { return speeds_ms.size(); }
   [[nodiscard]] std::size_t n_headings() const { return headings_rad.size(); }
@@ -66,8 +75,17 @@ struct Rao {
   [[nodiscard]] Vector6cd acceleration(std::size_t s, std::size_t h, std::size_t w) const;
 };
 
+/// How the viscous damping of ch.4 enters the equations.
+struct MotionOptions {
+  const ch04::ViscousDamping* viscous = nullptr;  ///< nullptr: potential damping only
+  double wave_amplitude = 0.0;  ///< zeta_a [m] for the roll linearisation; 0: use ROLL_AMPLITUDE
+  int max_iterations = 30;      ///< of the roll linearisation
+  double tolerance = 1e-3;      ///< relative change of the roll amplitude that ends the iteration
+};
+
 /// Solve the equations of motion for every speed, heading and frequency [R815 ch.7.1].
-Rao motions(const ch02::Ship& ship, const ch05::ShipCoefficients& coefficients, const ch06::WaveLoads& loads);
+Rao motions(const ch02::Ship& ship, const ch05::ShipCoefficients& coefficients, const ch06::WaveLoads& loads,
+            const MotionOptions& options = {});
 
 /// Solve one system; restrained modes zero. Throws CalcError (with `where`) if singular.
 Vector6cd solve_motion(const ch05::Matrix6d& mass, const ch05::EncounterCoefficients& c, double omega_e,

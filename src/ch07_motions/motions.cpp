@@ -1,6 +1,7 @@
 // ch07_motions/motions.cpp — equations of motion, transfer functions, local and relative motions
 // [R815 ch.7; ch.2.5 equations; theory ch07]. Local names: omega_e, s (motions), F (wave loads),
 // K = -omega_e^2 (m + a) + i omega_e b + c (called the coefficient matrix of ch.2.5).
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -80,7 +81,8 @@ Vector6cd solve_motion(const ch05::Matrix6d& mass, const ch05::EncounterCoeffici
   return s;
 }
 
-Rao motions(const ch02::Ship& ship, const ch05::ShipCoefficients& coefficients, const ch06::WaveLoads& loads) {
+Rao motions(const ch02::Ship& ship, const ch05::ShipCoefficients& coefficients, const ch06::WaveLoads& loads,
+            const MotionOptions& options) {
   Rao rao;
   rao.speeds_ms = loads.speeds_ms;
   for (double v : rao.speeds_ms) rao.froude.push_back(v / std::sqrt(ship.g * ship.lpp));
@@ -91,7 +93,13 @@ Rao motions(const ch02::Ship& ship, const ch05::ShipCoefficients& coefficients, 
   rao.omega_e.assign(n, 0.0);
   rao.motion.assign(n, Vector6cd::Zero());
   rao.residual.assign(n, 0.0);
+  rao.roll_amplitude.assign(n, 0.0);
+  rao.roll_iterations.assign(n, 0);
+  rao.wave_amplitude = options.wave_amplitude;
   const double floor = coefficients.omega_e_floor;
+  const ch04::ViscousDamping* viscous = options.viscous;
+  const bool roll_free = ship.loading.free_modes[static_cast<std::size_t>(idx(Dof::roll))];
+  const int i1 = idx(Dof::surge), i4 = idx(Dof::roll), i5 = idx(Dof::pitch);
   for (std::size_t s = 0; s < rao.n_speeds(); ++s)
     for (std::size_t h = 0; h < rao.n_headings(); ++h)
       for (std::size_t w = 0; w < rao.n_frequencies(); ++w) {
@@ -105,8 +113,48 @@ Rao motions(const ch02::Ship& ship, const ch05::ShipCoefficients& coefficients, 
         where.heading_deg = rad_to_deg(rao.headings_rad[h]);
         where.speed_ms = rao.speeds_ms[s];
         rao.omega_e[f] = we;
-        rao.motion[f] = solve_motion(coefficients.mass, coefficients.at(s, h, w), we_eq, loads.force[f],
-                                     ship.loading.free_modes, where, &rao.residual[f]);
+        if (viscous == nullptr) {
+          rao.motion[f] = solve_motion(coefficients.mass, coefficients.at(s, h, w), we_eq, loads.force[f],
+                                       ship.loading.free_modes, where, &rao.residual[f]);
+          continue;
+        }
+        // Viscous surge damping (R815 ch.4.1), linearised about the ship speed, and its pitch coupling.
+        ch05::EncounterCoefficients c = coefficients.at(s, h, w);
+        const ch04::SurgeDamping& sd = viscous->surge[s];
+        c.B(i1, i1) += sd.n11;
+        c.B(i1, i5) += sd.n15;
+        c.B(i5, i1) += sd.n15;
+        c.B(i5, i5) += sd.n55;
+        // Viscous roll damping (R815 ch.4.2) by equivalent linearisation: b44 depends on the roll
+        // amplitude phi_a; with a wave amplitude zeta_a the amplitude is iterated to
+        // phi_a = zeta_a |s_4|, with under-relaxation (the fixed point is stable and monotone for
+        // damping that grows with amplitude).
+        const double b44_pot = c.B(i4, i4);
+        double phi_a = viscous->roll_amplitude;
+        const bool iterate = roll_free && options.wave_amplitude > 0.0;
+        int it = 0;
+        double used = phi_a;  // the amplitude of the last solve (ch.8 must apply the same damping)
+        for (;;) {
+          used = phi_a;
+          c.B(i4, i4) = b44_pot + (roll_free ? ch04::viscous_roll_damping(*viscous, rao.speeds_ms[s],
+                                                                          std::abs(we_eq), phi_a)
+                                             : 0.0);
+          rao.motion[f] = solve_motion(coefficients.mass, c, we_eq, loads.force[f], ship.loading.free_modes, where,
+                                       &rao.residual[f]);
+          if (!iterate) break;
+          ++it;
+          // A tiny floor keeps the Ikeda terms defined when roll is not excited (head seas).
+          const double next = std::max(options.wave_amplitude * std::abs(rao.motion[f](i4)), 1e-6);
+          const bool done = std::abs(next - phi_a) <= options.tolerance * std::max(phi_a, 1e-3);
+          phi_a = done ? next : 0.5 * (phi_a + next);
+          if (done) break;
+          if (it >= options.max_iterations) {
+            ++rao.n_not_converged;
+            break;
+          }
+        }
+        rao.roll_amplitude[f] = roll_free ? used : 0.0;
+        rao.roll_iterations[f] = it;
       }
   return rao;
 }

@@ -25,7 +25,7 @@
 // Validity: linear responses, Gaussian sea, narrow-band (Rayleigh) amplitude statistics.
 // Divergences / choices ([R] items of the theory file, see manual/ch11_statistics.md):
 //  * Tasaki swell-up constants were not recovered: static swell-up
-//    Delta f = C_static (B/L_E) V^2/g with C_static = 0.75 (default, flagged), dynamic swell-up
+//    Delta f = C_static (B/L_E) V^2/g with C_static = 0.375 (= 0.75 (B/L_E) V^2/(2g); flagged), dynamic swell-up
 //    factor C_dynamic on the relative-motion amplitude, default 1.0 (= no dynamic swell-up);
 //    both are deck inputs (SWELL_UP).
 //  * Slamming: Ochi's criteria with independent Gaussian relative motion and velocity; the
@@ -140,7 +140,7 @@ struct EventStatistics {
 
 /// Tasaki (1963) swell-up constants (deck card SWELL_UP).
 struct SwellUp {
-  double static_coefficient = 0.75;  ///< C_static in Delta f = C_static (B/L_E) V^2/g [-]
+  double static_coefficient = 0.375;  ///< C_static in Delta f = C_static (B/L_E) V^2/g [-]
   double dynamic_factor = 1.0;       ///< C_dynamic: s* = C_dynamic s [-] (1 = none)
 };
 

@@ -83,6 +83,16 @@ struct SpectrumCard {
   SourceLoc loc;                             ///< of the SPECTRUM keyword
 };
 // ---- end ch.10-11 cards ----
+// ---- ch.8 cards (structural loads) ----
+struct MassDistributionCard {
+  double x_aft = 0.0, x_fore = 0.0;  ///< interval, forward of the AP [m]
+  double mass = 0.0;                 ///< [kg] (card: t)
+  double xg = 0.0;                   ///< centre of gravity forward of the AP [m]
+  double zg = 0.0;                   ///< centre of gravity above the base line [m]
+  double kxx = 0.0;                  ///< own roll radius of gyration [m]
+  SourceLoc loc;                     ///< of the MASS_DISTRIBUTION keyword
+};
+// ---- end ch.8 cards ----
 
 struct Deck {
   std::string path;                   ///< deck file as given
@@ -118,15 +128,21 @@ struct Deck {
   std::vector<BilgeKeelCard> bilge_keels;                          ///< BILGE_KEEL cards (pairs)
   std::vector<RollDecayCard> roll_decays;                          ///< ROLL_DECAY cards
   Given<double> roll_amplitude_deg{5.0};  ///< ROLL_AMPLITUDE: amplitude for the linearisation [deg]
+  Given<double> wave_amplitude{0.0};  ///< WAVE_AMPLITUDE: regular-wave amplitude for the roll iteration [m]; 0: none
   Given<std::vector<double>> resistance;  ///< RESISTANCE pairs V [m/s], R [N] (converted from kN)
   Given<double> form_factor{-1.0};        ///< RESISTANCE ITTC57 [k]: form factor; < 0: empirical
   // ---- end ch.4 cards ----
   // ---- ch.10-11 cards (spectra and statistics) ----
   std::vector<SpectrumCard> spectra;           ///< SPECTRUM cards, in deck order
   Given<double> spreading_n{0.0};              ///< SPREADING: cos^n exponent; 0 = long-crested
-  Given<std::array<double, 2>> swell_up{{0.75, 1.0}};  ///< SWELL_UP: C_static, C_dynamic [-]
+  Given<std::array<double, 2>> swell_up{{0.375, 1.0}};  ///< SWELL_UP: C_static, C_dynamic [-]
   Given<double> slam_threshold{0.093};         ///< SLAM_THRESHOLD: v_cr / sqrt(g L_pp) [-]
   // ---- end ch.10-11 cards ----
+  // ---- ch.8 cards (structural loads) ----
+  std::vector<MassDistributionCard> mass_distribution;  ///< MASS_DISTRIBUTION cards, in deck order
+  Given<std::vector<double>> cuts;                      ///< CUTS: x forward of the AP [m]
+  Given<double> torsion_axis;                           ///< TORSION_AXIS: height above base [m]
+  // ---- end ch.8 cards ----
 };
 
 }  // namespace seastrip::deck

@@ -337,21 +337,21 @@ void on_free_modes(const Card& card, ParseContext& c) {
   c.deck.free_modes = {free, card.values[0].loc, true};
 }
 
-constexpr std::array<std::string_view, 4> output_words{"all", "echo", "lewis", "coefficients_2d"};
+constexpr std::array<std::string_view, 5> output_words{"all", "echo", "lewis", "coefficients_2d", "loads"};
 
 void on_output(const Card& card, ParseContext& c) {
   std::vector<std::string> words;
   for (const Token& t : card.values) {
     const std::string w = lower(t.text);
     if (std::find(output_words.begin(), output_words.end(), w) == output_words.end()) {
-      error_at(c, t, fmt::format("OUTPUT: expected one of all, echo, lewis, coefficients_2d; found \"{}\"",
+      error_at(c, t, fmt::format("OUTPUT: expected one of all, echo, lewis, coefficients_2d, loads; found \"{}\"",
                                  t.text));
       return;
     }
     words.push_back(w);
   }
   if (words.empty()) {
-    c.diag.error(card.keyword.loc, "OUTPUT expects at least one report part (all, echo, lewis, coefficients_2d)",
+    c.diag.error(card.keyword.loc, "OUTPUT expects at least one report part (all, echo, lewis, coefficients_2d, loads)",
                  c.cards.text_of(card.keyword), width(card.keyword));
     return;
   }
@@ -454,6 +454,10 @@ void on_roll_decay(const Card& card, ParseContext& c) {
     d.points.emplace_back(amp, kappa);
   }
   if (ok) c.deck.roll_decays.push_back(std::move(d));
+}
+
+void on_wave_amplitude(const Card& card, ParseContext& c) {
+  set_scalar(c, card, c.deck.wave_amplitude, "regular wave amplitude zeta_a", "m", 0.0, true, inf);
 }
 
 void on_roll_amplitude(const Card& card, ParseContext& c) {
@@ -630,6 +634,53 @@ void on_slam_threshold(const Card& card, ParseContext& c) {
 }
 // ---- end ch.10-11 cards ----
 
+// ---- ch.8 cards (structural loads) ----
+void on_mass_distribution(const Card& card, ParseContext& c) {
+  if (!expect_count(c, card, 6,
+                    "x_aft [m], x_fore [m], mass [t], x_g [m] forward of the AP, z_g [m] above base, k_xx [m]"))
+    return;
+  MassDistributionCard m;
+  m.loc = card.keyword.loc;
+  double t = 0.0;
+  bool ok = number(c, card, card.values[0], "aft end x_aft", m.x_aft);
+  ok = number(c, card, card.values[1], "forward end x_fore", m.x_fore) && ok;
+  ok = number_in(c, card, card.values[2], "mass of the interval", "t", 0.0, false, inf, t) && ok;
+  ok = number(c, card, card.values[3], "centre of gravity x_g", m.xg) && ok;
+  ok = number(c, card, card.values[4], "centre of gravity z_g", m.zg) && ok;
+  ok = number_in(c, card, card.values[5], "roll radius of gyration k_xx", "m", 0.0, false, inf, m.kxx) && ok;
+  if (!ok) return;
+  if (m.x_fore <= m.x_aft) {
+    error_at(c, card.values[1], fmt::format("MASS_DISTRIBUTION: x_fore = {} m must be forward of x_aft = {} m",
+                                            m.x_fore, m.x_aft));
+    return;
+  }
+  // The mass per metre is linear over the interval; it stays >= 0 for x_g within 1/6 of the length
+  // of the interval's middle.
+  const double l = m.x_fore - m.x_aft, mid = 0.5 * (m.x_aft + m.x_fore);
+  if (std::abs(m.xg - mid) > l / 6.0 * (1.0 + 1e-9)) {
+    error_at(c, card.values[3],
+             fmt::format("MASS_DISTRIBUTION: x_g = {} m must lie within l/6 = {:.4g} m of the interval's middle "
+                         "{:.4g} m (linear mass per metre >= 0); split the interval",
+                         m.xg, l / 6.0, mid));
+    return;
+  }
+  m.mass = t * 1000.0;
+  c.deck.mass_distribution.push_back(m);
+}
+
+void on_cuts(const Card& card, ParseContext& c) {
+  std::vector<double> v;
+  if (!read_list(c, card, 0, v, "cut position x", "m", -inf, false, inf)) return;
+  std::sort(v.begin(), v.end());
+  v.erase(std::unique(v.begin(), v.end()), v.end());
+  c.deck.cuts = {v, card.values[0].loc, true};
+}
+
+void on_torsion_axis(const Card& card, ParseContext& c) {
+  set_scalar(c, card, c.deck.torsion_axis, "height of the torsion axis above the base line", "m", -inf, false, inf);
+}
+// ---- end ch.8 cards ----
+
 // clang-format off
 constexpr std::array<KeywordSpec, 40> table{{
   {"TITLE", "TITLE <text>", "-", "(empty)", "all",
@@ -683,7 +734,8 @@ constexpr std::array<KeywordSpec, 40> table{{
    "Modes free to move (surge, sway, heave, roll, pitch, yaw, ALL); the others are restrained (held at zero), "
    "as in model tests free in heave and pitch only.", false, on_free_modes},
   {"OUTPUT", "OUTPUT <part> ...", "-", "echo lewis", "report",
-   "Report parts to print: all, echo, lewis, coefficients_2d (large). Hydrostatics are always printed.",
+   "Report parts to print: all, echo, lewis, coefficients_2d (large), loads (ch.8 shear forces, bending and "
+   "torsional moments; also loads.csv and still_water_loads.csv). Hydrostatics are always printed.",
    false, on_output},
   {"INCLUDE", "INCLUDE <file>", "-", "-", "all",
    "Read the cards of another file here (relative to the including file).", true, nullptr},
@@ -703,9 +755,13 @@ constexpr std::array<KeywordSpec, 40> table{{
    "Two pairs give the report's a + b phi form exactly. Used when ROLL_DAMPING DECAY; other speeds are "
    "interpolated linearly (constant outside).", true, on_roll_decay},
   {"ROLL_AMPLITUDE", "ROLL_AMPLITUDE <phi_a>", "deg", "5", "ch.4",
-   "Roll amplitude at which the amplitude-dependent roll damping is linearised (until the motions are "
-   "iterated).", false, on_roll_amplitude},
-  {"WAVE_AMPLITUDE", "WAVE_AMPLITUDE <m>", "m", "-", "ch.4", "Wave amplitude for roll linearisation (reserved).", false, nullptr},
+   "Roll amplitude at which the amplitude-dependent roll damping is linearised when no WAVE_AMPLITUDE is "
+   "given (and the start value of the iteration when one is).", false, on_roll_amplitude},
+  {"WAVE_AMPLITUDE", "WAVE_AMPLITUDE <zeta_a>", "m", "none (fixed ROLL_AMPLITUDE)", "ch.4/7",
+   "Regular-wave amplitude for the equivalent linearisation of the roll damping: at every speed, heading and "
+   "frequency the viscous roll damping is iterated until the roll amplitude it was linearised at equals "
+   "zeta_a times the computed roll transfer function. Without it, the damping is evaluated at ROLL_AMPLITUDE.",
+   false, on_wave_amplitude},
   {"RESISTANCE", "RESISTANCE <V1> <R1> <V2> <R2> ... | ITTC57 [<k>]", "m/s, kN", "ITTC57", "ch.4",
    "Still-water resistance curve for the viscous surge damping N11 = dR/dV: pairs of speed (m/s, increasing) "
    "and total resistance (kN); R(0) = 0 is added. ITTC57: R = 1/2 rho S V^2 (1 + k) C_F with the ITTC-1957 "
@@ -721,9 +777,23 @@ constexpr std::array<KeywordSpec, 40> table{{
   {"POINT", "POINT <name> <x> <y> <z>", "m", "none", "ch.7",
    "Point of interest on the ship: x forward of the AP, y to port, z above the base line. Its motions, "
    "accelerations (with the gravity component) and vertical relative motion are reported.", true, on_point},
-  {"MASS_DISTRIBUTION", "MASS_DISTRIBUTION ...", "t, m", "-", "ch.8", "Weight per station interval (reserved).", true, nullptr},
-  {"CUTS", "CUTS ...", "m", "-", "ch.8", "Positions of the cuts for the loads (reserved).", false, nullptr},
-  {"TORSION_AXIS", "TORSION_AXIS <z>", "m", "-", "ch.8", "Reference height for torsion (reserved).", false, nullptr},
+  {"MASS_DISTRIBUTION", "MASS_DISTRIBUTION <x_aft> <x_fore> <mass> <x_g> <z_g> <k_xx>", "m, m, t, m, m, m",
+   "rho A_s (c0 + c1 x + c2 x^2) at the height of G, own k_xx = GYRADII k_xx", "ch.8",
+   "Mass of one length interval (x from the AP, z_g above the base line, k_xx about its own centre of gravity); "
+   "repeatable, intervals may overlap. The mass per metre is linear over the interval with its centre at x_g "
+   "(within 1/6 of the length of the middle). The sum must equal rho * volume within 0.5 %, its LCG the LCG "
+   "within 0.5 % L_pp and its KG the KG within 2 % T (error beyond, warning and a linear correction within). "
+   "Default: the buoyancy curve times a quadratic in x that gives the mass, LCG and k_yy of the loading. "
+   "Also switches the loads on.",
+   true, on_mass_distribution},
+  {"CUTS", "CUTS <x1> <x2> ...", "m", "station midpoints", "ch.8",
+   "Positions (forward of the AP) of the cuts where the shear forces, bending and torsional moments are "
+   "computed (loads.csv). Also switches the loads on.",
+   false, on_cuts},
+  {"TORSION_AXIS", "TORSION_AXIS <z>", "m", "the still-water line (z = T)", "ch.8",
+   "Height above the base line of the longitudinal axis about which the torsional moment is taken "
+   "(e.g. the shear centre). Also switches the loads on.",
+   false, on_torsion_axis},
   {"SPECTRUM", "SPECTRUM <name> <NEUMANN|BRETSCHNEIDER|JONSWAP|TABLE> ...", "m, s, rad/s", "none", "ch.10",
    "One sea state (irregular waves): NEUMANN <H1/3> [T1|T2|TP] <T> (period T2 when no kind is given), "
    "BRETSCHNEIDER <H1/3> <T1|T2|TP> <T>, JONSWAP <H1/3> <Tp> [gamma] (mean JONSWAP gamma = 3.3), or "
@@ -735,7 +805,7 @@ constexpr std::array<KeywordSpec, 40> table{{
    "Short-crested seas for all sea states: energy spread over wave directions mu + theta, |theta| < 90 deg, "
    "with D(theta) = C_n cos^n(theta), summed over the deck's HEADINGS (each heading takes the directions "
    "nearest to it; port-starboard symmetry folds directions into 0-180 deg).", false, on_spreading},
-  {"SWELL_UP", "SWELL_UP <C_static> <C_dynamic>", "-", "0.75 1.0", "ch.11",
+  {"SWELL_UP", "SWELL_UP <C_static> <C_dynamic>", "-", "0.375 1.0", "ch.11",
    "Bow swell-up for green water at points in the entrance (x >= L_pp - L_E): static swell-up "
    "C_static (B/L_E) V^2/g lowers the freeboard, the relative motion is multiplied by C_dynamic (Tasaki 1963; "
    "constants not recovered from report 815, see manual/ch11_statistics.md).", false, on_swell_up},

@@ -21,6 +21,10 @@ double phase_deg(std::complex<double> v, double amplitude_scale) {
   return p <= -180.0 + 1e-9 ? 180.0 : p;
 }
 
+double printed_amplitude(std::complex<double> v, double amplitude_scale) {
+  return std::abs(v) <= 1e-12 * amplitude_scale ? 0.0 : std::abs(v);
+}
+
 std::string ch06_part(const Results& r) {
   const auto& wl = r.wave_loads;
   std::string out = "\n" + double_rule +
@@ -56,9 +60,9 @@ std::string ch06_part(const Results& r) {
         const auto& F = wl.at(s, h, w);
         const double lam = 2.0 * pi / wl.wave_numbers[w] / r.ship.lpp;
         const double ms = fscale * r.ship.lpp;
-        out += tf.row({wl.omegas[w], wl.omega_e[wl.flat(s, h, w)], lam, std::abs(F(0)), phase_deg(F(0), fscale),
-                       std::abs(F(1)), phase_deg(F(1), fscale), std::abs(F(2)), phase_deg(F(2), fscale),
-                       std::abs(F(3)), phase_deg(F(3), ms), std::abs(F(4)), phase_deg(F(4), ms), std::abs(F(5)),
+        out += tf.row({wl.omegas[w], wl.omega_e[wl.flat(s, h, w)], lam, printed_amplitude(F(0), fscale), phase_deg(F(0), fscale),
+                       printed_amplitude(F(1), fscale), phase_deg(F(1), fscale), printed_amplitude(F(2), fscale), phase_deg(F(2), fscale),
+                       printed_amplitude(F(3), ms), phase_deg(F(3), ms), printed_amplitude(F(4), ms), phase_deg(F(4), ms), printed_amplitude(F(5), ms),
                        phase_deg(F(5), ms)});
       }
     }
@@ -80,7 +84,7 @@ std::string wave_loads_csv(const Results& r) {
           const double sc = is_rotation(d) ? fscale * r.ship.lpp : fscale;
           out += fmt::format("{},{},{},{},{},{},{}\n", csv_number(wl.speeds_ms[s]),
                              csv_number(rad_to_deg(wl.headings_rad[h])), csv_number(wl.omegas[w]),
-                             csv_number(wl.omega_e[wl.flat(s, h, w)]), name(d), csv_number(std::abs(v)),
+                             csv_number(wl.omega_e[wl.flat(s, h, w)]), name(d), csv_number(printed_amplitude(v, sc)),
                              csv_number(phase_deg(v, sc)));
         }
       }

@@ -1,5 +1,6 @@
 // report/ch07_report.cpp — "7. TRANSFER FUNCTIONS OF THE SHIP MOTIONS", rao.csv, points.csv and
 // relative_motions.csv.
+#include <algorithm>
 #include <cmath>
 
 #include <fmt/format.h>
@@ -20,7 +21,24 @@ std::string ch07_part(const Results& r) {
   std::string out = "\n" + double_rule + " 7. TRANSFER FUNCTIONS OF THE SHIP MOTIONS (report 815, ch.7)\n" + double_rule;
   out += "\n Motions of G per unit wave amplitude: x = x_a cos(omega_e t + eps), eps relative to the wave elevation at G.\n"
          " Rotations per wave slope k*zeta_a. For omega_e < 0 (following seas) x = x_a cos(|omega_e| t - eps).\n"
-         " Restrained modes are zero. No viscous roll damping (ch.4 not yet in the chain).\n";
+         " Restrained modes are zero. Damping: potential (ch.5) plus viscous surge and roll (ch.4).\n";
+  if (rao.wave_amplitude > 0.0) {
+    int max_it = 0;
+    long sum_it = 0, n_it = 0;
+    for (int it : rao.roll_iterations) {
+      max_it = std::max(max_it, it);
+      if (it > 0) {
+        sum_it += it;
+        ++n_it;
+      }
+    }
+    out += fmt::format(" Roll damping linearised by iteration at wave amplitude zeta_a = {:.3f} m: {} solves iterated, "
+                       "mean {:.1f} and at most {} iterations, {} not converged.\n",
+                       rao.wave_amplitude, n_it, n_it > 0 ? static_cast<double>(sum_it) / static_cast<double>(n_it) : 0.0,
+                       max_it, rao.n_not_converged);
+  } else {
+    out += " Roll damping linearised at the fixed roll amplitude of ch.4 (no WAVE_AMPLITUDE card).\n";
+  }
   const Table t({{"OMEGA", "rad/s", 8, 4, 'F'},
                  {"OMEGA_E", "rad/s", 9, 4, 'F'},
                  {"L/LPP", "-", 8, 3, 'F'},
@@ -101,7 +119,8 @@ std::string rao_csv(const Results& r) {
           out += fmt::format("{},{},{},{},{},{},{},{},{}\n", csv_number(rao.speeds_ms[s]), csv_number(rao.froude[s]),
                              csv_number(rad_to_deg(rao.headings_rad[h])), csv_number(rao.omegas[w]),
                              csv_number(rao.omega_e[rao.flat(s, h, w)]), csv_number(2.0 * pi / k), name(d),
-                             csv_number(std::abs(v)), csv_number(phase_deg(v, is_rotation(d) ? k : 1.0)));
+                             csv_number(printed_amplitude(v, is_rotation(d) ? k : 1.0)),
+                             csv_number(phase_deg(v, is_rotation(d) ? k : 1.0)));
         }
       }
   return out;

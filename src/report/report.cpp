@@ -63,6 +63,8 @@ std::vector<OutputFile> render_outputs(const Results& results, const deck::Deck&
   out += ch05_part(results);  // ch.5-7 (motions engineer)
   out += ch06_part(results);
   out += ch07_part(results);
+  out += ch08_part(results);  // ch.8 (structural loads)
+  out += ch09_part(results);  // ch.9 (added resistance)
   if (!results.spectra.empty()) out += ch10_part(results);  // ch.10-11 (spectra and statistics)
   if (!results.statistics.responses.empty()) out += ch11_part(results);
   out += diagnostics_part(diag);
@@ -80,6 +82,11 @@ std::vector<OutputFile> render_outputs(const Results& results, const deck::Deck&
     files.push_back({"points.csv", points_csv(results)});
     files.push_back({"relative_motions.csv", relative_motions_csv(results)});
   }
+  if (!results.structural_loads.empty()) {  // ch.8
+    files.push_back({"loads.csv", loads_csv(results)});
+    files.push_back({"still_water_loads.csv", still_water_loads_csv(results)});
+  }
+  files.push_back({"added_resistance.csv", added_resistance_csv(results)});  // ch.9
   if (!results.spectra.empty()) files.push_back({"spectra.csv", spectra_csv(results)});  // ch.10-11
   if (!results.statistics.responses.empty()) files.push_back({"statistics.csv", statistics_csv(results)});
   if (!results.statistics.events.empty()) files.push_back({"events.csv", events_csv(results)});

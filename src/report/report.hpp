@@ -59,6 +59,18 @@ std::string points_csv(const Results& r);
 std::string relative_motions_csv(const Results& r);
 /// Phase [deg] in (-180, 180] of a complex amplitude; 0 when |v| <= 1e-12 amplitude_scale.
 double phase_deg(std::complex<double> v, double amplitude_scale);
+/// |v|, or 0 when it is at round-off level (<= 1e-12 amplitude_scale): noise is never printed,
+/// so outputs agree between compilers where the physics gives exactly zero.
+double printed_amplitude(std::complex<double> v, double amplitude_scale);
+
+// ch.8 (structural loads): empty part / no files when the loads were not computed
+std::string ch08_part(const Results& r);
+std::string loads_csv(const Results& r);
+std::string still_water_loads_csv(const Results& r);
+
+// ch.9 (added resistance)
+std::string ch09_part(const Results& r);
+std::string added_resistance_csv(const Results& r);
 
 // ch.10-11 (spectra and statistics)
 std::string ch10_part(const Results& r);

@@ -9,6 +9,7 @@
 //   ignore-line "regex"           (lines of the reference matching it are skipped)
 // Exit 0 when equal within tolerance, 1 when not, 2 on a usage or I/O problem.
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -56,7 +57,19 @@ std::vector<std::string> tokens(const std::string& s) {
   return out;
 }
 
+/// "nan", "inf", "-nan(ind)", "Infinity": what a non-finite double prints as.
+bool non_finite_token(const std::string& t) {
+  std::string s;
+  for (char c : t) s += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (!s.empty() && (s[0] == '-' || s[0] == '+')) s.erase(0, 1);
+  return s.rfind("nan", 0) == 0 || s == "inf" || s == "infinity";
+}
+
 bool as_number(const std::string& t, double& v, double& half_ulp) {
+  // A number starts with a digit, a sign or a point (strtod would also take "nan" and "inf").
+  if (t.empty()) return false;
+  const char c0 = t[0];
+  if (!(std::isdigit(static_cast<unsigned char>(c0)) || c0 == '-' || c0 == '+' || c0 == '.')) return false;
   std::string s = t;
   for (char& c : s)
     if (c == 'D' || c == 'd') c = 'E';
@@ -132,6 +145,11 @@ int main(int argc, char** argv) {
       continue;
     }
     for (std::size_t k = 0; k < a.size(); ++k) {
+      if (non_finite_token(b[k])) {
+        std::fprintf(stderr, "%s:%zu: token %zu is not finite: \"%s\"\n", argv[2], i + 1, k + 1, b[k].c_str());
+        ++failed;
+        continue;
+      }
       double x = 0, y = 0, hx = 0, hy = 0;
       const bool nx = as_number(a[k], x, hx), ny = as_number(b[k], y, hy);
       if (nx && ny) {

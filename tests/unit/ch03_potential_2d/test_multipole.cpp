@@ -112,7 +112,8 @@ TEST_CASE("ch03: energy balance and fit residual, sway heave roll") {
   const std::pair<double, double> forms[] = {{1.0, 0.70}, {0.6, 0.80}, {1.6, 0.95},
                                              {2.0, 0.60}, {0.8, 0.95}, {1.25, 0.90}};
   double worst = 0.0;
-  for (const auto& [h0, sigma] : forms) {
+  for (const auto& pair_ : forms) {
+    const double h0 = pair_.first, sigma = pair_.second;
     const LewisForm f = form_of(h0, sigma);
     for (const double xi : {0.05, 0.2, 0.5, 1.0, 2.0, 5.0, 10.0}) {
       const double w = omega_of(xi);
@@ -268,7 +269,8 @@ TEST_CASE("ch03: theory-note check values (Checks 5, 6, 7, 9)") {
   // Check 6: semicircle sway
   const std::pair<double, double> c22[] = {{0.001, 1.001}, {0.5, 0.993}, {1.0, 0.382},
                                            {2.0, 0.189}, {20.0, 0.363}};
-  for (const auto& [xi, c] : c22) {
+  for (const auto& pair_ : c22) {
+    const double xi = pair_.first, c = pair_.second;
     CAPTURE(xi);
     CHECK(near(solve_section(semi, omega_of(xi), rho, g).sway.added_mass / c_ref, c, 1e-3));
   }
@@ -322,7 +324,8 @@ TEST_CASE("ch03: limits of high and low frequency") {
   }
   // omega -> 0: heave wave ratio -> 2 xi_b (source of strength B ydot); the correction is
   // O(xi ln xi), so at xi = 1e-4 the ratio/(2 xi) - 1 must be below 1e-2 and shrinking.
-  for (const auto& [h0, sigma] : {std::pair{1.0, pi / 4.0}, std::pair{0.6, 0.8}, std::pair{2.0, 0.9}}) {
+  for (const auto& pair_ : {std::pair{1.0, pi / 4.0}, std::pair{0.6, 0.8}, std::pair{2.0, 0.9}}) {
+    const double h0 = pair_.first, sigma = pair_.second;
     const LewisForm f = form_of(h0, sigma);
     const double e3 = std::fabs(solve_section(f, omega_of(1e-3), rho, g).heave.wave_amplitude_ratio / 2e-3 - 1.0);
     const double e4 = std::fabs(solve_section(f, omega_of(1e-4), rho, g).heave.wave_amplitude_ratio / 2e-4 - 1.0);

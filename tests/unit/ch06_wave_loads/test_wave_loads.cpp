@@ -96,7 +96,8 @@ TEST_CASE("ch06: finite depth tends to deep water for kh > pi") {
   const auto deep = run(test::wigley_deck(3, 0.3, 0.1875, base));
   const double k = 4.5 * 4.5 / 9.81;
   const double zs = deep.c.ship.rho * deep.c.ship.g * deep.c.ship.hydrostatics.waterplane_area;
-  for (auto [kh, tol] : {std::pair{2.0 * pi, 1e-4}, std::pair{pi, 1e-2}}) {
+  for (const auto& pair_ : {std::pair{2.0 * pi, 1e-4}, std::pair{pi, 1e-2}}) {
+    const double kh = pair_.first, tol = pair_.second;
     const auto fin = run(test::wigley_deck(3, 0.3, 0.1875, base + fmt::format("WATER_DEPTH {}\n", kh / k)));
     for (std::size_t h = 0; h < 2; ++h)
       for (Dof d : {Dof::surge, Dof::heave, Dof::pitch, Dof::sway, Dof::roll}) {

@@ -182,8 +182,9 @@ TEST_CASE("ch11: green water against a hand calculation") {
   CHECK(e.per_hour == doctest::Approx(46.25176).epsilon(1e-6));
   // Effective freeboard <= 0: the deck is wet in the mean, P = 1.
   CHECK(ch11::green_water(s, 0.4, 0.5, 1.0).probability == 1.0);
-  // Static swell-up (recalled Tasaki form): 0.75 * (20/30) * (15 kn = 7.716667 m/s)^2 / 9.81 = 3.035 m.
-  CHECK(ch11::static_swell_up({}, 20.0, 30.0, 15.0 * knot, 9.81) == doctest::Approx(3.035012).epsilon(1e-6));
+  // Static swell-up, default (Tasaki as quoted for SEAWAY): 0.75 (B/L_E) V^2/(2g)
+  //   = 0.75 * (20/30) * (15 kn = 7.716667 m/s)^2 / (2 * 9.81) = 1.517506 m.
+  CHECK(ch11::static_swell_up({}, 20.0, 30.0, 15.0 * knot, 9.81) == doctest::Approx(1.517506).epsilon(1e-6));
   // Length of entrance: FP at 100 m, the foremost station with 98 % of the largest breadth at 70 m.
   const std::vector<double> x{0, 10, 50, 70, 85, 100}, b{2, 9, 10, 9.9, 6, 0};
   CHECK(ch11::entrance_length(x, b, 100.0) == doctest::Approx(30.0));

@@ -64,8 +64,8 @@ TEST_CASE("deck: unknown keyword gets a did-you-mean and all errors are reported
 
 TEST_CASE("deck: reserved keywords are rejected with the chapter they serve") {
   Diagnostics diag;
-  parse(with("CUTS 10 20\n"), diag);  // SPECTRUM (the earlier example) is implemented now (ch.10)
-  CHECK(diag.render().find("keyword CUTS is reserved for ch.8") != std::string::npos);
+  parse(with("SECTION_METHOD LEWIS\n"), diag);  // CUTS (the earlier example) is implemented now (ch.8)
+  CHECK(diag.render().find("keyword SECTION_METHOD is reserved for ch.3") != std::string::npos);
 }
 
 TEST_CASE("deck: OMEGA_RANGE includes its end point") {

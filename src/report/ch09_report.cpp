@@ -1,0 +1,80 @@
+// report/ch09_report.cpp — "9. ADDED RESISTANCE IN REGULAR WAVES" and added_resistance.csv.
+#include <fmt/format.h>
+
+#include "core/constants.hpp"
+#include "report/report.hpp"
+#include "report/table.hpp"
+
+namespace seastrip::report {
+
+namespace {
+const std::string double_rule = std::string(100, '=') + "\n";
+}
+
+std::string ch09_part(const Results& r) {
+  const auto& ar = r.added_resistance;
+  std::string out =
+      "\n" + double_rule + " 9. ADDED RESISTANCE IN REGULAR WAVES (report 815, ch.9)\n" + double_rule;
+  out += fmt::format(
+      "\n Mean added resistance per unit wave amplitude squared, R_AW/zeta_a^2 [N/m2] (> 0: extra resistance),\n"
+      " and SIGMA = R_AW/(rho g zeta_a^2 B^2/L), rho g B^2/L = {:.6g} N/m2.\n"
+      " RE: radiated energy method (Gerritsma & Beukelman 1972), vertical part RE_V and lateral part RE_LAT\n"
+      "     (oblique extension{}): R_AW = -(k cos mu/(2 omega_e)) int [b_zz' V_za^2 + b_yy' V_ya^2] dx.\n"
+      " IP: integrated pressure method (Boese 1970): waterline part IP_WL = -(rho g/2) int s_a^2 dy_w/dx dx,\n"
+      "     pitch part IP_TH = (1/2) rho nabla omega_e^2 z_a theta_a cos(eps_z - eps_theta).\n"
+      " FLAGS (the value is still printed; it is always finite):\n"
+      "   S   lambda/L < {:.3g}: both methods miss the reflection of short waves and under-predict R_AW.\n"
+      "   V0  zero speed: the radiated energy method has no diffraction part (outside its basis); use IP.\n"
+      "   WE  |omega_e| < {:.4g} rad/s (following seas, omega_e -> 0): coefficients and the factor 1/omega_e of RE\n"
+      "       use the floor; RE there is not reliable (it changes sign through omega_e = 0).\n"
+      "   F   following and stern-quartering seas with speed (cos mu > 0): RE applies the damping at the low\n"
+      "       omega_e to the orbital velocity of the shorter wave; RE is not reliable there; use IP.\n"
+      " Beam seas: RE = 0 by construction (cos mu = 0).\n",
+      ar.scale, ar.lateral ? ", included" : ", switched off", ar.short_wave_ratio, ar.omega_e_floor);
+  const Table t({{"OMEGA", "rad/s", 8, 4, 'F'},
+                 {"OMEGA_E", "rad/s", 9, 4, 'F'},
+                 {"L/LPP", "-", 8, 3, 'F'},
+                 {"RE R_AW", "N/m2", 12, 4, 'E'},
+                 {"RE SIGMA", "-", 10, 4, 'F'},
+                 {"RE_V", "-", 9, 4, 'F'},
+                 {"RE_LAT", "-", 9, 4, 'F'},
+                 {"IP R_AW", "N/m2", 12, 4, 'E'},
+                 {"IP SIGMA", "-", 10, 4, 'F'},
+                 {"IP_WL", "-", 9, 4, 'F'},
+                 {"IP_TH", "-", 9, 4, 'F'},
+                 {"FLAGS", "", 10, 0, 'S'}});
+  for (std::size_t s = 0; s < ar.n_speeds(); ++s)
+    for (std::size_t h = 0; h < ar.n_headings(); ++h) {
+      out += fmt::format("\n SPEED {:.4f} m/s (Fn = {:.4f})   WAVE HEADING {:.1f} deg   (SIGMA parts: RE_V, RE_LAT, "
+                         "IP_WL, IP_TH)\n",
+                         ar.speeds_ms[s], ar.froude[s], rad_to_deg(ar.headings_rad[h]));
+      out += t.header();
+      for (std::size_t w = 0; w < ar.n_frequencies(); ++w) {
+        const auto& e = ar.at(s, h, w);
+        const double lam = 2.0 * pi / ar.wave_numbers[w] / ar.lpp;
+        out += t.row({ar.omegas[w], ar.omega_e[ar.flat(s, h, w)], lam, e.radiated_energy(),
+                      e.radiated_energy() / ar.scale, e.radiated_vertical / ar.scale, e.radiated_lateral / ar.scale,
+                      e.integrated_pressure(), e.integrated_pressure() / ar.scale,
+                      e.pressure_waterline / ar.scale, e.pressure_pitch / ar.scale, ch09::flag_codes(e.flags)});
+      }
+    }
+  return out;
+}
+
+std::string added_resistance_csv(const Results& r) {
+  // R_aw/zeta_a^2 [N/m^2] (raw_per_za2) and sigma_aw = R_aw/(rho g zeta_a^2 B^2/L) [-] of each method;
+  // omega_e signed [rad/s]; wave_length [m]. Validity flags are printed in the report part (ch.9).
+  std::string out = "speed_ms,heading_deg,omega,omega_e,wave_length,method,raw_per_za2,sigma_aw\n";
+  const auto& ar = r.added_resistance;
+  for (std::size_t s = 0; s < ar.n_speeds(); ++s)
+    for (std::size_t h = 0; h < ar.n_headings(); ++h)
+      for (std::size_t w = 0; w < ar.n_frequencies(); ++w)
+        for (ch09::Method m : ch09::all_methods)
+          out += fmt::format("{},{},{},{},{},{},{},{}\n", csv_number(ar.speeds_ms[s]),
+                             csv_number(rad_to_deg(ar.headings_rad[h])), csv_number(ar.omegas[w]),
+                             csv_number(ar.omega_e[ar.flat(s, h, w)]), csv_number(2.0 * pi / ar.wave_numbers[w]),
+                             ch09::name(m), csv_number(ar.per_za2(m, s, h, w)), csv_number(ar.sigma(m, s, h, w)));
+  return out;
+}
+
+}  // namespace seastrip::report

@@ -1,0 +1,176 @@
+// ch08: shear forces, bending and torsional moments [R815 ch.8; theory ch08 "Checks for tests"].
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <string>
+
+#include <fmt/format.h>
+
+#include "ch06_wave_loads/ch06_wave_loads.hpp"
+#include "ch08_structural_loads/ch08_structural_loads.hpp"
+#include "core/constants.hpp"
+#include "deck/parse.hpp"
+#include "pipeline.hpp"
+
+using namespace seastrip;
+
+namespace {
+
+Results run_text(const std::string& text) {
+  Diagnostics diag;
+  const deck::Deck d = deck::read_deck_from_text("test.dat", text, diag);
+  if (diag.n_errors() > 0) throw std::runtime_error(diag.render());
+  return run_case(d, diag);
+}
+
+/// Box barge L x B x T with n stations (transom ends), uniform mass at height zg unless `mass` is given.
+std::string barge(double L, double B, double T, int n, const std::string& extra) {
+  std::string d = fmt::format("TITLE box\nDENSITY 1025\nLPP {}\nBREADTH {}\nDRAUGHT {}\n", L, B, T);
+  for (int i = 0; i < n; ++i)
+    d += fmt::format("STATION {:.6f} 0 0 {} 0 {} {}\n", L * i / (n - 1.0), 0.5 * B, 0.5 * B, T);
+  return d + extra;
+}
+
+double max_abs(const std::vector<double>& v) {
+  double m = 0.0;
+  for (double x : v) m = std::max(m, std::abs(x));
+  return m;
+}
+
+}  // namespace
+
+TEST_CASE("ch08: the loads vanish just forward of the bow for every deck in decks/") {
+  // The sectional loads are the very integrands of ch.5/ch.6 and the inertia integrals equal the
+  // mass matrix of ch.7, so the resultant over the whole ship is the residual of the ch.7 solve:
+  // round-off, ~1e-15 of rho g nabla (forces) and rho g nabla L (moments). 1e-10 leaves room for
+  // the conditioning of the 6x6 solve (ch.7 accepts scaled residuals up to 30 eps).
+  const std::filesystem::path root = std::filesystem::path(SEASTRIP_SOURCE_DIR) / "decks";
+  int n_decks = 0;
+  for (const auto& dir : std::filesystem::directory_iterator(root)) {
+    if (!dir.is_directory()) continue;
+    const auto path = dir.path() / (dir.path().filename().string() + ".dat");
+    if (!std::filesystem::exists(path)) continue;
+    CAPTURE(path.string());
+    Diagnostics diag;
+    deck::Deck d = deck::read_deck(path.string(), diag);
+    REQUIRE(diag.n_errors() == 0);
+    d.output_parts = {{"loads"}, {}, true};
+    const Results r = run_case(d, diag);
+    const auto& L = r.structural_loads;
+    REQUIRE(!L.empty());
+    MESSAGE(fmt::format("{}: closure force {:.2e}, moment {:.2e}", path.filename().string(), L.max_closure_force(),
+                        L.max_closure_moment()));
+    // Round-off closure (1e-10 of the scale) for every deck, also with WAVE_AMPLITUDE: ch.7 stores
+    // the roll amplitude of its last solve, so ch.8 applies exactly the viscous roll damping used.
+    CHECK(L.max_closure_force() < 1e-10);
+    CHECK(L.max_closure_moment() < 1e-10);
+    // Still water: both ends free.
+    const auto& sw = L.still_water;
+    CHECK(std::abs(sw.shear.back()) < 1e-10 * L.force_scale);
+    CHECK(std::abs(sw.bending.back()) < 1e-10 * L.moment_scale);
+    ++n_decks;
+  }
+  CHECK(n_decks >= 4);
+}
+
+TEST_CASE("ch08: a uniform box barge with uniform weight has no still-water loads") {
+  // Buoyancy rho g A and weight g m' are equal at every x: D = M = 0 to round-off (1e-12 of scale).
+  const double mass_t = 1.025 * 100 * 20 * 5;
+  const auto r = run_text(barge(100, 20, 5, 21, fmt::format("KG 4\nGYRADII 7 28.8675 28.8675\nHEADINGS 180\n"
+                                                            "OMEGA 0.5\nMASS_DISTRIBUTION 0 100 {} 50 4 7\n",
+                                                            mass_t)));
+  const auto& L = r.structural_loads;
+  CHECK(max_abs(L.still_water.shear) < 1e-12 * L.force_scale);
+  CHECK(max_abs(L.still_water.bending) < 1e-12 * L.moment_scale);
+  CHECK(std::abs(L.still_water.trim) < 1e-12);
+}
+
+TEST_CASE("ch08: still water hand calculation: weight at the ends hogs the barge") {
+  // Barge 100 x 20 x 5 m, buoyancy rho g A per metre (A = 100 m^2); half the mass on 0..10 m, half
+  // on 90..100 m: q = rho g A (1 - 5) on the end intervals, rho g A between.
+  // M(50) = rho g A [int_0^50 (50 - x) dx - 5 int_0^10 (50 - x) dx] = rho g A (1250 - 2250)
+  //       = -1000 rho g A (hogging, theory ch08 check 5); D(50) = 0 by symmetry.
+  const double half_t = 0.5 * 1.025 * 100 * 20 * 5;
+  const auto r = run_text(barge(100, 20, 5, 21, fmt::format("KG 4\nGYRADII 7 45 45\nHEADINGS 180\nOMEGA 0.5\n"
+                                                            "MASS_DISTRIBUTION 0 10 {0} 5 4 7\n"
+                                                            "MASS_DISTRIBUTION 90 100 {0} 95 4 7\n",
+                                                            half_t)));
+  const auto& sw = r.structural_loads.still_water;
+  const double rgA = 1025.0 * 9.81 * 100.0;
+  REQUIRE(sw.x[10] == doctest::Approx(50.0));
+  CHECK(sw.bending[10] == doctest::Approx(-1000.0 * rgA).epsilon(1e-9));
+  CHECK(std::abs(sw.shear[10]) < 1e-9 * rgA * 100.0);
+  // D(10) = rho g A (10 - 50) = -40 rho g A.
+  CHECK(sw.shear[2] == doctest::Approx(-40.0 * rgA).epsilon(1e-9));
+}
+
+TEST_CASE("ch08: head seas give no lateral loads and no torsion") {
+  // Port-starboard symmetry: the antisymmetric motions and wave loads vanish (sin(k y sin 180 deg)
+  // is 1e-16 k y), so the lateral loads are round-off: 1e-12 of rho g nabla (L).
+  const auto r = run_text(barge(100, 20, 5, 21, "KG 6\nGYRADII 7 25 25\nSPEEDS MS 0 5\nHEADINGS 180\n"
+                                                "OMEGA 0.3 0.5 0.7 0.9\nOUTPUT loads\n"));
+  const auto& L = r.structural_loads;
+  double vert = 0.0;
+  for (const auto& v : L.values) {
+    CHECK(std::abs(v[2]) < 1e-12 * L.force_scale);
+    CHECK(std::abs(v[3]) < 1e-12 * L.moment_scale);
+    CHECK(std::abs(v[4]) < 1e-12 * L.moment_scale);
+    vert = std::max(vert, std::abs(v[1]));
+  }
+  CHECK(vert > 1e-4 * L.moment_scale);  // the vertical loads are not trivially zero
+}
+
+TEST_CASE("ch08: long head waves: midship bending of a uniform barge -> -F0 k^2 L^4 / 384 (hand calculation)") {
+  // Uniform box, uniform weight, KG at the centroid of the section (z_b' - z_G = 0: no lever of
+  // the longitudinal loads), V = 0, lambda = 40 L (omega = 0.124 rad/s, k L = 0.157).
+  // All sectional coefficients are uniform, so the motion-dependent loads (radiation, restoring,
+  // inertia) are linear in x, and the wave load is F0 E(x), E = exp(i k x) (head seas, x from G).
+  // Heave and pitch take up the constant and linear parts; what is left is the curvature,
+  // q = F0 (-k^2/2)(x^2 - L^2/12), plus odd terms that give no moment at x = 0. By hand:
+  //   M(0) = int_{-L/2}^0 (0 - x) q dx = -F0 (k^2/2)(L^4/64 - L^4/96) = -F0 k^2 L^4 / 384.
+  // With F0 ~ rho g B: 1025*9.81*20*(2 pi/4000)^2*1e8/384 = 1.29e5 N m/m; F0 itself (FK depth factor
+  // e^{-kT}, diffraction -k M33'/(rho B) ~ 3 %) is taken from ch.6's sectional load at midship.
+  // Neglected: the x^4 term, (kL)^2/60 = 4e-4 of M(0); the 41-station Simpson rule is exact for
+  // the quadratic. Tolerance 0.3 %.
+  const double L = 100, B = 20, T = 5;
+  const double mass_t = 1.025 * L * B * T;
+  const auto r = run_text(barge(L, B, T, 41, fmt::format("KG 2.5\nGYRADII 7 28.8675 28.8675\nHEADINGS 180\n"
+                                                         "LAMBDA_L 40\nCUTS 50\n"
+                                                         "MASS_DISTRIBUTION 0 100 {} 50 2.5 7\n",
+                                                         mass_t)));
+  const auto& Ld = r.structural_loads;
+  REQUIRE(Ld.n_cuts() == 1);
+  const double k = r.rao.wave_numbers[0];
+  const auto wave = ch06::sectional_wave_loads(r.ship, r.lewis, r.conditions.water_depth, r.coefficients.at(0, 0, 0),
+                                               0.0, pi, r.rao.omegas[0], {});
+  const std::complex<double> F0 = wave[20](2);  // station 21 at x = 50 m = G: E = 1
+  CHECK(std::abs(F0) == doctest::Approx(1025.0 * 9.81 * B).epsilon(0.05));
+  const std::complex<double> expected = -F0 * k * k * std::pow(L, 4) / 384.0;
+  const auto& v = Ld.at(0, 0, 0, 0);
+  CHECK(std::abs(v[1] - expected) < 3e-3 * std::abs(expected));
+  // Crest at G (phase 0): excess buoyancy amidships hogs the barge, M < 0: phase ~180 deg.
+  CHECK(std::abs(std::abs(std::arg(v[1])) - pi) < 0.05);
+  // Midship shear: only the odd part, i k^3 x^3 terms: |D(0)| L << |M(0)|.
+  CHECK(std::abs(v[0]) * L < 0.2 * std::abs(v[1]));
+}
+
+TEST_CASE("ch08: an inconsistent MASS_DISTRIBUTION is an error, a small difference a warning") {
+  const double mass_t = 1.025 * 100 * 20 * 5;
+  Diagnostics diag;
+  const std::string base = barge(100, 20, 5, 21, "KG 4\nGYRADII 7 25 25\nHEADINGS 180\nOMEGA 0.5\n");
+  const deck::Deck bad = deck::read_deck_from_text("t.dat", base + fmt::format("MASS_DISTRIBUTION 0 100 {} 50 4 7\n",
+                                                                                0.9 * mass_t),
+                                                   diag);
+  REQUIRE(diag.n_errors() == 0);
+  CHECK_THROWS_AS(run_case(bad, diag), CalcError);
+  CHECK(diag.n_errors() == 1);
+  Diagnostics diag2;
+  const deck::Deck near = deck::read_deck_from_text(
+      "t.dat", base + fmt::format("MASS_DISTRIBUTION 0 100 {} 50.2 4.05 7\n", 1.002 * mass_t), diag2);
+  const Results r = run_case(near, diag2);
+  CHECK(diag2.n_errors() == 0);
+  CHECK(diag2.render().find("linear correction") != std::string::npos);
+  CHECK(r.structural_loads.max_closure_moment() < 1e-10);
+  CHECK(r.structural_loads.max_closure_force() < 1e-10);
+}
