@@ -1,6 +1,7 @@
 // main.cpp — the command line only: arguments -> read deck -> run_case -> report -> exit code.
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <unistd.h>
 #include <exception>
@@ -14,9 +15,12 @@
 #include "cli/section_tool.hpp"
 #include "cli/template.hpp"
 #include "core/error.hpp"
+#include "core/parallel.hpp"
 #include "deck/keywords.hpp"
 #include "deck/parse.hpp"
 #include "pipeline.hpp"
+#include "report/export_wamit.hpp"  // --export wamit
+#include "report/plots.hpp"         // --plots
 #include "report/report.hpp"
 
 namespace {
@@ -25,7 +29,7 @@ using namespace seastrip;
 namespace fs = std::filesystem;
 
 const char* usage_text =
-    "usage: seastrip DECK... [--out DIR] [--check] [--reproducible] [--quiet]\n"
+    "usage: seastrip DECK... [--out DIR] [--check] [--reproducible] [--quiet] [--plots] [--export wamit]\n"
     "       seastrip batch LIST [--out DIR] [options]      (LIST: one deck path per line)\n"
     "       seastrip template [FILE]                       (a commented starter deck)\n"
     "       seastrip section --breadth B --draught T --area-coefficient S --omega LIST [options]\n"
@@ -40,6 +44,12 @@ const char* usage_text =
     "  --check           read and check the deck only; compute nothing, write nothing\n"
     "  --reproducible    omit version and date from the report banner (for golden outputs)\n"
     "  --quiet           print errors only\n"
+    "  --threads N       worker threads (default: all cores); results are identical for any N\n"
+    "  --timing          print the wall time of each chapter on stderr\n"
+    "  --plots           also write figures (gnuplot data + scripts, PNG and SVG when gnuplot is on PATH)\n"
+    "                    into DIR/plots/\n"
+    "  --export wamit    also write the zero-speed results as WAMIT files <deck>.1 .3 .4 .hst (ULEN = 1 m)\n"
+    "                    and rao_export.csv (see manual/outputs_and_exports.md)\n"
     "  section ...       2-D coefficients of one Lewis section as CSV (seastrip section --help)\n"
     "  --deck-reference  print the deck keyword reference (Markdown)\n"
     "\n"
@@ -52,6 +62,10 @@ struct Args {
   bool check = false;
   bool reproducible = false;
   bool quiet = false;
+  bool plots = false;         ///< --plots
+  std::string export_format;  ///< --export (only "wamit")
+  int threads = 0;            ///< --threads; 0: all cores
+  bool timing = false;        ///< --timing
 };
 
 Args parse_args(const std::vector<std::string>& a, bool require_deck = true) {
@@ -67,6 +81,22 @@ Args parse_args(const std::vector<std::string>& a, bool require_deck = true) {
       args.reproducible = true;
     } else if (w == "--quiet" || w == "-q") {
       args.quiet = true;
+    } else if (w == "--timing") {
+      args.timing = true;
+    } else if (w == "--threads" || w == "-j") {
+      if (i + 1 >= a.size()) throw UsageError("--threads expects a number of threads (1 or more)");
+      const std::string& v = a[++i];
+      char* end = nullptr;
+      const long n = std::strtol(v.c_str(), &end, 10);
+      if (end == v.c_str() || *end != '\0' || n < 1 || n > 256)
+        throw UsageError(fmt::format("--threads expects a number of threads from 1 to 256; got \"{}\"", v));
+      args.threads = static_cast<int>(n);
+    } else if (w == "--plots") {
+      args.plots = true;
+    } else if (w == "--export") {
+      if (i + 1 >= a.size() || a[i + 1] != "wamit")
+        throw UsageError(fmt::format("--export expects a format: wamit{}", i + 1 < a.size() ? "; got \"" + a[i + 1] + "\"" : ""));
+      args.export_format = a[++i];
     } else if (!w.empty() && w[0] == '-') {
       throw UsageError(fmt::format("unknown option \"{}\" (see seastrip --help)", w));
     } else {
@@ -101,14 +131,49 @@ int run_deck(const std::string& path, const fs::path& out_dir, const Args& args)
     if (!args.quiet) std::printf("seastrip: %s: deck is valid (%zu stations)\n", path.c_str(), ship.n_sections());
     return 0;
   }
+  if (!args.export_format.empty()) {
+    const std::string problem = report::wamit_export_problem(deck);
+    if (!problem.empty()) throw UsageError(fmt::format("{}: {}", path, problem));
+  }
   report::prepare_output_dir(out_dir);  // fail before computing
 
-  const Results results = run_case(deck, diag);
+  std::vector<std::pair<std::string, double>> timings;
+  RunOptions run_options;
+  run_options.threads = resolve_threads(args.threads);
+  run_options.timings = args.timing ? &timings : nullptr;
+  const Results results = run_case(deck, diag, run_options);
   report::ReportOptions options;
   options.reproducible = args.reproducible;
   options.deck_name = stem;
-  const auto files = report::render_outputs(results, deck, diag, options);
+  auto files = report::render_outputs(results, deck, diag, options);
+  if (!args.export_format.empty()) {  // --export wamit
+    for (auto& f : report::render_wamit(results, stem)) files.push_back(std::move(f));
+    files.push_back({"rao_export.csv", report::rao_export_csv(results)});
+  }
   report::write_atomically(out_dir, files);
+  if (args.timing) {
+    double total = 0.0;
+    for (const auto& [chapter, seconds] : timings) {
+      std::fprintf(stderr, "seastrip: timing: %-34s %9.4f s\n", chapter.c_str(), seconds);
+      total += seconds;
+    }
+    std::fprintf(stderr, "seastrip: timing: %-34s %9.4f s (%u thread%s)\n", "total (ch.2-11)", total,
+                 run_options.threads, run_options.threads == 1 ? "" : "s");
+  }
+  if (args.plots) {  // --plots: data and scripts, then gnuplot when it is on PATH
+    const auto plots = report::render_plots(results, options);
+    report::prepare_output_dir(out_dir / "plots");
+    report::write_atomically(out_dir / "plots", plots);
+    if (report::gnuplot_available()) {
+      const auto run = report::run_gnuplot(out_dir / "plots", plots);
+      if (run.failed > 0)
+        std::fprintf(stderr, "seastrip: note: gnuplot failed on %d of %d figures; see %s\n", run.failed, run.scripts,
+                     (out_dir / "plots" / "gnuplot.log").string().c_str());
+    } else if (!args.quiet) {
+      std::fprintf(stderr, "seastrip: note: gnuplot is not on PATH; to draw the figures: cd %s && gnuplot *.gp\n",
+                   (out_dir / "plots").string().c_str());
+    }
+  }
   if (!args.quiet) {
     std::fputs(diag.render().c_str(), stderr);
     std::printf("seastrip: report written to %s\n", (out_dir / (stem + ".out")).string().c_str());

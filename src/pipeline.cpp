@@ -1,6 +1,8 @@
 // pipeline.cpp — one call per Report 815 chapter, in report order; no hidden steps.
 #include "pipeline.hpp"
 
+#include <chrono>
+
 #include "core/constants.hpp"
 
 namespace seastrip {
@@ -59,33 +61,41 @@ std::vector<ch10::SeaStateSpec> sea_states(const deck::Deck& deck) {
   return out;
 }
 
-/// ch.11: statistics of the six motions of G and green water / slamming at the POINTs (a point
-/// above the still-water line counts green water, one below it slamming).
-ch11::Statistics statistics_of_motions(const deck::Deck& deck, const ch02::Ship& ship, const ch02::Conditions& cond,
-                                       const ch07::Rao& rao, const ch07::PointMotions& pm,
-                                       const std::vector<ch10::WaveSpectrum>& spectra) {
+/// ch.11: statistics of every response (motions of G with velocities and accelerations, POINTs,
+/// loads when ch.8 ran), mean added resistance, green water / slamming at the POINTs (a point above
+/// the still-water line counts green water, one below it slamming), roll linearised per sea state.
+ch11::Statistics statistics_of_run(const deck::Deck& deck, const ch02::Ship& ship, const ch02::Conditions& cond,
+                                   const ch05::ShipCoefficients& coefficients, const ch06::WaveLoads& wave_loads,
+                                   const ch07::MotionOptions& motion, const ch07::Rao& rao,
+                                   const ch07::PointMotions& pm, const ch08::StructuralLoads& loads,
+                                   const ch09::AddedResistance& added_resistance,
+                                   const std::vector<ch10::WaveSpectrum>& spectra) {
   if (spectra.empty()) return {};
   const ch11::Water water{ship.g, cond.water_depth};
-  ch11::Statistics st = ch11::statistics(ch11::motion_transfer_functions(rao), spectra, water);
-  if (pm.points.empty()) return st;
+  ch11::RunInputs in;
+  in.ship = &ship;
+  in.rao = &rao;
+  in.points = pm.points;
+  in.loads = &loads;
+  in.added_resistance = &added_resistance;
+  in.roll = {&coefficients, &wave_loads, motion};
+  in.omega_e_floor = coefficients.omega_e_floor;
   std::vector<double> x, b;
   for (const auto& s : ship.sections) {
     x.push_back(s.x);
     b.push_back(s.breadth);
   }
-  ch11::EventOptions o;
+  ch11::EventOptions& o = in.event_options;
   o.swell = {deck.swell_up.value[0], deck.swell_up.value[1]};
   o.breadth = ship.breadth;
   o.entrance_length = ch11::entrance_length(x, b, ship.lpp);
   o.critical_velocity = ch11::ochi_critical_velocity(ship.lpp, ship.g, deck.slam_threshold.value);
-  std::vector<ch11::EventSite> sites;
   for (const auto& p : pm.points) {
     const bool above = p.z > ship.draught;
-    sites.push_back({p.name, p.x, above ? p.z - ship.draught : ship.draught - p.z, above,
-                     above && p.x >= ship.lpp - o.entrance_length});
+    in.sites.push_back({p.name, p.x, above ? p.z - ship.draught : ship.draught - p.z, above,
+                        above && p.x >= ship.lpp - o.entrance_length});
   }
-  st.events = ch11::events(ch11::relative_motion_transfer_functions(rao, pm), sites, spectra, water, o);
-  return st;
+  return ch11::run_statistics(in, spectra, water);
 }
 // ---- end ch.10-11 ----
 // ---- ch.8 (structural loads) ----
@@ -109,44 +119,73 @@ ch08::Options ch08_options(const deck::Deck& deck, const ch06::Options& wave, co
   return o;
 }
 // ---- end ch.8 ----
+/// Wall time of each chapter, for `--timing` and the benchmark (bookkeeping only).
+struct ChapterClock {
+  std::vector<std::pair<std::string, double>>* out;
+  std::chrono::steady_clock::time_point last = std::chrono::steady_clock::now();
+  void lap(const char* chapter) {
+    if (out == nullptr) return;
+    const auto now = std::chrono::steady_clock::now();
+    out->emplace_back(chapter, std::chrono::duration<double>(now - last).count());
+    last = now;
+  }
+};
+
 }  // namespace
 
-Results run_case(const deck::Deck& deck, Diagnostics& diag) {
+Results run_case(const deck::Deck& deck, Diagnostics& diag, const RunOptions& options) {
+  ChapterClock clock{options.timings};
   ch02::Ship ship = ch02::build_ship(deck, diag);                            // ch.2
   ch02::Conditions conditions = ch02::build_conditions(deck, ship, diag);    // ch.2
+  clock.lap("ch.2 ship and hydrostatics");
   std::vector<ch03::LewisForm> lewis = ch03::lewis_forms(ship, diag);        // ch.3 intro
   ch03::SectionCoefficients sections_2d =                                    // ch.3.2-3.4
-      ch03::section_coefficients(ship, lewis, conditions.frequencies.omegas, diag);
+      ch03::section_coefficients(ship, lewis, conditions.frequencies.omegas, diag, options.threads);
+  clock.lap("ch.3 2-D coefficients");
   ch04::ViscousDamping viscous =                                             // ch.4
       ch04::viscous_damping(ship, lewis, conditions.speeds, ch04_options(deck, ship), diag);
+  clock.lap("ch.4 viscous damping");
   ch05::Options ch05_options;                                                // ch.5 (deck: END_TERMS)
   ch05_options.end_terms = deck.end_terms.value;
+  ch05_options.threads = options.threads;
+  ch05_options.surge = deck.surge_longitudinal_lewis.value ? ch05::SurgeMethod::longitudinal_lewis
+                                                           : ch05::SurgeMethod::sargent_kaplan;
   ch05::ShipCoefficients coefficients = ch05::ship_coefficients(ship, lewis, conditions, ch05_options, diag);
+  clock.lap("ch.5 hydromechanic coefficients");
   ch06::Options ch06_options;                                                // ch.6 (deck: ORBITAL_VELOCITY)
   ch06_options.end_terms = deck.end_terms.value;
+  ch06_options.threads = options.threads;
   ch06_options.orbital = deck.orbital_velocity.value == deck::OrbitalVelocity::equivalent_elevation
                              ? ch06::OrbitalVelocity::equivalent_elevation
                              : ch06::OrbitalVelocity::area_mean;
   ch06::WaveLoads wave_loads = ch06::wave_loads(ship, lewis, conditions, coefficients, ch06_options);
+  clock.lap("ch.6 wave loads");
   ch07::MotionOptions ch07_options;                                          // ch.7.1 (+ ch.4 damping)
   ch07_options.viscous = &viscous;
   ch07_options.wave_amplitude = deck.wave_amplitude.value;
+  ch07_options.threads = options.threads;
   ch07::Rao rao = ch07::motions(ship, coefficients, wave_loads, ch07_options);
   std::vector<ch07::PointOfInterest> points;                                // ch.7.2-7.3 (deck: POINT)
   for (const auto& p : deck.points) points.push_back({p.name, p.x, p.y, p.z});
   ch07::PointMotions point_motions = ch07::point_motions(ship, rao, points);
+  clock.lap("ch.7 motions");
   ch08::StructuralLoads structural_loads =                                   // ch.8 (structural loads)
       wants_loads(deck) ? ch08::structural_loads(ship, conditions, lewis, coefficients, rao,
                                                  ch08_options(deck, ch06_options, ch07_options.viscous), diag)
                         : ch08::StructuralLoads{};
+  clock.lap("ch.8 structural loads");
   ch09::Options ch09_options;                                                // ch.9 (deck: END_TERMS)
   ch09_options.end_terms = deck.end_terms.value;
   ch09::AddedResistance added_resistance =
       ch09::added_resistance(ship, lewis, conditions, coefficients, wave_loads, rao, ch09_options, diag);
+  clock.lap("ch.9 added resistance");
   std::vector<ch10::WaveSpectrum> spectra =                                  // ch.10
       ch10::wave_spectra(sea_states(deck), conditions.frequencies.omegas);
+  clock.lap("ch.10 wave spectra");
   ch11::Statistics statistics =                                              // ch.11
-      statistics_of_motions(deck, ship, conditions, rao, point_motions, spectra);
+      statistics_of_run(deck, ship, conditions, coefficients, wave_loads, ch07_options, rao, point_motions,
+                        structural_loads, added_resistance, spectra);
+  clock.lap("ch.11 statistics");
   return Results{std::move(ship),         std::move(conditions), std::move(lewis),
                  std::move(sections_2d),  std::move(viscous), std::move(coefficients), std::move(wave_loads),
                  std::move(rao),          std::move(point_motions), std::move(added_resistance),

@@ -1,6 +1,8 @@
 // pipeline.hpp — run_case(): the report's table of contents in code, one call per chapter.
 #pragma once
 
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "ch02_ship/ch02_ship.hpp"
@@ -35,6 +37,13 @@ struct Results {
 };
 
 /// Run the whole chain for a checked deck. Warnings go to diag; numerical failures throw CalcError.
-Results run_case(const deck::Deck& deck, Diagnostics& diag);
+/// How to run (never what to compute: that is the deck's).
+struct RunOptions {
+  unsigned threads = 1;  ///< worker threads; the results are byte-identical for any count
+  /// When set, the wall time of each chapter is appended here as (chapter, seconds).
+  std::vector<std::pair<std::string, double>>* timings = nullptr;
+};
+
+Results run_case(const deck::Deck& deck, Diagnostics& diag, const RunOptions& options = {});
 
 }  // namespace seastrip

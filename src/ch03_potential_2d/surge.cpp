@@ -2,6 +2,8 @@
 // PLACEHOLDER, see surge.hpp.
 #include "ch03_potential_2d/surge.hpp"
 
+#include "ch03_potential_2d/multipole.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -59,6 +61,25 @@ std::vector<double> surge_added_mass(const std::vector<double>& x, const std::ve
   if (norm <= 0.0) return m;
   for (std::size_t i = 0; i < x.size(); ++i) m[i] = m11 * slope[i] / norm;  // M11'(x) [R815 3.1]
   return m;
+}
+
+std::vector<double> surge_distribution(const std::vector<double>& x, const std::vector<double>& area) {
+  std::vector<double> slope = station_derivative(x, area);
+  for (double& s : slope) s = std::abs(s);
+  const double norm = trapezoid(x, slope);  // int |dA_s/dx| dx (= 2 A_M without transom)
+  std::vector<double> w(x.size(), 0.0);
+  if (norm <= 0.0) return w;
+  for (std::size_t i = 0; i < x.size(); ++i) w[i] = slope[i] / norm;
+  return w;
+}
+
+SurgeTotals surge_longitudinal_lewis(double lpp, double breadth, double draught, double cb, double omega,
+                                     double rho, double g) {
+  // R815 ch.3.1, alternative: the longitudinal profile (breadth L_pp, draught T, area C_B L_pp T)
+  // as a swaying Lewis section (ch.3.2, Tasai 1961); coefficients per unit breadth times B.
+  const LewisForm f = lewis_form(lpp, draught, cb * lpp * draught);
+  const SectionHydrodynamics h = solve_section(f, omega, rho, g);
+  return SurgeTotals{breadth * h.sway.added_mass, breadth * h.sway.damping};
 }
 
 std::vector<double> surge_damping(const std::vector<double>& x, const std::vector<double>& breadth,

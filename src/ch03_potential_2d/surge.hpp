@@ -1,10 +1,13 @@
 // ch03_potential_2d/surge.hpp — Report 815 ch.3.1: sectional surge added mass and damping.
 //
-// PLACEHOLDER (clearly marked) until the lead adds the report's own surge 2-D terms: the
-// total surge added mass of Sargent & Kaplan (1974) — Lamb's longitudinal added-mass factor
-// of the prolate spheroid with the ship's L/B — distributed over the length in proportion to
-// |dA_s/dx| [R815 ch.3.1], and the thin-ship potential surge damping of Kaplan & Jacobs (1960)
-// for the Haskind-equivalent section y_b(z) = (B_s/2)(1 - (|z|/D_s)^N), N = sigma_s/(1 - sigma_s).
+// Default method [R815 ch.3.1]: the total surge added mass of Sargent & Kaplan (1974) — Lamb's
+// longitudinal added-mass factor of the prolate spheroid with the ship's L/B — distributed over
+// the length in proportion to |dA_s/dx|, and the thin-ship potential surge damping of Kaplan &
+// Jacobs (1960) for the Haskind-equivalent section y_b(z) = (B_s/2)(1 - (|z|/D_s)^N),
+// N = sigma_s/(1 - sigma_s).
+// Alternative [R815 ch.3.1] (SURGE_METHOD LONGITUDINAL_LEWIS): the ship's longitudinal
+// "section" (breadth L_pp, draught T, area coefficient C_B) sways as a Lewis cylinder of ch.3.2;
+// its M22*, N22* per unit breadth times B give the total M11, N11, distributed likewise.
 //
 // Inputs: station positions x, sectional areas A_s, breadths B_s, draughts D_s, area
 // coefficients sigma_s, the total (L, B, volume), the frequency of oscillation omega.
@@ -37,5 +40,18 @@ std::vector<double> surge_added_mass(const std::vector<double>& x, const std::ve
 std::vector<double> surge_damping(const std::vector<double>& x, const std::vector<double>& breadth,
                                   const std::vector<double>& draught, const std::vector<double>& sigma,
                                   double omega, double rho, double g);
+
+/// Weights |dA_s/dx|_i / int |dA_s/dx| dx of the surge distribution [1/m] (zero if the areas are
+/// constant) [R815 ch.3.1].
+std::vector<double> surge_distribution(const std::vector<double>& x, const std::vector<double>& area);
+
+/// Total surge added mass and damping by the longitudinal Lewis section [R815 ch.3.1]:
+/// M11 = B M22*(L_pp, T, C_B; omega), N11 = B N22*(...) [kg, kg/s].
+struct SurgeTotals {
+  double added_mass = 0.0;  ///< M11 [kg]
+  double damping = 0.0;     ///< N11 [kg/s]
+};
+SurgeTotals surge_longitudinal_lewis(double lpp, double breadth, double draught, double cb, double omega,
+                                     double rho, double g);
 
 }  // namespace seastrip::ch03

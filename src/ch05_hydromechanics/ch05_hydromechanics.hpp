@@ -55,16 +55,24 @@ enum class EncounterMethod {
   direct,       ///< one multipole solve per section and distinct encounter frequency
 };
 
+/// Surge 2-D terms [R815 ch.3.1].
+enum class SurgeMethod {
+  sargent_kaplan,      ///< Sargent-Kaplan added mass, Kaplan-Jacobs thin-ship damping (default)
+  longitudinal_lewis,  ///< the longitudinal profile as a swaying Lewis section (report's alternative)
+};
+
 struct Options {
   bool end_terms = true;  ///< keep the transom terms [g M']_A^F of the strip integrals
   EncounterMethod method = EncounterMethod::interpolate;
   double nodes_per_log_unit = 12.0;  ///< table nodes per unit of ln(omega) [-]
   double floor_factor = 0.05;        ///< |omega_e| >= floor_factor * sqrt(g / L_pp) [-]
+  SurgeMethod surge = SurgeMethod::sargent_kaplan;  ///< SURGE_METHOD card
+  unsigned threads = 1;              ///< worker threads (results do not depend on the count)
 };
 
 /// Sectional (2-D, per metre) coefficients at one frequency, ship axes, roll about O [R815 ch.3].
 struct SectionValues {
-  double m11 = 0, n11 = 0;  ///< surge M11' [kg/m], N11' [kg/(m s)] (placeholder, surge.hpp)
+  double m11 = 0, n11 = 0;  ///< surge M11' [kg/m], N11' [kg/(m s)] (ch03/surge.hpp)
   double m22 = 0, n22 = 0;  ///< sway M22', N22'
   double m33 = 0, n33 = 0;  ///< heave M33', N33'
   double m44 = 0, n44 = 0;  ///< roll about O: M44' [kg m], N44' [kg m/s]
@@ -86,7 +94,8 @@ class SectionTable {
   const ch02::Ship* ship_;
   const std::vector<ch03::LewisForm>* forms_;
   Options options_;
-  std::vector<double> m11_;         // surge added mass, frequency independent
+  std::vector<double> m11_;         // surge added mass (Sargent-Kaplan), frequency independent
+  std::vector<double> surge_weights_;  // |dA/dx| / int |dA/dx| [1/m]
   std::vector<double> log_omega_;   // table nodes
   // [section][quantity][node]: value and spline second derivative; quantities m22 .. n42 (10)
   std::vector<std::vector<std::vector<double>>> value_, second_;

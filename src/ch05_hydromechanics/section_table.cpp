@@ -9,6 +9,7 @@
 #include <array>
 #include <cmath>
 
+#include "core/parallel.hpp"
 #include "ch03_potential_2d/surge.hpp"
 #include "ch05_hydromechanics/ch05_hydromechanics.hpp"
 
@@ -67,6 +68,7 @@ SectionTable::SectionTable(const ch02::Ship& ship, const std::vector<ch03::Lewis
     area[i] = ship.sections[i].area;
   }
   m11_ = ch03::surge_added_mass(x, area, ship.lpp, ship.breadth, ship.hydrostatics.volume, ship.rho);
+  surge_weights_ = ch03::surge_distribution(x, area);
   if (options.method == EncounterMethod::direct) return;
 
   omega_hi = std::max(omega_hi, omega_lo);
@@ -82,33 +84,45 @@ SectionTable::SectionTable(const ch02::Ship& ship, const std::vector<ch03::Lewis
 
   value_.assign(n_sec, std::vector<std::vector<double>>(n_quantities, std::vector<double>(log_omega_.size())));
   second_ = value_;
-  for (std::size_t i = 0; i < n_sec; ++i) {
-    if (forms[i].is_degenerate()) continue;  // all zero
+  // Independent per section (each writes only its own rows): parallel, deterministic.
+  parallel_for(n_sec, options.threads, [&](std::size_t i) {
+    if (forms[i].is_degenerate()) return;  // all zero
     for (std::size_t j = 0; j < log_omega_.size(); ++j) {
       const auto q = pack(ch03::solve_section(forms[i], std::exp(log_omega_[j]), ship.rho, ship.g));
       for (std::size_t c = 0; c < n_quantities; ++c) value_[i][c][j] = q[c];
     }
     for (std::size_t c = 0; c < n_quantities; ++c) second_[i][c] = spline_second(log_omega_, value_[i][c]);
-  }
+  });
 }
 
 std::vector<SectionValues> SectionTable::at(double omega) const {
   const auto& forms = *forms_;
   const std::size_t n_sec = forms.size();
   std::vector<SectionValues> out(n_sec);
-  // Surge placeholder [R815 ch.3.1]: M11' frequency independent, N11' closed form at omega.
-  std::vector<double> x(n_sec), b(n_sec), d(n_sec), s(n_sec);
-  for (std::size_t i = 0; i < n_sec; ++i) {
-    const auto& sec = ship_->sections[i];
-    x[i] = sec.x;
-    b[i] = sec.breadth;
-    d[i] = sec.draught;
-    s[i] = sec.area_coefficient;
-  }
-  const std::vector<double> n11 = ch03::surge_damping(x, b, d, s, omega, ship_->rho, ship_->g);
-  for (std::size_t i = 0; i < n_sec; ++i) {
-    out[i].m11 = m11_[i];
-    out[i].n11 = n11[i];
+  // Surge [R815 ch.3.1]: Sargent-Kaplan M11' (frequency independent) with the Kaplan-Jacobs N11'
+  // at omega, or the longitudinal Lewis section's M11, N11 at omega; both distributed by |dA/dx|.
+  if (options_.surge == SurgeMethod::longitudinal_lewis) {
+    const auto& h = ship_->hydrostatics;
+    const ch03::SurgeTotals t = ch03::surge_longitudinal_lewis(ship_->lpp, ship_->breadth, ship_->draught, h.cb,
+                                                               omega, ship_->rho, ship_->g);
+    for (std::size_t i = 0; i < n_sec; ++i) {
+      out[i].m11 = t.added_mass * surge_weights_[i];
+      out[i].n11 = t.damping * surge_weights_[i];
+    }
+  } else {
+    std::vector<double> x(n_sec), b(n_sec), d(n_sec), s(n_sec);
+    for (std::size_t i = 0; i < n_sec; ++i) {
+      const auto& sec = ship_->sections[i];
+      x[i] = sec.x;
+      b[i] = sec.breadth;
+      d[i] = sec.draught;
+      s[i] = sec.area_coefficient;
+    }
+    const std::vector<double> n11 = ch03::surge_damping(x, b, d, s, omega, ship_->rho, ship_->g);
+    for (std::size_t i = 0; i < n_sec; ++i) {
+      out[i].m11 = m11_[i];
+      out[i].n11 = n11[i];
+    }
   }
 
   if (options_.method == EncounterMethod::direct) {

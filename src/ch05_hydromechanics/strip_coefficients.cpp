@@ -8,6 +8,7 @@
 
 #include <fmt/format.h>
 
+#include "core/parallel.hpp"
 #include "ch05_hydromechanics/ch05_hydromechanics.hpp"
 #include "core/dof.hpp"
 #include "core/error.hpp"
@@ -206,8 +207,9 @@ ShipCoefficients ship_coefficients(const ch02::Ship& ship, const std::vector<ch0
     distinct.erase(std::unique(distinct.begin(), distinct.end(),
                                [](double p, double q) { return std::abs(p - q) <= 1e-12 * std::max(p, q); }),
                    distinct.end());
-    out.values[s].reserve(distinct.size());
-    for (const double we : distinct) {
+    out.values[s].resize(distinct.size());
+    parallel_for(distinct.size(), options.threads, [&](std::size_t d) {
+      const double we = distinct[d];
       EncounterCoefficients e = strip_coefficients(ship, table.at(we), out.speeds_ms[s], options);
       e.omega_e = we;
       e.floored = we <= out.omega_e_floor;
@@ -218,8 +220,8 @@ ShipCoefficients ship_coefficients(const ch02::Ship& ship, const std::vector<ch0
         where.speed_ms = out.speeds_ms[s];
         throw CalcError(where, "a ship coefficient is not finite");
       }
-      out.values[s].push_back(std::move(e));
-    }
+      out.values[s][d] = std::move(e);
+    });
     for (std::size_t h = 0; h < nh; ++h)
       for (std::size_t j = 0; j < nw; ++j) {
         const std::size_t f = out.flat(s, h, j);

@@ -50,6 +50,7 @@ struct Options {
   OrbitalVelocity orbital = OrbitalVelocity::area_mean;
   bool end_terms = true;  ///< as ch05::Options::end_terms
   int n_contour = 24;     ///< Gauss-Legendre points on the Lewis contour (keel to waterline)
+  unsigned threads = 1;   ///< worker threads (results do not depend on the count)
 };
 
 /// Froude-Krylov loads and equivalent orbital accelerations of one section, per unit wave

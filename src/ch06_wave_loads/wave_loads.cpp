@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 
+#include "core/parallel.hpp"
 #include "ch03_potential_2d/surge.hpp"
 #include "ch06_wave_loads/ch06_wave_loads.hpp"
 #include "core/constants.hpp"
@@ -139,12 +140,14 @@ WaveLoads wave_loads(const ch02::Ship& ship, const std::vector<ch03::LewisForm>&
   const std::vector<double> wt = ch05::length_weights(x);
   const double e_end = options.end_terms ? 0.0 : 1.0;  // 1: subtract the boundary terms
 
-  std::vector<SectionExcitation> exc(n);
-  std::vector<cd> E(n);
-  std::vector<double> m22(n), m33(n), m42(n);
-  for (std::size_t h = 0; h < nh; ++h) {
+  // Every (heading, frequency) is independent and writes only its own slots: parallel, deterministic.
+  parallel_for(nh * nw, options.threads, [&](std::size_t item) {
+    const std::size_t h = item / nw, j = item % nw;
+    std::vector<SectionExcitation> exc(n);
+    std::vector<cd> E(n);
+    std::vector<double> m22(n), m33(n), m42(n);
     const double mu = out.headings_rad[h];
-    for (std::size_t j = 0; j < nw; ++j) {
+    {
       const double omega = out.omegas[j];
       const double k = out.wave_numbers[j];
       // Speed-independent part: FK loads and orbital accelerations of every section.
@@ -209,7 +212,7 @@ WaveLoads wave_loads(const ch02::Ship& ship, const std::vector<ch03::LewisForm>&
         out.omega_e[f] = coefficients.encounter_frequency(s, h, j);
       }
     }
-  }
+  });
   return out;
 }
 

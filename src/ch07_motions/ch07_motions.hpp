@@ -81,11 +81,19 @@ struct MotionOptions {
   double wave_amplitude = 0.0;  ///< zeta_a [m] for the roll linearisation; 0: use ROLL_AMPLITUDE
   int max_iterations = 30;      ///< of the roll linearisation
   double tolerance = 1e-3;      ///< relative change of the roll amplitude that ends the iteration
+  unsigned threads = 1;         ///< worker threads (results do not depend on the count)
 };
 
 /// Solve the equations of motion for every speed, heading and frequency [R815 ch.7.1].
 Rao motions(const ch02::Ship& ship, const ch05::ShipCoefficients& coefficients, const ch06::WaveLoads& loads,
             const MotionOptions& options = {});
+
+/// The Rao of ONE speed and heading (indices into the loads' axes) with the viscous roll damping
+/// linearised at the fixed roll amplitude phi_a [rad] at every frequency, no iteration (irregular
+/// seas: ch.11 iterates phi_a to a statistical roll amplitude). Same equations as motions().
+Rao motions_at_roll_amplitude(const ch02::Ship& ship, const ch05::ShipCoefficients& coefficients,
+                              const ch06::WaveLoads& loads, const MotionOptions& options, std::size_t speed,
+                              std::size_t heading, double roll_amplitude);
 
 /// Solve one system; restrained modes zero. Throws CalcError (with `where`) if singular.
 Vector6cd solve_motion(const ch05::Matrix6d& mass, const ch05::EncounterCoefficients& c, double omega_e,

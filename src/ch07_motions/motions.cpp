@@ -11,6 +11,7 @@
 #include "core/constants.hpp"
 #include "core/dof.hpp"
 #include "core/error.hpp"
+#include "core/parallel.hpp"
 
 namespace seastrip::ch07 {
 
@@ -100,10 +101,11 @@ Rao motions(const ch02::Ship& ship, const ch05::ShipCoefficients& coefficients, 
   const ch04::ViscousDamping* viscous = options.viscous;
   const bool roll_free = ship.loading.free_modes[static_cast<std::size_t>(idx(Dof::roll))];
   const int i1 = idx(Dof::surge), i4 = idx(Dof::roll), i5 = idx(Dof::pitch);
-  for (std::size_t s = 0; s < rao.n_speeds(); ++s)
-    for (std::size_t h = 0; h < rao.n_headings(); ++h)
-      for (std::size_t w = 0; w < rao.n_frequencies(); ++w) {
-        const std::size_t f = rao.flat(s, h, w);
+  // Every (speed, heading, frequency) is independent and writes only its own slots.
+  std::vector<char> not_converged(n, 0);
+  const std::size_t nh = rao.n_headings(), nw = rao.n_frequencies();
+  parallel_for(n, options.threads, [&](std::size_t f) {
+        const std::size_t s = f / (nh * nw), h = (f / nw) % nh, w = f % nw;
         const double we = loads.omega_e[f];
         // In the floored band the equation is solved at the floor frequency with the sign of omega_e.
         const double we_eq = std::abs(we) < floor ? (we < 0.0 ? -floor : floor) : we;
@@ -116,7 +118,7 @@ Rao motions(const ch02::Ship& ship, const ch05::ShipCoefficients& coefficients, 
         if (viscous == nullptr) {
           rao.motion[f] = solve_motion(coefficients.mass, coefficients.at(s, h, w), we_eq, loads.force[f],
                                        ship.loading.free_modes, where, &rao.residual[f]);
-          continue;
+          return;
         }
         // Viscous surge damping (R815 ch.4.1), linearised about the ship speed, and its pitch coupling.
         ch05::EncounterCoefficients c = coefficients.at(s, h, w);
@@ -149,13 +151,14 @@ Rao motions(const ch02::Ship& ship, const ch05::ShipCoefficients& coefficients, 
           phi_a = done ? next : 0.5 * (phi_a + next);
           if (done) break;
           if (it >= options.max_iterations) {
-            ++rao.n_not_converged;
+            not_converged[f] = 1;
             break;
           }
         }
         rao.roll_amplitude[f] = roll_free ? used : 0.0;
         rao.roll_iterations[f] = it;
-      }
+  });
+  for (char c : not_converged) rao.n_not_converged += c != 0 ? 1u : 0u;
   return rao;
 }
 

@@ -14,6 +14,12 @@
 // heading, one speed) — any chapter's response can be fed in by a thin adapter; ch10
 // WaveSpectrum; Water (g, depth for the dispersion relation).
 // Outputs: ResponseStatistics, EventStatistics, Statistics (a flat table for the report).
+// A whole run (run_statistics, run_statistics.cpp): motions of G with velocities and accelerations,
+// point motions, felt accelerations, relative motion and velocity, ch.8 loads at the cuts, the mean
+// added resistance of both ch.9 methods, green water / slamming; the viscous roll damping linearised
+// per sea state at the significant roll amplitude (ch07::motions_at_roll_amplitude); surge, sway
+// and yaw without the band |omega_e| < max(ch05 floor, 2 pi/60 s) (following seas; the share of m0
+// in that band is reported for every response).
 // Method [theory ch11.1, recommended there]: every moment is integrated over the WAVE frequency,
 //   m_n = int |omega_e(omega)|^n |H(omega)|^2 S_zeta(omega) d omega,
 // which is exact for following and quartering seas where omega_e(omega) is not monotonic (no
@@ -39,7 +45,12 @@
 #include <string>
 #include <vector>
 
+#include "ch02_ship/ch02_ship.hpp"
+#include "ch05_hydromechanics/ch05_hydromechanics.hpp"
+#include "ch06_wave_loads/ch06_wave_loads.hpp"
 #include "ch07_motions/ch07_motions.hpp"
+#include "ch08_structural_loads/ch08_structural_loads.hpp"
+#include "ch09_added_resistance/ch09_added_resistance.hpp"
 #include "ch10_wave_spectra/ch10_wave_spectra.hpp"
 
 namespace seastrip::ch11 {
@@ -52,6 +63,10 @@ struct TransferFunction {
   std::vector<double> headings_rad;  ///< wave headings mu [rad]; 180 deg = head seas
   std::vector<double> omegas;        ///< wave frequencies [rad/s], increasing
   std::vector<double> amplitude;     ///< |H| [flat: heading * n_frequencies() + omega]
+  int derivative = 0;                ///< 0: |H| itself; 1: its velocity (|omega_e| |H|); 2: its acceleration
+                                     ///< (omega_e^2 |H|), applied on the fine grid (exact weights)
+  double omega_e_floor = 0.0;        ///< low-encounter band |omega_e| < this whose share of m0 is reported
+  bool exclude_low_encounter = false;///< leave that band out of the moments (no restoring: surge, sway, yaw)
   [[nodiscard]] std::size_t n_headings() const { return headings_rad.size(); }
   [[nodiscard]] std::size_t n_frequencies() const { return omegas.size(); }
   [[nodiscard]] double at(std::size_t heading, std::size_t omega) const {
@@ -88,6 +103,8 @@ struct ResponseStatistics {
   double t1 = 0.0;                     ///< 2 pi m0/m1, encounter time [s] (0 if m1 = 0)
   double t2 = 0.0;                     ///< 2 pi sqrt(m0/m2), encounter time [s] (0 if m2 = 0)
   double energy_fraction = 0.0;        ///< wave m0 inside the integration range / wave m0 [-]
+  double low_encounter_fraction = 0.0; ///< share of the (unexcluded) m0 from |omega_e| < omega_e_floor [-]
+  bool low_encounter_excluded = false; ///< that band was left out of the moments
 };
 
 /// r_1/3, T1, T2 from the moments (energy_fraction left 0).
@@ -103,12 +120,14 @@ struct ResponseSpectrum {
 inline constexpr int n_fine = 2001;  ///< points of the fine wave-frequency grid
 
 /// S_r(omega) of `tf` at heading index `heading` (long-crested), `derivative` 0/1/2 for the
-/// response, its velocity (|H| |omega_e|) or acceleration (|H| omega_e^2).
+/// response, its velocity (|H| |omega_e|) or acceleration (|H| omega_e^2), added to tf.derivative.
+/// The low-encounter band is never removed here (the spectrum as linear theory gives it).
 ResponseSpectrum response_spectrum(const TransferFunction& tf, std::size_t heading,
                                    const ch10::WaveSpectrum& sea, const Water& water, int derivative = 0);
 
 /// Statistics of one response in one sea state, main wave direction = tf.headings_rad[heading].
 /// Long-crested when sea.spec.spreading_n == 0, otherwise cos^n spreading over tf's headings.
+/// tf.exclude_low_encounter: the fine-grid points with |omega_e| < tf.omega_e_floor get weight 0.
 ResponseStatistics response_statistics(const TransferFunction& tf, std::size_t heading,
                                        const ch10::WaveSpectrum& sea, const Water& water, int derivative = 0);
 
@@ -195,9 +214,32 @@ struct EventEntry {
   EventStatistics stats;
 };
 
+/// Mean added resistance in one sea state, speed and main heading, one method [R815 ch.11.8].
+struct AddedResistanceEntry {
+  std::size_t sea_state = 0;
+  double speed_ms = 0.0;
+  double heading_rad = 0.0;
+  ch09::Method method = ch09::Method::radiated_energy;
+  double mean = 0.0;  ///< R_aw mean = 2 int (R_aw/zeta_a^2) S_zeta d omega (summed over directions) [N]
+};
+
+/// The roll linearisation of one sea state, speed and main heading (irregular seas, ch.4 + ch.11).
+struct IrregularRoll {
+  std::size_t sea_state = 0;
+  double speed_ms = 0.0;
+  double heading_rad = 0.0;
+  double start = 0.0;             ///< first linearisation amplitude (ROLL_AMPLITUDE) [rad]
+  double roll_amplitude = 0.0;    ///< amplitude the damping of the result was linearised at [rad]
+  double significant_roll = 0.0;  ///< phi_1/3 = 2 sqrt(m0) of the roll of the result [rad]
+  int iterations = 0;             ///< solves of the motions at this sea state, speed and heading
+  bool converged = false;
+};
+
 struct Statistics {
   std::vector<StatisticsEntry> responses;  ///< sea state x transfer function x heading
   std::vector<EventEntry> events;
+  std::vector<AddedResistanceEntry> added_resistance;  ///< sea state x speed x heading x method
+  std::vector<IrregularRoll> roll;  ///< sea state x speed x heading; empty: no irregular-sea linearisation
 };
 
 /// Statistics of every transfer function in every sea state and heading.
@@ -226,6 +268,10 @@ struct EventOptions {
 std::vector<EventEntry> events(const std::vector<TransferFunction>& relative, const std::vector<EventSite>& sites,
                                const std::vector<ch10::WaveSpectrum>& seas, const Water& water,
                                const EventOptions& options);
+/// One entry of events(): site `site` in sea `sea` (index sea_index) at main heading index `heading`.
+EventEntry event_entry(const TransferFunction& relative, std::size_t heading, const EventSite& site,
+                       std::size_t sea_index, const ch10::WaveSpectrum& sea, const Water& water,
+                       const EventOptions& options);
 
 // ---- adapters from ch.7 (thin: |complex| onto the plain TransferFunction) -------------------
 
@@ -237,5 +283,75 @@ std::vector<TransferFunction> motion_transfer_functions(const ch07::Rao& rao);
 /// response = point name, unit m/m.
 std::vector<TransferFunction> relative_motion_transfer_functions(const ch07::Rao& rao,
                                                                  const ch07::PointMotions& points);
+
+// ---- a whole run: every response of the issue, the irregular-sea roll linearisation ----------
+
+/// The earlier chapters' results needed to re-solve the motions with a statistical roll amplitude.
+/// Active only with all pointers set, roll free and a ch.4 method other than NONE.
+struct RollLinearisation {
+  const ch05::ShipCoefficients* coefficients = nullptr;
+  const ch06::WaveLoads* loads = nullptr;
+  ch07::MotionOptions motion;  ///< motion.viscous: the ch.4 damping; tolerance and max_iterations reused
+};
+
+/// Inputs of run_statistics() (pointers: optional chapters may be absent).
+struct RunInputs {
+  const ch02::Ship* ship = nullptr;                      ///< required
+  const ch07::Rao* rao = nullptr;                        ///< required: the regular-wave motions of ch.7
+  std::vector<ch07::PointOfInterest> points;             ///< POINT cards
+  const ch08::StructuralLoads* loads = nullptr;          ///< nullptr or empty: no load statistics
+  const ch09::AddedResistance* added_resistance = nullptr;  ///< nullptr or empty: no mean added resistance
+  RollLinearisation roll;                                ///< irregular-sea roll linearisation
+  double omega_e_floor = 0.0;                            ///< ch05 floor [rad/s] (see low_encounter_limit)
+  std::vector<EventSite> sites;                          ///< green water / slamming at the points
+  EventOptions event_options;
+};
+
+/// Encounter periods longer than this are course and speed keeping (helmsman, autopilot, propeller),
+/// not seakeeping: surge, sway and yaw displacements and velocities leave out the band
+/// |omega_e| < max(ch05 floor, 2 pi / low_encounter_period) [s] (see manual/ch11_statistics.md).
+inline constexpr double low_encounter_period = 60.0;
+
+/// The band limit used by run_statistics(): max(omega_e_floor, 2 pi / low_encounter_period) [rad/s].
+double low_encounter_limit(double omega_e_floor);
+
+/// True when the roll linearisation is iterated per sea state (see RollLinearisation).
+bool irregular_roll_active(const RunInputs& in);
+
+/// Iterate the linearisation amplitude phi_a of the viscous roll damping to the significant roll
+/// amplitude 2 sqrt(m0) of the roll it gives, in sea `sea`, at speed index `speed` and main heading
+/// index `heading` (secant steps inside a bisection bracket; g(phi) = 2 sqrt(m0(phi)) - phi decreases).
+/// Returns the Rao of that speed (all headings; those with directional weight re-solved at the
+/// final amplitude) and the iteration record.
+struct RollIterationResult {
+  IrregularRoll roll;
+  ch07::Rao rao;  ///< one speed
+};
+RollIterationResult iterate_irregular_roll(const RunInputs& in, std::size_t speed, std::size_t heading,
+                                           std::size_t sea_index, const ch10::WaveSpectrum& sea, const Water& water);
+
+/// One speed of a Rao as a Rao of its own (same headings and frequencies).
+ch07::Rao speed_slice(const ch07::Rao& rao, std::size_t speed);
+
+/// Motions of G with their velocities and accelerations (18 per speed: "heave", "heave_velocity",
+/// "heave_acceleration", ...). Surge, sway, yaw and their velocities exclude the low-encounter band.
+std::vector<TransferFunction> kinematic_transfer_functions(const ch07::Rao& rao, double omega_e_floor);
+
+/// At every point: displacements "<p>.x|y|z" (x, y exclude the low-encounter band), felt
+/// accelerations "<p>.x_acceleration", "<p>.y_acceleration" (with the gravity component),
+/// "<p>.z_acceleration", vertical relative motion "<p>.relative_motion" and "<p>.relative_velocity".
+std::vector<TransferFunction> point_transfer_functions(const ch07::Rao& rao, const ch07::PointMotions& points,
+                                                       double omega_e_floor);
+
+/// The five loads at every cut: "loads.x=<x>.<component>" (ch08::component_names), units N/m, N m/m.
+std::vector<TransferFunction> load_transfer_functions(const ch08::StructuralLoads& loads, double omega_e_floor);
+
+/// "65.0", "32.5", "65.125": x with at least one and at most three decimals (the load response names).
+std::string cut_label(double x);
+
+/// Everything of ch.11 for a run: per sea state, speed and main heading the statistics of every
+/// response above (motion-derived ones from the irregular-sea roll linearisation when active),
+/// green water / slamming, the mean added resistance of both methods and the roll iterations.
+Statistics run_statistics(const RunInputs& in, const std::vector<ch10::WaveSpectrum>& seas, const Water& water);
 
 }  // namespace seastrip::ch11

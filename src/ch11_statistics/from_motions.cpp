@@ -49,6 +49,32 @@ std::vector<TransferFunction> relative_motion_transfer_functions(const ch07::Rao
   return out;
 }
 
+EventEntry event_entry(const TransferFunction& relative, std::size_t heading, const EventSite& site,
+                       std::size_t sea_index, const ch10::WaveSpectrum& sea, const Water& water,
+                       const EventOptions& options) {
+  const ResponseStatistics st = response_statistics(relative, heading, sea, water);
+  EventEntry e;
+  e.sea_state = sea_index;
+  e.speed_ms = relative.speed_ms;
+  e.heading_rad = relative.headings_rad[heading];
+  e.point = site.name;
+  e.significant_amplitude = st.significant_amplitude;
+  if (site.green_water) {
+    e.event = "green_water";
+    const double swell = site.swell_applies ? static_swell_up(options.swell, options.breadth,
+                                                              options.entrance_length, relative.speed_ms, water.g)
+                                            : 0.0;
+    const double c_dyn = site.swell_applies ? options.swell.dynamic_factor : 1.0;
+    e.level = site.level - swell;  // effective freeboard
+    e.stats = green_water(st.moments, site.level, swell, c_dyn);
+  } else {
+    e.event = "slamming";
+    e.level = site.level;
+    e.stats = slamming(st.moments, site.level, options.critical_velocity);
+  }
+  return e;
+}
+
 std::vector<EventEntry> events(const std::vector<TransferFunction>& relative, const std::vector<EventSite>& sites,
                                const std::vector<ch10::WaveSpectrum>& seas, const Water& water,
                                const EventOptions& options) {
@@ -57,29 +83,8 @@ std::vector<EventEntry> events(const std::vector<TransferFunction>& relative, co
     for (const auto& site : sites)
       for (const auto& tf : relative) {
         if (tf.response != site.name) continue;
-        for (std::size_t h = 0; h < tf.n_headings(); ++h) {
-          const ResponseStatistics st = response_statistics(tf, h, seas[s], water);
-          EventEntry e;
-          e.sea_state = s;
-          e.speed_ms = tf.speed_ms;
-          e.heading_rad = tf.headings_rad[h];
-          e.point = site.name;
-          e.significant_amplitude = st.significant_amplitude;
-          if (site.green_water) {
-            e.event = "green_water";
-            const double swell = site.swell_applies ? static_swell_up(options.swell, options.breadth,
-                                                                      options.entrance_length, tf.speed_ms, water.g)
-                                                    : 0.0;
-            const double c_dyn = site.swell_applies ? options.swell.dynamic_factor : 1.0;
-            e.level = site.level - swell;  // effective freeboard
-            e.stats = green_water(st.moments, site.level, swell, c_dyn);
-          } else {
-            e.event = "slamming";
-            e.level = site.level;
-            e.stats = slamming(st.moments, site.level, options.critical_velocity);
-          }
-          out.push_back(std::move(e));
-        }
+        for (std::size_t h = 0; h < tf.n_headings(); ++h)
+          out.push_back(event_entry(tf, h, site, s, seas[s], water, options));
       }
   return out;
 }

@@ -103,7 +103,7 @@ ResponseSpectrum response_spectrum(const TransferFunction& tf, std::size_t headi
     const double om = r.omegas[i];
     const double we = encounter_frequency(om, tf.speed_ms, mu, water);
     double factor = 1.0;
-    for (int d = 0; d < derivative; ++d) factor *= we * we;  // |omega_e|^(2 derivative)
+    for (int d = 0; d < tf.derivative + derivative; ++d) factor *= we * we;  // |omega_e|^(2 derivative)
     r.omega_e[i] = we;
     r.density[i] = lerp(tf.omegas, h2, om) * factor * sea.at(om);
   }
@@ -116,12 +116,21 @@ ResponseStatistics response_statistics(const TransferFunction& tf, std::size_t h
   const std::vector<double> weights =
       ch10::spreading_weights(tf.headings_rad, tf.headings_rad[heading], sea.spec.spreading_n);
   ResponseMoments total;
+  double m0_all = 0.0, m0_band = 0.0;  // with the low-encounter band, and the band alone
   for (std::size_t j = 0; j < weights.size(); ++j) {
     if (weights[j] <= 0.0) continue;
     // Long-crested: spreading_weights puts weight 1 on the main heading itself.
     const ResponseSpectrum r = response_spectrum(tf, j, sea, water, derivative);
+    std::vector<double> band(r.omegas.size(), 0.0), kept(r.omegas.size(), 1.0);
+    for (std::size_t i = 0; i < r.omegas.size(); ++i)
+      if (std::abs(r.omega_e[i]) < tf.omega_e_floor) {
+        band[i] = 1.0;
+        if (tf.exclude_low_encounter) kept[i] = 0.0;
+      }
+    const ResponseMoments m = response_moments(r.omegas, r.omega_e, kept, r.density);
     const std::vector<double> ones(r.omegas.size(), 1.0);
-    const ResponseMoments m = response_moments(r.omegas, r.omega_e, ones, r.density);
+    m0_all += weights[j] * (tf.exclude_low_encounter ? response_moments(r.omegas, r.omega_e, ones, r.density).m0 : m.m0);
+    m0_band += weights[j] * response_moments(r.omegas, r.omega_e, band, r.density).m0;
     total.m0 += weights[j] * m.m0;
     total.m1 += weights[j] * m.m1;
     total.m2 += weights[j] * m.m2;
@@ -129,6 +138,8 @@ ResponseStatistics response_statistics(const TransferFunction& tf, std::size_t h
   }
   ResponseStatistics s = statistics_from_moments(total);
   s.energy_fraction = fraction_of_wave_energy(tf, sea);
+  s.low_encounter_fraction = m0_all > 0.0 ? m0_band / m0_all : 0.0;
+  s.low_encounter_excluded = tf.exclude_low_encounter && tf.omega_e_floor > 0.0;
   return s;
 }
 

@@ -4,12 +4,18 @@
 #include <algorithm>
 #include <array>
 #include <cctype>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
 #include <limits>
+#include <sstream>
 
 #include <fmt/format.h>
 
 #include "deck/card_reader.hpp"
+#include "deck/hull_import.hpp"
 #include "deck/parse.hpp"
 
 namespace seastrip::deck {
@@ -456,6 +462,17 @@ void on_roll_decay(const Card& card, ParseContext& c) {
   if (ok) c.deck.roll_decays.push_back(std::move(d));
 }
 
+void on_surge_method(const Card& card, ParseContext& c) {
+  if (!expect_count(c, card, 1, "SARGENT_KAPLAN or LONGITUDINAL_LEWIS")) return;
+  const std::string w = lower(card.values[0].text);
+  if (w != "sargent_kaplan" && w != "longitudinal_lewis") {
+    error_at(c, card.values[0], fmt::format("SURGE_METHOD: expected SARGENT_KAPLAN or LONGITUDINAL_LEWIS; found \"{}\"",
+                                            card.values[0].text));
+    return;
+  }
+  c.deck.surge_longitudinal_lewis = {w == "longitudinal_lewis", card.values[0].loc, true};
+}
+
 void on_wave_amplitude(const Card& card, ParseContext& c) {
   set_scalar(c, card, c.deck.wave_amplitude, "regular wave amplitude zeta_a", "m", 0.0, true, inf);
 }
@@ -680,9 +697,56 @@ void on_torsion_axis(const Card& card, ParseContext& c) {
   set_scalar(c, card, c.deck.torsion_axis, "height of the torsion axis above the base line", "m", -inf, false, inf);
 }
 // ---- end ch.8 cards ----
+// ---- HULL_FILE (hull import, deck/hull_import.hpp) ----
+void on_hull_file(const Card& card, ParseContext& c) {
+  if (card.values.size() < 2 || card.values.size() > 3) {
+    c.diag.error(card.keyword.loc,
+                 fmt::format("HULL_FILE expects a format (XYZ or PDSTRIP), a file name and optionally Z_UP or "
+                             "Z_DOWN; got {} value{}",
+                             card.values.size(), card.values.size() == 1 ? "" : "s"),
+                 c.cards.text_of(card.keyword), width(card.keyword));
+    return;
+  }
+  const std::string f = lower(card.values[0].text);
+  if (f != "xyz" && f != "pdstrip") {
+    error_at(c, card.values[0], fmt::format("HULL_FILE: format must be XYZ or PDSTRIP; found \"{}\"", card.values[0].text));
+    return;
+  }
+  HullZ z = HullZ::up;
+  if (card.values.size() == 3) {
+    const std::string zs = lower(card.values[2].text);
+    if (zs == "z_down") {
+      z = HullZ::down;
+    } else if (zs != "z_up") {
+      error_at(c, card.values[2], fmt::format("HULL_FILE: third value must be Z_UP or Z_DOWN; found \"{}\"",
+                                              card.values[2].text));
+      return;
+    }
+  }
+  for (const Card& other : c.cards.cards)
+    if (other.name == "STATION") {
+      c.diag.error(card.keyword.loc, "HULL_FILE and STATION cards both given; give the hull in one way",
+                   c.cards.text_of(card.keyword), width(card.keyword));
+      c.diag.note(other.keyword.loc, "the first STATION card is here");
+      return;
+    }
+  namespace fs = std::filesystem;
+  fs::path p = card.values[1].text;
+  if (p.is_relative()) p = fs::path(card.keyword.loc.file).parent_path() / p;
+  std::ifstream in(p, std::ios::binary);
+  if (!in) {
+    error_at(c, card.values[1], fmt::format("HULL_FILE: cannot open \"{}\": {}", p.string(), std::strerror(errno)));
+    return;
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  auto stations = import_hull(p.string(), text.str(), f == "xyz" ? HullFormat::xyz : HullFormat::pdstrip, z, c.diag);
+  for (auto& st : stations) c.deck.stations.push_back(std::move(st));
+}
+// ---- end HULL_FILE ----
 
 // clang-format off
-constexpr std::array<KeywordSpec, 40> table{{
+constexpr std::array<KeywordSpec, 41> table{{
   {"TITLE", "TITLE <text>", "-", "(empty)", "all",
    "Title of the run, printed in the banner of every report page.", false, on_title},
   {"DENSITY", "DENSITY <rho>", "kg/m^3", "1025", "ch.2",
@@ -737,6 +801,14 @@ constexpr std::array<KeywordSpec, 40> table{{
    "Report parts to print: all, echo, lewis, coefficients_2d (large), loads (ch.8 shear forces, bending and "
    "torsional moments; also loads.csv and still_water_loads.csv). Hydrostatics are always printed.",
    false, on_output},
+  {"HULL_FILE", "HULL_FILE <XYZ|PDSTRIP> <file> [Z_UP|Z_DOWN]", "m", "none (STATION cards)", "ch.2",
+   "The hull offsets from a file instead of STATION cards (relative to the deck's folder). XYZ: one point "
+   "\"x y z\" per line (x forward of the AP, y half-breadth on the port side or on both sides: |y| is taken, "
+   "z above the base line), points of equal x form a station. PDSTRIP: a first line \"<n_sections> <T|F>\" "
+   "(number of sections, symmetry flag), then per section \"<x> <n>\" and n pairs \"y z\". Z_UP (default): z "
+   "above the base line; Z_DOWN: z positive downward, the deepest point of the file is put on the base line. "
+   "Points are sorted from the keel upward, stations by x; errors point at the hull file's line and column. "
+   "Not together with STATION cards.", false, on_hull_file},
   {"INCLUDE", "INCLUDE <file>", "-", "-", "all",
    "Read the cards of another file here (relative to the including file).", true, nullptr},
   // Reserved for later chapters: accepted names, rejected with a clear message until implemented.
@@ -766,7 +838,10 @@ constexpr std::array<KeywordSpec, 40> table{{
    "Still-water resistance curve for the viscous surge damping N11 = dR/dV: pairs of speed (m/s, increasing) "
    "and total resistance (kN); R(0) = 0 is added. ITTC57: R = 1/2 rho S V^2 (1 + k) C_F with the ITTC-1957 "
    "line and S from the section girths; k defaults to the empirical estimate of the manual.", false, on_resistance},
-  {"SURGE_METHOD", "SURGE_METHOD ...", "-", "-", "ch.3", "Surge added mass method (reserved).", false, nullptr},
+  {"SURGE_METHOD", "SURGE_METHOD <SARGENT_KAPLAN|LONGITUDINAL_LEWIS>", "-", "SARGENT_KAPLAN", "ch.3",
+   "Surge 2-D terms: Sargent & Kaplan's total added mass (prolate spheroid) with Kaplan & Jacobs' thin-ship "
+   "damping, or the report's alternative, the longitudinal profile (L_pp x T, area coefficient C_B) as a swaying "
+   "Lewis section; both distributed along the length by |dA_s/dx|.", false, on_surge_method},
   {"END_TERMS", "END_TERMS <ON|OFF>", "-", "ON", "ch.5",
    "Keep (ON) or drop (OFF) the end terms [g M']_A^F of the strip integrals of d/dx terms (speed terms at a "
    "transom). Without a transom (M' = 0 at both ends) the choice makes no difference.", false, on_end_terms},

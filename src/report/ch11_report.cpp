@@ -28,6 +28,130 @@ const ch11::StatisticsEntry* find(const std::vector<const ch11::StatisticsEntry*
     if (e->response == response && e->heading_rad == heading) return e;
   return nullptr;
 }
+/// The roll linearisation of each sea state, speed and heading.
+std::string roll_part(const Results& r) {
+  if (r.statistics.roll.empty()) return {};
+  std::string out =
+      "\n ROLL DAMPING LINEARISED IN IRREGULAR SEAS (R815 ch.4.2 equivalent linearisation, ch.11)\n"
+      " The viscous roll damping of ch.4 is evaluated at the amplitude PHI_A, iterated until PHI_A equals the\n"
+      " significant roll amplitude PHI_1/3 = 2 sqrt(m0) of the motions it gives (secant steps in a bisection\n"
+      " bracket, from START = ROLL_AMPLITUDE); tolerance relative, not finer than 1e-5 rad. CONV 0: not converged.\n";
+  const Table t({{"SPEED", "m/s", 8, 3, 'F'},
+                 {"HEADING", "deg", 9, 1, 'F'},
+                 {"START", "deg", 9, 3, 'F'},
+                 {"PHI_A", "deg", 9, 3, 'F'},
+                 {"PHI_1/3", "deg", 9, 3, 'F'},
+                 {"ITER", "-", 6, 0, 'I'},
+                 {"CONV", "-", 6, 0, 'I'}});
+  for (std::size_t s = 0; s < r.spectra.size(); ++s) {
+    out += fmt::format("\n SEA STATE {}\n\n", r.spectra[s].spec.name);
+    out += t.header();
+    for (const auto& e : r.statistics.roll)
+      if (e.sea_state == s)
+        out += t.row({e.speed_ms, rad_to_deg(e.heading_rad), rad_to_deg(e.start), rad_to_deg(e.roll_amplitude),
+                      rad_to_deg(e.significant_roll), e.iterations, e.converged ? 1 : 0});
+  }
+  return out;
+}
+
+/// Motions of G with a noticeable share of m0 in the low-encounter band.
+std::string band_part(const Results& r) {
+  static constexpr double threshold = 1e-2;
+  static constexpr const char* modes[6] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
+  std::vector<const ch11::StatisticsEntry*> rows;
+  for (const auto& e : r.statistics.responses)
+    for (const char* m : modes)
+      if (e.response == m && e.stats.low_encounter_fraction > threshold) rows.push_back(&e);
+  if (rows.empty()) return {};
+  std::string out = fmt::format(
+      "\n LOW ENCOUNTER FREQUENCY BAND |omega_e| < {:.4f} rad/s = max(ch.5 floor {:.4f}, 2 pi/{:.0f} s)\n"
+      " Following and quartering seas at speed: omega_e passes 0 and, without hydrostatic restoring, surge, sway\n"
+      " and yaw grow like 1/omega_e^2 there (ch.7 floors omega_e at the ch.5 floor only); their m0 would be set by\n"
+      " the frequency grid, not by the sea. Encounter periods above {:.0f} s are course and speed keeping (helmsman,\n"
+      " autopilot, propeller), so the band is LEFT OUT of the moments of surge, sway, yaw, their velocities and\n"
+      " x, y at the points (accelerations keep it: omega_e^2 |H| stays bounded). Heave, roll and pitch keep it.\n"
+      " BAND: share of m0 (band included) that lies in the band. Rows with BAND > {:.3f} only.\n\n",
+      ch11::low_encounter_limit(r.coefficients.omega_e_floor), r.coefficients.omega_e_floor,
+      ch11::low_encounter_period, ch11::low_encounter_period, threshold);
+  const Table t({{"SEA STATE", "", 12, 0, 'S'},
+                 {"SPEED", "m/s", 8, 3, 'F'},
+                 {"HEADING", "deg", 9, 1, 'F'},
+                 {"RESPONSE", "", 10, 0, 'S'},
+                 {"BAND", "-", 8, 4, 'F'},
+                 {"EXCLUDED", "", 10, 0, 'S'}});
+  out += t.header();
+  for (const auto* e : rows)
+    out += t.row({r.spectra[e->sea_state].spec.name, e->speed_ms, rad_to_deg(e->heading_rad), e->response,
+                  e->stats.low_encounter_fraction, e->stats.low_encounter_excluded ? "yes" : "no"});
+  return out;
+}
+
+/// Significant amplitudes at the points of interest.
+std::string points_part(const Results& r) {
+  const auto& pts = r.point_motions.points;
+  if (pts.empty()) return {};
+  std::string out =
+      "\n POINTS OF INTEREST: significant amplitudes 2 sqrt(m0) of the local motions X, Y, Z, the felt accelerations\n"
+      " AX, AY (with the gravity component of the tilted axes, ch.7.2) and AZ, the vertical relative motion S and\n"
+      " its velocity VS (ch.7.3, water up positive, no swell-up).\n";
+  const Table t({{"POINT", "", 12, 0, 'S'},
+                 {"HEADING", "deg", 8, 1, 'F'},
+                 {"X", "m", 8, 3, 'F'},
+                 {"Y", "m", 8, 3, 'F'},
+                 {"Z", "m", 8, 3, 'F'},
+                 {"AX", "m/s2", 8, 3, 'F'},
+                 {"AY", "m/s2", 8, 3, 'F'},
+                 {"AZ", "m/s2", 8, 3, 'F'},
+                 {"S", "m", 8, 3, 'F'},
+                 {"VS", "m/s", 8, 3, 'F'}});
+  static constexpr const char* suffix[8] = {".x", ".y", ".z", ".x_acceleration", ".y_acceleration",
+                                            ".z_acceleration", ".relative_motion", ".relative_velocity"};
+  const auto& speeds = r.conditions.speeds;
+  for (std::size_t s = 0; s < r.spectra.size(); ++s)
+    for (std::size_t v = 0; v < speeds.size(); ++v) {
+      const auto b = block(r, s, speeds.speeds_ms[v]);
+      if (b.empty()) continue;
+      out += fmt::format("\n SEA STATE {}   SPEED {:.3f} m/s (Fn {:.4f})\n\n", r.spectra[s].spec.name,
+                         speeds.speeds_ms[v], speeds.froude[v]);
+      out += t.header();
+      for (const auto& p : pts)
+        for (double mu : r.conditions.headings.headings_rad) {
+          double sig[8]{};
+          for (int k = 0; k < 8; ++k) {
+            const std::string name = p.name + suffix[k];
+            const auto* e = find(b, name.c_str(), mu);
+            if (e != nullptr) sig[k] = e->stats.significant_amplitude;
+          }
+          out += t.row({p.name, rad_to_deg(mu), sig[0], sig[1], sig[2], sig[3], sig[4], sig[5], sig[6], sig[7]});
+        }
+    }
+  return out;
+}
+
+/// Mean added resistance per sea state, both methods.
+std::string added_resistance_part(const Results& r) {
+  const auto& ar = r.statistics.added_resistance;
+  if (ar.empty()) return {};
+  std::string out =
+      "\n MEAN ADDED RESISTANCE IN IRREGULAR WAVES (R815 ch.11.8): R_AW = 2 int (R_aw/zeta_a^2) S_zeta d omega over\n"
+      " the WAVE frequency (ch.9 transfer functions, summed over directions in short-crested seas). RE: radiated\n"
+      " energy (Gerritsma & Beukelman), IP: integrated pressure (Boese). See ch.9 for the validity flags.\n";
+  const Table t({{"SPEED", "m/s", 8, 3, 'F'},
+                 {"HEADING", "deg", 9, 1, 'F'},
+                 {"R_AW RE", "kN", 12, 3, 'F'},
+                 {"R_AW IP", "kN", 12, 3, 'F'}});
+  for (std::size_t s = 0; s < r.spectra.size(); ++s) {
+    out += fmt::format("\n SEA STATE {} (H1/3 = {:.3f} m)\n\n", r.spectra[s].spec.name, r.spectra[s].h13);
+    out += t.header();
+    for (std::size_t i = 0; i + 1 < ar.size(); i += 2) {
+      const auto& re = ar[i];
+      const auto& ip = ar[i + 1];  // run_statistics: both methods in ch09::all_methods order
+      if (re.sea_state != s) continue;
+      out += t.row({re.speed_ms, rad_to_deg(re.heading_rad), re.mean / 1e3, ip.mean / 1e3});
+    }
+  }
+  return out;
+}
 }  // namespace
 
 std::string ch11_part(const Results& r) {
@@ -36,8 +160,15 @@ std::string ch11_part(const Results& r) {
       "\n Motions of G. Moments m_n = int |omega_e|^n |H|^2 S_zeta d omega over the WAVE frequency (exact in\n"
       " following seas, where omega_e(omega) folds), trapezoid on {} points over the transfer functions' range,\n"
       " |H|^2 linear between the run's frequencies. Significant amplitude 2 sqrt(m0) (rotations in deg);\n"
-      " T2 = 2 pi sqrt(m0/m2) in encounter time. E_FRAC: share of the wave m0 inside the frequency range.\n",
-      ch11::n_fine);
+      " T2 = 2 pi sqrt(m0/m2) in encounter time. E_FRAC: share of the wave m0 inside the frequency range.\n"
+      " Surge, sway and yaw leave out the band |omega_e| < {:.4f} rad/s (no restoring; see the band table).\n"
+      "{}"
+      " Velocities and accelerations of G and the structural loads at the cuts: statistics.csv only.\n",
+      ch11::n_fine, ch11::low_encounter_limit(r.coefficients.omega_e_floor),
+      r.statistics.roll.empty()
+          ? ""
+          : " Roll damping linearised per sea state at the significant roll amplitude (table below): all motions\n"
+            " and the point responses use the motions of that linearisation.\n");
   static constexpr const char* modes[6] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
   const Table t({{"HEADING", "deg", 8, 1, 'F'},
                  {"SURGE", "m", 9, 3, 'F'},
@@ -72,6 +203,10 @@ std::string ch11_part(const Results& r) {
       }
     }
   }
+  out += roll_part(r);
+  out += band_part(r);
+  out += points_part(r);
+  out += added_resistance_part(r);
   if (r.statistics.events.empty()) return out;
   out += "\n GREEN WATER AND SLAMMING AT THE POINTS (Rayleigh; per oscillation P and number per hour N)\n"
          " Green water: relative motion above the effective freeboard (static swell-up subtracted and the relative\n"
@@ -109,6 +244,14 @@ std::string statistics_csv(const Results& r) {
                        csv_number(rad_to_deg(e.heading_rad)), e.response, csv_number(e.stats.moments.m0),
                        csv_number(e.stats.moments.m2), csv_number(e.stats.significant_amplitude),
                        csv_number(e.stats.t1), csv_number(e.stats.t2));
+  return out;
+}
+
+std::string added_resistance_irregular_csv(const Results& r) {
+  std::string out = "sea_state,speed_ms,heading_deg,method,mean_raw\n";
+  for (const auto& e : r.statistics.added_resistance)
+    out += fmt::format("{},{},{},{},{}\n", r.spectra[e.sea_state].spec.name, csv_number(e.speed_ms),
+                       csv_number(rad_to_deg(e.heading_rad)), ch09::name(e.method), csv_number(e.mean));
   return out;
 }
 

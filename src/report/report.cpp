@@ -90,6 +90,8 @@ std::vector<OutputFile> render_outputs(const Results& results, const deck::Deck&
   if (!results.spectra.empty()) files.push_back({"spectra.csv", spectra_csv(results)});  // ch.10-11
   if (!results.statistics.responses.empty()) files.push_back({"statistics.csv", statistics_csv(results)});
   if (!results.statistics.events.empty()) files.push_back({"events.csv", events_csv(results)});
+  if (!results.statistics.added_resistance.empty())
+    files.push_back({"added_resistance_irregular.csv", added_resistance_irregular_csv(results)});
   return files;
 }
 

@@ -78,6 +78,7 @@ std::string ch11_part(const Results& r);
 std::string spectra_csv(const Results& r);
 std::string statistics_csv(const Results& r);
 std::string events_csv(const Results& r);
+std::string added_resistance_irregular_csv(const Results& r);
 
 /// CSV number: shortest form that reads back to 10 significant digits; throws on NaN/Inf.
 std::string csv_number(double v);

@@ -140,8 +140,9 @@ TEST_CASE("ch03: sway-roll reciprocity M24' = M42', N24' = N42'") {
   // the sway weight), so their agreement measures the fit; achieved ~1e-7 relative.  Required:
   // 1e-5 relative to rho B^3 |M42'|-scale (= 5 digits).
   double worst = 0.0;
-  for (const auto& [h0, sigma] : {std::pair{0.6, 0.8}, std::pair{1.6, 0.95}, std::pair{1.0, 0.95},
+  for (const auto& pair_ : {std::pair{0.6, 0.8}, std::pair{1.6, 0.95}, std::pair{1.0, 0.95},
                                   std::pair{2.0, 0.7}, std::pair{0.8, 0.6}}) {
+    const double h0 = pair_.first, sigma = pair_.second;
     const LewisForm f = form_of(h0, sigma);
     for (const double xi : {0.05, 0.5, 1.0, 2.0, 5.0}) {
       const double w = omega_of(xi);
@@ -233,7 +234,7 @@ TEST_CASE("ch03: semicircle sway against Vugts (1968) theory curves") {
     ++n;
   }
   CHECK(n >= 80);
-  for (const auto& [q, e] : worst) MESSAGE("Vugts " << q << ": largest absolute difference " << e);
+  for (const auto& entry : worst) MESSAGE("Vugts " << entry.first << ": largest absolute difference " << entry.second);
 }
 
 TEST_CASE("ch03: theory-note check values (Checks 5, 6, 7, 9)") {
@@ -311,8 +312,9 @@ TEST_CASE("ch03: theory-note check values (Checks 5, 6, 7, 9)") {
 TEST_CASE("ch03: limits of high and low frequency") {
   // xi -> infinity: M33' -> Lewis' M33'(inf).  The approach is slow (~ 1/xi: 2 % at xi = 20 for
   // the semicircle); required: the difference shrinks from xi = 20 to 50 and is below 1.5 % at 50.
-  for (const auto& [h0, sigma] : {std::pair{1.0, pi / 4.0}, std::pair{1.0, 1.0}, std::pair{1.6, 0.95},
+  for (const auto& pair_ : {std::pair{1.0, pi / 4.0}, std::pair{1.0, 1.0}, std::pair{1.6, 0.95},
                                   std::pair{0.6, 0.8}}) {
+    const double h0 = pair_.first, sigma = pair_.second;
     const LewisForm f = form_of(h0, sigma);
     const double m_inf = heave_added_mass_infinite_frequency(f, rho);
     const double e20 = std::fabs(solve_section(f, omega_of(20.0), rho, g).heave.added_mass / m_inf - 1.0);
@@ -338,8 +340,9 @@ TEST_CASE("ch03: convergence with the number of multipoles") {
   // N = 10 and 20 agree to >= 4 digits for xi_b <= 2 (theory notes, Check 10): relative
   // difference <= 1e-4 of each coefficient, or 1e-6 of the mode scale rho B^k where the
   // coefficient itself passes through zero (sway added mass changes sign for some forms).
-  for (const auto& [h0, sigma] : {std::pair{1.0, 0.7}, std::pair{0.6, 0.8}, std::pair{1.6, 0.95},
+  for (const auto& pair_ : {std::pair{1.0, 0.7}, std::pair{0.6, 0.8}, std::pair{1.6, 0.95},
                                   std::pair{1.0, pi / 4.0}}) {
+    const double h0 = pair_.first, sigma = pair_.second;
     const LewisForm f = form_of(h0, sigma);
     for (const double xi : {0.05, 0.5, 1.0, 2.0}) {
       const double w = omega_of(xi);

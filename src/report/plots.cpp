@@ -1,0 +1,436 @@
+// report/plots.cpp — gnuplot data and scripts of the figures of a run, and running gnuplot.
+#include "report/plots.hpp"
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <fmt/format.h>
+
+#include "core/constants.hpp"
+#include "core/dof.hpp"
+
+namespace seastrip::report {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string num(double v) {
+  if (!std::isfinite(v)) return "NaN";  // gnuplot skips NaN points
+  if (v == 0.0) return "0";
+  return fmt::format("{:.8g}", v);
+}
+
+/// Append " <v>" (GCC 12 warns falsely on " " + std::string).
+void col(std::string& d, double v) {
+  d += ' ';
+  d += num(v);
+}
+
+/// gnuplot single-quoted string (a quote is doubled).
+std::string quoted(const std::string& s) {
+  std::string out = "'";
+  for (char ch : s) {
+    out += ch;
+    if (ch == '\'') out += '\'';
+  }
+  return out + "'";
+}
+
+struct Curve {
+  int column = 0;       ///< y column in the data file (1-based); x is Panel::x_column
+  std::string title;
+  std::string style = "linespoints";
+  int dash = 1;         ///< gnuplot dashtype
+};
+
+struct Panel {
+  std::string xlabel, ylabel;
+  int x_column = 1;
+  std::vector<Curve> curves;
+  bool log_x = false;
+};
+
+struct Figure {
+  std::string name;   ///< stem of the .dat/.gp/.png/.svg files
+  std::string title;
+  std::string data;   ///< complete .dat text
+  std::vector<Panel> panels;
+};
+
+std::string script(const Figure& f) {
+  std::string s = fmt::format(
+      "# seastrip figure {}: {}\n"
+      "# data: {}.dat; render with: gnuplot {}.gp  (writes {}.png and {}.svg)\n"
+      "png_terminal = (strstrt(GPVAL_TERMINALS, 'pngcairo') > 0) ? "
+      "'pngcairo noenhanced size 900,{} font \",10\"' : 'png noenhanced size 900,{}'\n"
+      "do for [ext in 'png svg'] {{\n"
+      "  if (ext eq 'png') {{ eval('set terminal '.png_terminal) }} else {{ set terminal svg noenhanced size "
+      "900,{} }}\n"
+      "  set output '{}.'.ext\n"
+      "  set multiplot layout {},1 title {}\n"
+      "  set grid\n"
+      "  set key outside right top\n",
+      f.name, f.title, f.name, f.name, f.name, f.name, 350 * f.panels.size(), 350 * f.panels.size(),
+      350 * f.panels.size(), f.name, f.panels.size(), quoted(f.title));
+  for (const auto& p : f.panels) {
+    s += fmt::format("  set xlabel {}\n  set ylabel {}\n", quoted(p.xlabel), quoted(p.ylabel));
+    s += p.log_x ? "  set logscale x\n" : "  unset logscale x\n";
+    s += "  plot ";
+    for (std::size_t i = 0; i < p.curves.size(); ++i) {
+      const auto& c = p.curves[i];
+      const std::string dash = c.style.find("lines") != std::string::npos ? fmt::format(" dashtype {}", c.dash) : "";
+      s += fmt::format("{}'{}.dat' using {}:{} with {}{} title {}", i == 0 ? "" : ", \\\n       ", f.name,
+                       p.x_column, c.column, c.style, dash, quoted(c.title));
+    }
+    s += "\n";
+  }
+  s += "  unset multiplot\n  set output\n}\n";
+  return s;
+}
+
+std::string heading_label(double mu_rad) { return fmt::format("mu = {} deg", num(rad_to_deg(mu_rad))); }
+std::string speed_label(double v, double fn) { return fmt::format("V = {} m/s (Fn = {})", num(v), fmt::format("{:.3f}", fn)); }
+
+// ---- RAO ------------------------------------------------------------------------------------
+
+void rao_figures(const Results& r, std::vector<Figure>& out) {
+  const auto& rao = r.rao;
+  const double L = r.ship.lpp;
+  for (std::size_t s = 0; s < rao.n_speeds(); ++s)
+    for (Dof d : all_dofs) {
+      const bool rot = is_rotation(d);
+      bool any = false;
+      std::string data = fmt::format(
+          "# {} transfer function per unit wave amplitude, {}\n# amplitude [{}], phase [deg] lead relative to "
+          "the wave elevation at G\n# omega[rad/s] lambda/L[-]",
+          name(d), speed_label(rao.speeds_ms[s], rao.froude[s]), rot ? "deg/m" : "m/m");
+      for (std::size_t h = 0; h < rao.n_headings(); ++h)
+        data += fmt::format(" amp({0}) phase({0})", num(rad_to_deg(rao.headings_rad[h])));
+      data += "\n";
+      for (std::size_t w = 0; w < rao.n_frequencies(); ++w) {
+        const double k = rao.wave_numbers[w];
+        data += num(rao.omegas[w]);
+        col(data, 2.0 * pi / (k * L));
+        for (std::size_t h = 0; h < rao.n_headings(); ++h) {
+          const auto v = rao.at(s, h, w)(idx(d));
+          const double scale = rot ? k : 1.0;
+          const double a = printed_amplitude(v, scale);
+          any = any || a > 0.0;
+          col(data, rot ? rad_to_deg(a) : a);
+          col(data, phase_deg(v, scale));
+        }
+        data += "\n";
+      }
+      if (!any) continue;  // restrained, or zero by symmetry at every heading
+      Figure f;
+      f.name = fmt::format("rao_v{}_{}", s + 1, name(d));
+      f.title = fmt::format("{} RAO, {}", name(d), speed_label(rao.speeds_ms[s], rao.froude[s]));
+      f.data = std::move(data);
+      Panel amp{"omega [rad/s]", rot ? fmt::format("{} amplitude [deg/m]", name(d)) : fmt::format("{} amplitude [m/m]", name(d)), 1, {}, false};
+      Panel pha{"omega [rad/s]", "phase lead [deg]", 1, {}, false};
+      for (std::size_t h = 0; h < rao.n_headings(); ++h) {
+        amp.curves.push_back({static_cast<int>(3 + 2 * h), heading_label(rao.headings_rad[h]), "linespoints", 1});
+        pha.curves.push_back({static_cast<int>(4 + 2 * h), heading_label(rao.headings_rad[h]), "points", 1});
+      }
+      f.panels = {amp, pha};
+      out.push_back(std::move(f));
+    }
+}
+
+// ---- 2-D coefficients ---------------------------------------------------------------------
+
+void coefficient_figures(const Results& r, std::vector<Figure>& out) {
+  const auto& sc = r.sections_2d;
+  const auto& secs = r.ship.sections;
+  if (sc.n_sections() != secs.size() || sc.n_frequencies() == 0 || secs.empty()) return;
+  std::vector<std::size_t> chosen;
+  for (double frac : {0.15, 0.5, 0.85}) {
+    const double x = frac * r.ship.lpp;
+    std::size_t best = secs.size();
+    for (std::size_t i = 0; i < secs.size(); ++i) {
+      if (!(secs[i].area > 0.0) || !(secs[i].breadth > 0.0)) continue;
+      if (best == secs.size() || std::abs(secs[i].x - x) < std::abs(secs[best].x - x)) best = i;
+    }
+    if (best < secs.size() && std::find(chosen.begin(), chosen.end(), best) == chosen.end()) chosen.push_back(best);
+  }
+  const double rho = r.ship.rho;
+  for (std::size_t i : chosen) {
+    const auto& sec = secs[i];
+    const double ra = rho * sec.area, rab2 = rho * sec.area * sec.breadth * sec.breadth;
+    std::string data = fmt::format(
+        "# 2-D coefficients of station {} (x = {} m, B_s = {} m, A_s = {} m^2), zero speed\n"
+        "# sway/heave: M'/(rho A_s), N'/(rho A_s omega); roll about O: M44'/(rho A_s B_s^2), N44'/(rho A_s B_s^2 omega)\n"
+        "# xi=omega^2B_s/(2g)[-] omega[rad/s] m22 n22 m33 n33 m44 n44\n",
+        sec.number, num(sec.x), num(sec.breadth), num(sec.area));
+    for (std::size_t w = 0; w < sc.n_frequencies(); ++w) {
+      const auto& c = sc.values[i][w];
+      const double om = c.omega;
+      data += fmt::format("{} {} {} {} {} {} {} {}\n", num(c.xi), num(om), num(c.sway.added_mass / ra),
+                          num(c.sway.damping / (ra * om)), num(c.heave.added_mass / ra), num(c.heave.damping / (ra * om)),
+                          num(c.roll.added_mass / rab2), num(c.roll.damping / (rab2 * om)));
+    }
+    Figure f;
+    f.name = fmt::format("coefficients_2d_station{}", sec.number);
+    f.title = fmt::format("2-D coefficients, station {} (x = {} m)", sec.number, num(sec.x));
+    f.data = std::move(data);
+    Panel a{"xi = omega^2 B_s / (2 g) [-]", "added mass [-]", 1, {}, false};
+    a.curves = {{3, "sway M22'/(rho A_s)", "linespoints", 1}, {5, "heave M33'/(rho A_s)", "linespoints", 1},
+                {7, "roll M44'/(rho A_s B_s^2)", "linespoints", 1}};
+    Panel b{"xi = omega^2 B_s / (2 g) [-]", "damping [-]", 1, {}, false};
+    b.curves = {{4, "sway N22'/(rho A_s omega)", "linespoints", 1}, {6, "heave N33'/(rho A_s omega)", "linespoints", 1},
+                {8, "roll N44'/(rho A_s B_s^2 omega)", "linespoints", 1}};
+    f.panels = {a, b};
+    out.push_back(std::move(f));
+  }
+}
+
+// ---- spectra --------------------------------------------------------------------------------
+
+/// |H| of dof d at wave frequency om, linear between the run's frequencies, 0 outside.
+double rao_amplitude_at(const ch07::Rao& rao, std::size_t s, std::size_t h, Dof d, double om) {
+  const auto& w = rao.omegas;
+  if (w.empty() || om < w.front() || om > w.back()) return 0.0;
+  std::size_t j = 1;
+  while (j < w.size() - 1 && w[j] < om) ++j;
+  if (w.size() == 1) return std::abs(rao.at(s, h, 0)(idx(d)));
+  const double a0 = std::abs(rao.at(s, h, j - 1)(idx(d))), a1 = std::abs(rao.at(s, h, j)(idx(d)));
+  const double t = (om - w[j - 1]) / (w[j] - w[j - 1]);
+  return a0 + t * (a1 - a0);
+}
+
+void spectrum_figures(const Results& r, std::vector<Figure>& out) {
+  if (r.spectra.empty()) return;
+  const auto& rao = r.rao;
+  {
+    double om_hi = rao.omegas.empty() ? 2.0 : rao.omegas.back();
+    for (const auto& sp : r.spectra) om_hi = std::max(om_hi, 2.5 * sp.omega_peak);
+    std::string data = "# wave spectra S_zeta(omega) [m^2 s/rad]\n# omega[rad/s]";
+    for (const auto& sp : r.spectra) {
+      data += ' ';
+      data += sp.spec.name;
+    }
+    data += "\n";
+    constexpr int n = 400;
+    for (int i = 1; i <= n; ++i) {
+      const double om = om_hi * i / n;
+      data += num(om);
+      for (const auto& sp : r.spectra) col(data, sp.at(om));
+      data += "\n";
+    }
+    Figure f;
+    f.name = "wave_spectra";
+    f.title = "wave spectra";
+    f.data = std::move(data);
+    Panel p{"omega [rad/s]", "S_zeta [m^2 s/rad]", 1, {}, false};
+    for (std::size_t i = 0; i < r.spectra.size(); ++i)
+      p.curves.push_back({static_cast<int>(2 + i),
+                          fmt::format("{} (H1/3 = {} m, Tp = {} s)", r.spectra[i].spec.name, fmt::format("{:.2f}", r.spectra[i].h13),
+                                      fmt::format("{:.2f}", r.spectra[i].tp)),
+                          "lines", 1});
+    f.panels = {p};
+    out.push_back(std::move(f));
+  }
+  if (rao.omegas.size() < 2) return;
+  for (std::size_t i = 0; i < r.spectra.size(); ++i)
+    for (std::size_t s = 0; s < rao.n_speeds(); ++s)
+      for (std::size_t h = 0; h < rao.n_headings(); ++h) {
+        const auto& sp = r.spectra[i];
+        std::string data = fmt::format(
+            "# response spectra S_r(omega) = |H(omega)|^2 S_zeta(omega) per WAVE frequency, sea state {}, {}, {}\n"
+            "# |H| linear between the run's frequencies; translations [m^2 s/rad], rotations [deg^2 s/rad]\n"
+            "# omega[rad/s] S_zeta surge sway heave roll pitch yaw\n",
+            sp.spec.name, speed_label(rao.speeds_ms[s], rao.froude[s]), heading_label(rao.headings_rad[h]));
+        constexpr int n = 300;
+        const double lo = rao.omegas.front(), hi = rao.omegas.back();
+        for (int k = 0; k <= n; ++k) {
+          const double om = lo + (hi - lo) * k / n;
+          const double sz = sp.at(om);
+          data += num(om);
+          col(data, sz);
+          for (Dof d : all_dofs) {
+            double a = rao_amplitude_at(rao, s, h, d, om);
+            if (is_rotation(d)) a = rad_to_deg(a);
+            col(data, a * a * sz);
+          }
+          data += "\n";
+        }
+        Figure f;
+        f.name = fmt::format("response_spectra_sea{}_v{}_h{}", i + 1, s + 1, h + 1);
+        f.title = fmt::format("response spectra, sea state {}, {}, {}", sp.spec.name,
+                              speed_label(rao.speeds_ms[s], rao.froude[s]), heading_label(rao.headings_rad[h]));
+        f.data = std::move(data);
+        Panel t{"omega [rad/s]", "S [m^2 s/rad]", 1, {}, false};
+        t.curves = {{3, "surge", "lines", 1}, {4, "sway", "lines", 1}, {5, "heave", "lines", 1}};
+        Panel q{"omega [rad/s]", "S [deg^2 s/rad]", 1, {}, false};
+        q.curves = {{6, "roll", "lines", 1}, {7, "pitch", "lines", 1}, {8, "yaw", "lines", 1}};
+        f.panels = {t, q};
+        out.push_back(std::move(f));
+      }
+}
+
+// ---- loads ----------------------------------------------------------------------------------
+
+void load_figures(const Results& r, std::vector<Figure>& out) {
+  const auto& L = r.structural_loads;
+  if (L.empty() || L.n_cuts() == 0) return;
+  const auto vb = static_cast<std::size_t>(ch08::Component::vertical_bending);
+  const auto vs = static_cast<std::size_t>(ch08::Component::vertical_shear);
+  for (std::size_t s = 0; s < L.n_speeds(); ++s) {
+    std::vector<std::size_t> peak(L.n_headings(), 0);
+    for (std::size_t h = 0; h < L.n_headings(); ++h) {
+      double best = -1.0;
+      for (std::size_t w = 0; w < L.n_frequencies(); ++w)
+        for (std::size_t c = 0; c < L.n_cuts(); ++c) {
+          const double m = std::abs(L.at(s, h, w, c)[vb]);
+          if (m > best) {
+            best = m;
+            peak[h] = w;
+          }
+        }
+    }
+    std::string data = fmt::format(
+        "# vertical bending moment [MN m/m] and vertical shear force [MN/m] amplitude per unit wave amplitude\n"
+        "# at the frequency of the largest bending moment of each heading, {}\n# x[m from AP]",
+        speed_label(L.speeds_ms[s], r.rao.froude.size() > s ? r.rao.froude[s] : 0.0));
+    for (std::size_t h = 0; h < L.n_headings(); ++h)
+      data += fmt::format(" M({0},w={1}) D({0},w={1})", num(rad_to_deg(L.headings_rad[h])), num(L.omegas[peak[h]]));
+    data += "\n";
+    for (std::size_t c = 0; c < L.n_cuts(); ++c) {
+      data += num(L.cuts[c]);
+      for (std::size_t h = 0; h < L.n_headings(); ++h) {
+        const auto& v = L.at(s, h, peak[h], c);
+        col(data, printed_amplitude(v[vb], L.moment_scale) / 1e6);
+        col(data, printed_amplitude(v[vs], L.force_scale) / 1e6);
+      }
+      data += "\n";
+    }
+    Figure f;
+    f.name = fmt::format("loads_v{}", s + 1);
+    f.title = fmt::format("vertical loads along the length at the peak frequency, V = {} m/s", num(L.speeds_ms[s]));
+    f.data = std::move(data);
+    Panel m{"x forward of the AP [m]", "vertical bending moment [MN m/m]", 1, {}, false};
+    Panel d{"x forward of the AP [m]", "vertical shear force [MN/m]", 1, {}, false};
+    for (std::size_t h = 0; h < L.n_headings(); ++h) {
+      const std::string t = fmt::format("{}, omega = {} rad/s", heading_label(L.headings_rad[h]), num(L.omegas[peak[h]]));
+      m.curves.push_back({static_cast<int>(2 + 2 * h), t, "linespoints", 1});
+      d.curves.push_back({static_cast<int>(3 + 2 * h), t, "linespoints", 1});
+    }
+    f.panels = {m, d};
+    out.push_back(std::move(f));
+  }
+}
+
+// ---- added resistance -------------------------------------------------------------------------
+
+void added_resistance_figures(const Results& r, std::vector<Figure>& out) {
+  const auto& a = r.added_resistance;
+  if (a.empty() || a.lpp <= 0.0) return;
+  for (std::size_t s = 0; s < a.n_speeds(); ++s) {
+    std::string data = fmt::format(
+        "# added resistance sigma_aw = R_aw/(rho g zeta_a^2 B^2/L) [-], {}\n# lambda/L[-] omega[rad/s]",
+        speed_label(a.speeds_ms[s], a.froude[s]));
+    for (std::size_t h = 0; h < a.n_headings(); ++h)
+      data += fmt::format(" radiated_energy({0}) integrated_pressure({0})", num(rad_to_deg(a.headings_rad[h])));
+    data += "\n";
+    for (std::size_t w = a.n_frequencies(); w-- > 0;) {  // increasing lambda/L
+      data += num(2.0 * pi / (a.wave_numbers[w] * a.lpp));
+      col(data, a.omegas[w]);
+      for (std::size_t h = 0; h < a.n_headings(); ++h) {
+        col(data, a.sigma(ch09::Method::radiated_energy, s, h, w));
+        col(data, a.sigma(ch09::Method::integrated_pressure, s, h, w));
+      }
+      data += "\n";
+    }
+    Figure f;
+    f.name = fmt::format("added_resistance_v{}", s + 1);
+    f.title = fmt::format("added resistance, {}", speed_label(a.speeds_ms[s], a.froude[s]));
+    f.data = std::move(data);
+    Panel p{"lambda / L [-]", "sigma_aw = R_aw / (rho g zeta_a^2 B^2 / L) [-]", 1, {}, false};
+    for (std::size_t h = 0; h < a.n_headings(); ++h) {
+      p.curves.push_back({static_cast<int>(3 + 2 * h), heading_label(a.headings_rad[h]) + ", radiated energy",
+                          "linespoints", 1});
+      p.curves.push_back({static_cast<int>(4 + 2 * h), heading_label(a.headings_rad[h]) + ", integrated pressure",
+                          "linespoints", 2});
+    }
+    f.panels = {p};
+    out.push_back(std::move(f));
+  }
+}
+
+}  // namespace
+
+std::vector<OutputFile> render_plots(const Results& results, const ReportOptions& options) {
+  std::vector<Figure> figs;
+  rao_figures(results, figs);
+  coefficient_figures(results, figs);
+  spectrum_figures(results, figs);
+  load_figures(results, figs);
+  added_resistance_figures(results, figs);
+  std::vector<OutputFile> files;
+  std::string index = fmt::format("# figures of {}; render all with: gnuplot *.gp (needs gnuplot 5)\n",
+                                  options.deck_name.empty() ? std::string("the run") : options.deck_name);
+  for (const auto& f : figs) {
+    files.push_back({f.name + ".dat", f.data});
+    files.push_back({f.name + ".gp", script(f)});
+    index += fmt::format("{}  {}\n", f.name, f.title);
+  }
+  files.push_back({"figures.txt", index});
+  return files;
+}
+
+bool gnuplot_available() { return std::system("command -v gnuplot >/dev/null 2>&1") == 0; }
+
+GnuplotRun run_gnuplot(const fs::path& plots_dir, const std::vector<OutputFile>& files) {
+  GnuplotRun run;
+  const fs::path log = plots_dir / "gnuplot.log";
+  {
+    std::error_code ec;
+    fs::remove(log, ec);
+  }
+  for (const auto& f : files) {
+    if (f.name.size() < 3 || f.name.compare(f.name.size() - 3, 3, ".gp") != 0) continue;
+    ++run.scripts;
+    const pid_t pid = ::fork();
+    if (pid < 0) {
+      ++run.failed;
+      continue;
+    }
+    if (pid == 0) {  // child: gnuplot <name>.gp in the plots folder, messages to gnuplot.log
+      if (::chdir(plots_dir.c_str()) != 0) ::_exit(127);
+      const int fd = ::open("gnuplot.log", O_WRONLY | O_CREAT | O_APPEND, 0644);
+      if (fd >= 0) {
+        ::dup2(fd, 1);
+        ::dup2(fd, 2);
+        ::close(fd);
+      }
+      const int nul = ::open("/dev/null", O_RDONLY);
+      if (nul >= 0) {
+        ::dup2(nul, 0);
+        ::close(nul);
+      }
+      const std::string script_name = f.name;
+      char arg0[] = "gnuplot";
+      std::vector<char> arg1(script_name.begin(), script_name.end());
+      arg1.push_back('\0');
+      char* argv[] = {arg0, arg1.data(), nullptr};
+      ::execvp("gnuplot", argv);
+      ::_exit(127);
+    }
+    int status = 0;
+    while (::waitpid(pid, &status, 0) < 0) {
+      if (errno != EINTR) break;
+    }
+    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) ++run.failed;
+  }
+  std::error_code ec;
+  if (fs::exists(log, ec) && fs::file_size(log, ec) == 0) fs::remove(log, ec);
+  return run;
+}
+
+}  // namespace seastrip::report

@@ -1,0 +1,284 @@
+// Tests of ch.11 for a whole run: velocities and accelerations, points, loads, the mean added
+// resistance, the low-encounter band of surge/sway/yaw and the irregular-sea roll linearisation.
+//
+// Tolerances:
+//  * Velocity/acceleration moments against the weighted displacement moments: the same fine grid
+//    and trapezoid weights with the factors |omega_e|^2, ^4 applied point by point, so they agree to
+//    rounding: 1e-12 relative.
+//  * Band split: the kept and the band masks add to 1 at every node and the trapezoid rule is linear
+//    in them, so m0(kept) + m0(band) = m0(all) to rounding: 1e-12.
+//  * Mean added resistance of a constant c: 2 c times the trapezoid m0 on the fine grid (1e-12, same
+//    quadrature) and c H^2/8 within 5e-4: the omega^-5 tail of the Bretschneider spectrum above
+//    6 rad/s holds A/(4 6^4) = 1.5e-4 of m0 for Tp = 10 s, the part below 0.05 rad/s is ~0.
+//  * Roll iteration: the result's linearisation amplitude equals its significant roll amplitude
+//    within the iteration tolerance itself (MotionOptions::tolerance x max(phi_a, 1e-2 rad)); the
+//    fixed-amplitude re-solve reproduces ch.7 to rounding of identical arithmetic (1e-12).
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "ch11_statistics/ch11_statistics.hpp"
+#include "core/constants.hpp"
+#include "core/dof.hpp"
+#include "deck/parse.hpp"
+#include "pipeline.hpp"
+#include "report/report.hpp"
+
+using namespace seastrip;
+
+namespace {
+
+const ch11::Water deep{9.81, std::numeric_limits<double>::infinity()};
+
+ch10::WaveSpectrum bretschneider(double h, double tp, double spreading = 0.0) {
+  ch10::SeaStateSpec s;
+  s.name = "b";
+  s.kind = ch10::SpectrumKind::bretschneider;
+  s.h13 = h;
+  s.period = tp;
+  s.period_kind = ch10::PeriodKind::tp;
+  s.spreading_n = spreading;
+  return ch10::wave_spectrum(s, {});
+}
+
+/// A smooth |H| with a peak near 0.6 rad/s, headings in degrees.
+ch11::TransferFunction peaked_tf(double speed, std::vector<double> headings_deg) {
+  ch11::TransferFunction tf;
+  tf.response = std::string(1, 'r');  // (not = "r": GCC 12 -Wrestrict false positive)
+  tf.unit = std::string("m/m");
+  tf.speed_ms = speed;
+  for (double d : headings_deg) tf.headings_rad.push_back(deg_to_rad(d));
+  for (int i = 0; i < 61; ++i) tf.omegas.push_back(0.2 + 0.02 * i);
+  for (std::size_t h = 0; h < tf.n_headings(); ++h)
+    for (double w : tf.omegas) tf.amplitude.push_back(1.0 / std::hypot(1.0 - w * w / 0.36, 0.3 * w / 0.6));
+  return tf;
+}
+
+/// Box barge 100 x 16 x 6 m, depth 9 m, with the cards of `extra`.
+std::string box(const std::string& extra) {
+  std::string d =
+      "TITLE box\nDENSITY 1025\nLPP 100\nBREADTH 16\nDRAUGHT 6\nDEPTH 9\nKG 6\nGYRADII 5.6 25 25\n"
+      "SPEEDS MS 0 6\nHEADINGS 180 90 45 0\nOMEGA_RANGE 0.2 1.6 0.1\n";
+  for (int i = 0; i < 11; ++i) d += fmt::format("STATION {} 0 0 7.2 0.8 8 2 8 9\n", 10.0 * i);
+  return d + extra;
+}
+
+Results run_text(const std::string& text) {
+  Diagnostics diag;
+  const deck::Deck d = deck::read_deck_from_text("test.dat", text, diag);
+  if (diag.n_errors() > 0) throw std::runtime_error(diag.render());
+  return run_case(d, diag);
+}
+
+const ch11::StatisticsEntry* find(const Results& r, std::size_t sea, double speed, double heading_deg,
+                                  const std::string& response) {
+  for (const auto& e : r.statistics.responses)
+    if (e.sea_state == sea && e.speed_ms == speed && std::abs(rad_to_deg(e.heading_rad) - heading_deg) < 1e-9 &&
+        e.response == response)
+      return &e;
+  return nullptr;
+}
+
+const std::string sea_cards = "SPECTRUM mid BRETSCHNEIDER 3.0 TP 9.0\nSPECTRUM long JONSWAP 2.0 12.0\n"
+                              "POINT bow 98 0 9\nPOINT side 50 8 6\n";
+
+}  // namespace
+
+TEST_CASE("ch11: m0 of the velocity is m2 of the displacement, m0 of the acceleration is m4") {
+  const ch10::WaveSpectrum sea = bretschneider(3.0, 9.0);
+  for (double speed : {0.0, 6.0}) {
+    ch11::TransferFunction tf = peaked_tf(speed, {180, 90, 30, 0});
+    for (std::size_t h = 0; h < tf.n_headings(); ++h) {
+      CAPTURE(speed);
+      CAPTURE(h);
+      tf.derivative = 0;
+      const ch11::ResponseMoments d = ch11::response_statistics(tf, h, sea, deep).moments;
+      tf.derivative = 1;
+      const ch11::ResponseMoments v = ch11::response_statistics(tf, h, sea, deep).moments;
+      tf.derivative = 2;
+      const ch11::ResponseMoments a = ch11::response_statistics(tf, h, sea, deep).moments;
+      CHECK(v.m0 == doctest::Approx(d.m2).epsilon(1e-12));
+      CHECK(v.m2 == doctest::Approx(d.m4).epsilon(1e-12));
+      CHECK(a.m0 == doctest::Approx(d.m4).epsilon(1e-12));
+      // The existing `derivative` argument and the field add up.
+      tf.derivative = 1;
+      CHECK(ch11::response_statistics(tf, h, sea, deep, 1).moments.m0 == doctest::Approx(d.m4).epsilon(1e-12));
+    }
+  }
+}
+
+TEST_CASE("ch11: the low-encounter band is split off exactly and left out only where asked") {
+  // Following seas at 8 m/s: omega_e crosses 0 at omega = g/V = 1.23 rad/s inside the range.
+  const ch10::WaveSpectrum sea = bretschneider(3.0, 8.0);
+  ch11::TransferFunction tf = peaked_tf(8.0, {0});
+  const ch11::ResponseStatistics all = ch11::response_statistics(tf, 0, sea, deep);
+  tf.omega_e_floor = 0.1;
+  const ch11::ResponseStatistics kept = ch11::response_statistics(tf, 0, sea, deep);
+  CHECK(kept.moments.m0 == doctest::Approx(all.moments.m0).epsilon(1e-12));  // not excluded: same moments
+  CHECK(kept.low_encounter_fraction > 0.0);
+  CHECK_FALSE(kept.low_encounter_excluded);
+  tf.exclude_low_encounter = true;
+  const ch11::ResponseStatistics cut = ch11::response_statistics(tf, 0, sea, deep);
+  CHECK(cut.low_encounter_excluded);
+  CHECK(cut.low_encounter_fraction == doctest::Approx(kept.low_encounter_fraction).epsilon(1e-12));
+  CHECK(cut.moments.m0 == doctest::Approx(all.moments.m0 * (1.0 - kept.low_encounter_fraction)).epsilon(1e-12));
+  // Head seas: omega_e > omega > floor everywhere, nothing in the band.
+  ch11::TransferFunction head = peaked_tf(8.0, {180});
+  head.omega_e_floor = 0.1;
+  head.exclude_low_encounter = true;
+  const ch11::ResponseStatistics h = ch11::response_statistics(head, 0, sea, deep);
+  CHECK(h.low_encounter_fraction == 0.0);
+}
+
+TEST_CASE("ch11: mean added resistance of a constant R_aw/zeta_a^2 = c is 2 c m0 = c H1/3^2/8") {
+  const double c = 2.5e4;  // [N/m^2]
+  for (double spreading : {0.0, 2.0}) {
+    CAPTURE(spreading);
+    const ch10::WaveSpectrum sea = bretschneider(4.0, 10.0, spreading);
+    ch07::Rao rao;  // no motions: only the axes matter here
+    rao.speeds_ms = {0.0, 5.0};
+    rao.froude = {0.0, 0.1};
+    rao.headings_rad = {pi, 0.5 * pi, 0.0};
+    for (int i = 0; i < 120; ++i) rao.omegas.push_back(0.05 + 0.05 * i);
+    for (double w : rao.omegas) rao.wave_numbers.push_back(w * w / deep.g);
+    const std::size_t n = rao.n_speeds() * rao.n_headings() * rao.n_frequencies();
+    rao.omega_e.assign(n, 1.0);
+    rao.motion.assign(n, ch07::Vector6cd::Zero());
+    rao.residual.assign(n, 0.0);
+    rao.roll_amplitude.assign(n, 0.0);
+    rao.roll_iterations.assign(n, 0);
+    ch09::AddedResistance ar;
+    ar.speeds_ms = rao.speeds_ms;
+    ar.headings_rad = rao.headings_rad;
+    ar.omegas = rao.omegas;
+    ar.omega_e = rao.omega_e;
+    ch09::Entry e;
+    e.radiated_vertical = c;
+    e.pressure_waterline = 0.5 * c;
+    ar.entries.assign(n, e);
+    const ch02::Ship ship;
+    ch11::RunInputs in;
+    in.ship = &ship;
+    in.rao = &rao;
+    in.added_resistance = &ar;
+    const ch11::Statistics st = ch11::run_statistics(in, {sea}, deep);
+    REQUIRE(st.added_resistance.size() == 2 * rao.n_speeds() * rao.n_headings());
+    CHECK(st.roll.empty());  // no ch.4 damping given: no iteration
+    const std::vector<double> ones(rao.omegas.size(), c);
+    const double quadrature = ch11::mean_added_resistance(rao.omegas, ones, sea);  // 2 c m0 on the fine grid
+    for (const auto& a : st.added_resistance) {
+      const double scale = a.method == ch09::Method::radiated_energy ? 1.0 : 0.5;
+      CHECK(a.mean == doctest::Approx(scale * quadrature).epsilon(1e-12));
+      CHECK(a.mean == doctest::Approx(scale * c * 4.0 * 4.0 / 8.0).epsilon(5e-4));
+    }
+  }
+}
+
+TEST_CASE("ch11: a run gives velocities, accelerations, point responses and load statistics") {
+  const Results r = run_text(box(sea_cards + "OUTPUT loads\nCUTS 50 32.5\n"));
+  REQUIRE_FALSE(r.structural_loads.empty());
+  const double v = 6.0;
+  for (std::size_t sea = 0; sea < 2; ++sea)
+    for (double mu : {180.0, 90.0, 45.0, 0.0}) {
+      CAPTURE(sea);
+      CAPTURE(mu);
+      for (const char* name : {"heave", "heave_velocity", "heave_acceleration", "roll_velocity", "surge_acceleration",
+                               "bow.x", "bow.y", "bow.z", "bow.x_acceleration", "bow.y_acceleration",
+                               "bow.z_acceleration", "bow.relative_motion", "bow.relative_velocity",
+                               "side.relative_motion", "loads.x=50.0.vertical_shear", "loads.x=50.0.vertical_bending",
+                               "loads.x=50.0.lateral_shear", "loads.x=50.0.lateral_bending", "loads.x=50.0.torsion",
+                               "loads.x=32.5.vertical_bending"})
+        CHECK_MESSAGE(find(r, sea, v, mu, name) != nullptr, name);
+      const auto* z = find(r, sea, v, mu, "heave");
+      const auto* zv = find(r, sea, v, mu, "heave_velocity");
+      const auto* za = find(r, sea, v, mu, "heave_acceleration");
+      REQUIRE(z != nullptr);
+      REQUIRE(zv != nullptr);
+      REQUIRE(za != nullptr);
+      CHECK(zv->stats.moments.m0 == doctest::Approx(z->stats.moments.m2).epsilon(1e-12));
+      CHECK(za->stats.moments.m0 == doctest::Approx(z->stats.moments.m4).epsilon(1e-12));
+      CHECK(zv->unit == "m/s");
+      CHECK(za->unit == "m/s^2");
+      const auto* bending = find(r, sea, v, mu, "loads.x=50.0.vertical_bending");
+      REQUIRE(bending != nullptr);
+      CHECK(bending->unit == "N m");
+      if (mu == 180.0) CHECK(bending->stats.significant_amplitude > 0.0);
+      // Modes without restoring leave the band out; heave keeps it.
+      CHECK(find(r, sea, v, mu, "surge")->stats.low_encounter_excluded);
+      CHECK(find(r, sea, v, mu, "bow.y")->stats.low_encounter_excluded);
+      CHECK_FALSE(z->stats.low_encounter_excluded);
+      CHECK_FALSE(find(r, sea, v, mu, "surge_acceleration")->stats.low_encounter_excluded);
+    }
+  // Mean added resistance: both methods for every sea state, speed and heading.
+  CHECK(r.statistics.added_resistance.size() == 2 * 2 * 2 * 4);
+  // Without OUTPUT loads no load statistics.
+  const Results q = run_text(box(sea_cards));
+  for (const auto& e : q.statistics.responses) CHECK(e.response.rfind("loads.", 0) == std::string::npos);
+}
+
+TEST_CASE("ch11: the irregular-sea roll iteration converges to the significant roll amplitude") {
+  const Results r = run_text(box(sea_cards));
+  const auto& roll = r.statistics.roll;
+  REQUIRE(roll.size() == 2 * 2 * 4);  // sea states x speeds x headings
+  const double tol = 1e-3;            // ch07::MotionOptions::tolerance, used by the iteration
+  bool beam_seen = false;
+  for (const auto& e : roll) {
+    CAPTURE(e.sea_state);
+    CAPTURE(e.speed_ms);
+    CAPTURE(rad_to_deg(e.heading_rad));
+    CHECK(e.converged);
+    CHECK(e.iterations <= 30);
+    CHECK(std::abs(e.significant_roll - e.roll_amplitude) <= tol * std::max(e.roll_amplitude, 1e-2));
+    // The roll row of the table is the roll of the converged motions.
+    const auto* s = find(r, e.sea_state, e.speed_ms, rad_to_deg(e.heading_rad), "roll");
+    REQUIRE(s != nullptr);
+    CHECK(s->stats.significant_amplitude == doctest::Approx(e.significant_roll).epsilon(1e-12));
+    if (std::abs(rad_to_deg(e.heading_rad) - 90.0) < 1e-9) {
+      beam_seen = true;
+      CHECK(e.significant_roll > deg_to_rad(0.5));  // beam seas roll: a real iteration
+      CHECK(e.iterations >= 2);
+    }
+  }
+  CHECK(beam_seen);
+  // At the fixed ROLL_AMPLITUDE (no WAVE_AMPLITUDE) the re-solve reproduces ch.7 exactly.
+  ch07::MotionOptions o;
+  o.viscous = &r.viscous;
+  for (std::size_t s = 0; s < r.rao.n_speeds(); ++s)
+    for (std::size_t h = 0; h < r.rao.n_headings(); ++h) {
+      const ch07::Rao one =
+          ch07::motions_at_roll_amplitude(r.ship, r.coefficients, r.wave_loads, o, s, h, r.viscous.roll_amplitude);
+      REQUIRE(one.n_frequencies() == r.rao.n_frequencies());
+      for (std::size_t w = 0; w < one.n_frequencies(); ++w)
+        for (int j = 0; j < 6; ++j) {
+          const double ref = std::abs(r.rao.at(s, h, w)(j));
+          CHECK(std::abs(one.motion[w](j) - r.rao.at(s, h, w)(j)) <= 1e-12 * std::max(ref, 1e-6));
+        }
+    }
+  // ROLL_DAMPING NONE: no iteration, the ch.7 roll.
+  const Results n = run_text(box(sea_cards + "ROLL_DAMPING NONE\n"));
+  CHECK(n.statistics.roll.empty());
+}
+
+TEST_CASE("ch11: statistics.csv, events.csv and added_resistance_irregular.csv headers are exact") {
+  const Results r = run_text(box(sea_cards));
+  auto first_line = [](const std::string& s) { return s.substr(0, s.find('\n')); };
+  CHECK(first_line(report::statistics_csv(r)) ==
+        "sea_state,speed_ms,heading_deg,response,m0,m2,significant_amplitude,t1,t2");
+  CHECK(first_line(report::events_csv(r)) == "sea_state,speed_ms,heading_deg,point,event,level_m,probability,per_hour");
+  CHECK(first_line(report::added_resistance_irregular_csv(r)) == "sea_state,speed_ms,heading_deg,method,mean_raw");
+  const std::string csv = report::statistics_csv(r);
+  CHECK(csv.find(",bow.relative_velocity,") != std::string::npos);
+  CHECK(csv.find(",pitch_acceleration,") != std::string::npos);
+  const std::string ar = report::added_resistance_irregular_csv(r);
+  CHECK(ar.find(",radiated_energy,") != std::string::npos);
+  CHECK(ar.find(",integrated_pressure,") != std::string::npos);
+  CHECK(ch11::cut_label(65.0) == "65.0");
+  CHECK(ch11::cut_label(32.5) == "32.5");
+  CHECK(ch11::cut_label(65.125) == "65.125");
+}
