@@ -91,6 +91,23 @@ ch07::Rao speed_slice(const ch07::Rao& rao, std::size_t speed) {
   return out;
 }
 
+/// One heading of a one-speed Rao (long-crested seas need no other: the transfer functions of the
+/// other headings would be computed and not used).
+ch07::Rao heading_slice(const ch07::Rao& rao, std::size_t heading) {
+  SEASTRIP_ASSERT(rao.n_speeds() == 1 && heading < rao.n_headings(), "heading_slice: one speed, heading in range");
+  ch07::Rao out = rao;
+  out.headings_rad = {rao.headings_rad[heading]};
+  const std::size_t a = rao.flat(0, heading, 0), b = a + rao.n_frequencies();
+  const auto part = [&](const auto& v) { return std::vector(v.begin() + static_cast<std::ptrdiff_t>(a),
+                                                            v.begin() + static_cast<std::ptrdiff_t>(b)); };
+  out.omega_e = part(rao.omega_e);
+  out.motion = part(rao.motion);
+  out.residual = part(rao.residual);
+  out.roll_amplitude = part(rao.roll_amplitude);
+  out.roll_iterations = part(rao.roll_iterations);
+  return out;
+}
+
 std::vector<TransferFunction> kinematic_transfer_functions(const ch07::Rao& rao, double omega_e_floor) {
   std::vector<TransferFunction> out;
   for (std::size_t s = 0; s < rao.n_speeds(); ++s)
@@ -295,18 +312,24 @@ Statistics run_statistics(const RunInputs& in, const std::vector<ch10::WaveSpect
     const std::size_t s = item / (nv * nh), v = (item / nh) % nv, h = item % nh;
     Statistics& o = part[item];
     SpeedTfs iterated;
+    std::size_t th = h;  // index of heading h in the transfer functions t below
     if (iterate) {
       RollIterationResult r = iterate_irregular_roll(in, v, h, s, seas[s], water);
       o.roll.push_back(r.roll);
-      iterated = tfs_of(r.rao);
+      if (seas[s].spec.spreading_n <= 0) {  // long-crested: only heading h is needed
+        iterated = tfs_of(heading_slice(r.rao, h));
+        th = 0;
+      } else {
+        iterated = tfs_of(r.rao);
+      }
     }
     const SpeedTfs& t = iterate ? iterated : fixed[v];
-    for (const auto& tf : t.motion) o.responses.push_back(entry(tf, h, s, seas[s], water));
+    for (const auto& tf : t.motion) o.responses.push_back(entry(tf, th, s, seas[s], water));
     for (const auto& tf : all_loads)
       if (tf.speed_ms == rao.speeds_ms[v]) o.responses.push_back(entry(tf, h, s, seas[s], water));
     for (const auto& site : in.sites)
       for (const auto& tf : t.relative)
-        if (tf.response == site.name) o.events.push_back(event_entry(tf, h, site, s, seas[s], water, in.event_options));
+        if (tf.response == site.name) o.events.push_back(event_entry(tf, th, site, s, seas[s], water, in.event_options));
     if (ar == nullptr) return;
     // R_aw mean = 2 int (R_aw/zeta_a^2) S_zeta d omega, directions summed with the spreading weights.
     const std::vector<double> weights =

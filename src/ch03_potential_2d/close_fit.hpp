@@ -1,0 +1,37 @@
+// ch03_potential_2d/close_fit.hpp — 2-D potential added mass and damping of a symmetric section
+// given by its contour, deep water, zero speed, by Frank's (1967) pulsating-source close-fit
+// method, with the irregular frequencies removed by an interior-waterline lid (see close_fit.cpp).
+//
+// The result has the SAME type, axes and conventions as solve_section() (multipole.hpp): ship
+// axes (y to port, z up, roll positive starboard-down), roll and the sway-roll couplings about
+// the point O in the still-water line on the centre plane, per unit length.
+#pragma once
+
+#include <vector>
+
+#include "ch03_potential_2d/lewis.hpp"
+#include "ch03_potential_2d/multipole.hpp"
+
+namespace seastrip::ch03 {
+
+/// Discretisation of the close-fit method.
+struct CloseFitOptions {
+  int n_segments = 0;           ///< 0: straight panels between the given points; else re-sample
+                                ///< the half contour to this many panels of equal length
+  bool remove_irregular = true; ///< add the interior-waterline lid (phi = 0 there)
+};
+
+/// Solve sway, heave and roll of one symmetric section at one frequency.
+/// contour: half-breadth x >= 0 and depth below the waterline y >= 0 [m], from the keel on the
+/// centre line (x = 0) to the waterline (y = 0), at least 2 points.  Degenerate sections (zero
+/// half-breadth or draught) return zeros.  fit_residual is 0 and n_multipoles is 0 (no series);
+/// energy_error is the largest |N'/(rho g^2 (eta/s)^2/omega^3) - 1| of the three modes.
+SectionHydrodynamics solve_section_close_fit(const std::vector<ContourPoint>& contour, double omega,
+                                             double rho, double g,
+                                             const CloseFitOptions& options = {});
+
+/// Exact contour of a Lewis form with n + 1 points equally spaced in the mapping angle theta
+/// (keel to waterline), for comparing the two methods.
+std::vector<ContourPoint> lewis_offsets(const LewisForm& form, int n);
+
+}  // namespace seastrip::ch03
