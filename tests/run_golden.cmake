@@ -1,8 +1,13 @@
 # Run a deck and compare (MODE=COMPARE) or bless (MODE=BLESS) its outputs against reference_output/<case>/.
 # Every file in the reference folder except *.tol and *.md is compared; <case>.tol holds tolerances.
+# The deck is run from its own folder by its file name, so that no path of this checkout appears
+# in the outputs (the echo and the diagnostics name the deck as given).
 get_filename_component(case ${DECK} NAME_WE)
+get_filename_component(deck_dir ${DECK} DIRECTORY)
+get_filename_component(deck_file ${DECK} NAME)
 file(REMOVE_RECURSE ${WORK})
-execute_process(COMMAND ${SEASTRIP} ${DECK} --out ${WORK} --reproducible --quiet
+execute_process(COMMAND ${SEASTRIP} ${deck_file} --out ${WORK} --reproducible --quiet
+                WORKING_DIRECTORY ${deck_dir}
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "seastrip failed on ${DECK} (exit ${rc}):\n${out}\n${err}")

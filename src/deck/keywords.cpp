@@ -343,21 +343,32 @@ void on_free_modes(const Card& card, ParseContext& c) {
   c.deck.free_modes = {free, card.values[0].loc, true};
 }
 
-constexpr std::array<std::string_view, 5> output_words{"all", "echo", "lewis", "coefficients_2d", "loads"};
+// Report parts by chapter; `loads` also switches the ch.8 calculation on.
+constexpr std::array<std::string_view, 13> output_words{
+    "all",      "echo",       "lewis",   "coefficients_2d",  "viscous", "coefficients", "wave_loads",
+    "motions",  "loads",      "added_resistance", "spectra", "statistics", "none"};
+
+std::string output_word_list() {
+  std::string list;
+  for (auto w : output_words) {
+    if (!list.empty()) list += ", ";
+    list += w;
+  }
+  return list;
+}
 
 void on_output(const Card& card, ParseContext& c) {
   std::vector<std::string> words;
   for (const Token& t : card.values) {
     const std::string w = lower(t.text);
     if (std::find(output_words.begin(), output_words.end(), w) == output_words.end()) {
-      error_at(c, t, fmt::format("OUTPUT: expected one of all, echo, lewis, coefficients_2d, loads; found \"{}\"",
-                                 t.text));
+      error_at(c, t, fmt::format("OUTPUT: expected one of {}; found \"{}\"", output_word_list(), t.text));
       return;
     }
     words.push_back(w);
   }
   if (words.empty()) {
-    c.diag.error(card.keyword.loc, "OUTPUT expects at least one report part (all, echo, lewis, coefficients_2d, loads)",
+    c.diag.error(card.keyword.loc, fmt::format("OUTPUT expects at least one report part ({})", output_word_list()),
                  c.cards.text_of(card.keyword), width(card.keyword));
     return;
   }
@@ -797,9 +808,12 @@ constexpr std::array<KeywordSpec, 41> table{{
   {"FREE_MODES", "FREE_MODES <mode> ...", "-", "ALL", "ch.7",
    "Modes free to move (surge, sway, heave, roll, pitch, yaw, ALL); the others are restrained (held at zero), "
    "as in model tests free in heave and pitch only.", false, on_free_modes},
-  {"OUTPUT", "OUTPUT <part> ...", "-", "echo lewis", "report",
-   "Report parts to print: all, echo, lewis, coefficients_2d (large), loads (ch.8 shear forces, bending and "
-   "torsional moments; also loads.csv and still_water_loads.csv). Hydrostatics are always printed.",
+  {"OUTPUT", "OUTPUT <part> ...", "-", "all parts but coefficients_2d", "report",
+   "Report parts to print, one per report chapter: echo (0), lewis (3), coefficients_2d (3, large), viscous (4), "
+   "coefficients (5), wave_loads (6), motions (7), loads (8), added_resistance (9), spectra (10), statistics (11); "
+   "all for every part, none for hydrostatics only. Without the card every part but coefficients_2d is printed. "
+   "Hydrostatics (2) are always printed and every CSV file is always written. loads also switches the ch.8 "
+   "calculation on (shear forces, bending and torsional moments; loads.csv, still_water_loads.csv).",
    false, on_output},
   {"HULL_FILE", "HULL_FILE <XYZ|PDSTRIP> <file> [Z_UP|Z_DOWN]", "m", "none (STATION cards)", "ch.2",
    "The hull offsets from a file instead of STATION cards (relative to the deck's folder). XYZ: one point "

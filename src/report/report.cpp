@@ -55,18 +55,19 @@ std::vector<OutputFile> render_outputs(const Results& results, const deck::Deck&
                                        const Diagnostics& diag, const ReportOptions& options) {
   std::string out = banner(results, deck, options);
   out += conventions_block();
+  // One part per report chapter, selected by the OUTPUT card (default: all but coefficients_2d).
   if (wants(deck, "echo", true)) out += echo_part(deck);
   out += ch02_part(results);
   if (wants(deck, "lewis", true)) out += ch03_lewis_part(results);
   if (wants(deck, "coefficients_2d", false)) out += ch03_coefficients_part(results);
-  out += ch04_part(results);  // ch.4 (viscous damping)
-  out += ch05_part(results);  // ch.5-7 (motions engineer)
-  out += ch06_part(results);
-  out += ch07_part(results);
-  out += ch08_part(results);  // ch.8 (structural loads)
-  out += ch09_part(results);  // ch.9 (added resistance)
-  if (!results.spectra.empty()) out += ch10_part(results);  // ch.10-11 (spectra and statistics)
-  if (!results.statistics.responses.empty()) out += ch11_part(results);
+  if (wants(deck, "viscous", true)) out += ch04_part(results);
+  if (wants(deck, "coefficients", true)) out += ch05_part(results);
+  if (wants(deck, "wave_loads", true)) out += ch06_part(results);
+  if (wants(deck, "motions", true)) out += ch07_part(results);
+  if (wants(deck, "loads", true)) out += ch08_part(results);  // empty unless ch.8 ran
+  if (wants(deck, "added_resistance", true)) out += ch09_part(results);
+  if (wants(deck, "spectra", true) && !results.spectra.empty()) out += ch10_part(results);
+  if (wants(deck, "statistics", true) && !results.statistics.responses.empty()) out += ch11_part(results);
   out += diagnostics_part(diag);
   out += "\n END OF REPORT\n";
   std::vector<OutputFile> files;

@@ -99,3 +99,39 @@ TEST_CASE("manual: every output excerpt in manual/*.md appears verbatim in its g
   }
   CHECK(n_excerpts >= 1);
 }
+
+TEST_CASE("report: every report part is present for a full deck, and OUTPUT selects them") {
+  const fs::path root(SEASTRIP_SOURCE_DIR);
+  Diagnostics diag;
+  const auto d = deck::read_deck((root / "decks/series60_seastates/series60_seastates.dat").string(), diag);
+  REQUIRE(diag.n_errors() == 0);
+  // the deck has no OUTPUT card: add OUTPUT all by reading its text with one more card
+  std::string text = read(root / "decks/series60_seastates/series60_seastates.dat");
+  text += "OUTPUT all\n";
+  Diagnostics d2;
+  const auto full = deck::read_deck_from_text((root / "decks/series60_seastates/x.dat").string(), text, d2);
+  REQUIRE(d2.n_errors() == 0);
+  const Results r = run_case(full, d2);
+  report::ReportOptions opt;
+  opt.reproducible = true;
+  opt.deck_name = "full";
+  const std::string out = report::render_outputs(r, full, d2, opt).front().content;
+  for (const char* part : {" 0. INPUT ECHO", " 2. SHIP DEFINITION AND HYDROSTATICS", " 3. LEWIS CONFORMAL MAPPING",
+                           " 3. TWO-DIMENSIONAL POTENTIAL COEFFICIENTS", " 4. VISCOUS DAMPING",
+                           " 5. HYDROMECHANIC COEFFICIENTS", " 6. WAVE EXCITING FORCES", " 7. TRANSFER FUNCTIONS",
+                           " 8. SHEAR FORCES, BENDING AND TORSIONAL MOMENTS", " 9. ADDED RESISTANCE",
+                           " 10. WAVE SPECTRA", " 11. STATISTICS"}) {
+    INFO(part);
+    CHECK(out.find(part) != std::string::npos);
+  }
+  // OUTPUT none: hydrostatics only
+  std::string text2 = read(root / "decks/series60_seastates/series60_seastates.dat");
+  text2 += "OUTPUT none\n";
+  Diagnostics d3;
+  const auto bare = deck::read_deck_from_text("y.dat", text2, d3);
+  REQUIRE(d3.n_errors() == 0);
+  const std::string out2 = report::render_outputs(run_case(bare, d3), bare, d3, opt).front().content;
+  CHECK(out2.find(" 2. SHIP DEFINITION AND HYDROSTATICS") != std::string::npos);
+  CHECK(out2.find(" 7. TRANSFER FUNCTIONS") == std::string::npos);
+  CHECK(out2.find(" 0. INPUT ECHO") == std::string::npos);
+}

@@ -1,0 +1,389 @@
+// ch03_potential_2d/close_fit.cpp — Frank (1967) close-fit source method, deep water, zero speed.
+//
+// Formulation (axes of this file: y horizontal, z UP, free surface z = 0, fluid z < 0; K = w^2/g;
+// time factor e^{-i w t}).  The radiation potential per unit body velocity of mode k is
+//     phi_k(x) = int sigma(xi) G(x, xi) ds,      dphi_k/dn = n_k on the body,
+// with n the normal into the fluid and n_2 = n_y, n_3 = n_z, n_4 = y n_z - z n_y (roll about O).
+// Green function of a pulsating source at xi = (a, b), b <= 0, field x = (y, z):
+//     G = ln r - ln r' - 2 PV int_0^inf e^{k(z+b)} cos k(y-a)/(k-K) dk - 2 pi i e^{K(z+b)} cos K(y-a)
+// (r' to the image (a, -b); the last term makes G ~ -2 pi i e^{Kz} e^{iK|y|} outgoing).  The
+// principal-value integral is -Re w_Bs(u), u = -K(z + b) - i K|y - a|, with w_Bs of
+// detail_wave_function (Porter series / exponential integral).  Split used for the panels:
+//     G = ln r + ln r' + S + i G_i,   S = 2[Re w_Bs(u) - ln|u|] + 2 ln K  (continuous),
+// ln r and ln r' integrated analytically over each straight panel (potential and gradient),
+// S and G_i by 8-point Gauss–Legendre per panel.  dS/dz = 2K Re w_Bs, dS/d|y-a| = -2K Im w_Bs
+// (w_Bs' = -w_Bs + 1/u).  Body condition at the panel midpoints: pi sigma_i + sum_j sigma_j
+// dG_j/dn_i = n_k (constant strength per panel, mirror panel on the port side with sigma of the
+// same sign for heave and opposite sign for sway/roll).
+//
+// Coefficients by pressure integration (midpoint rule on the panels):
+//     w^2 A_jk + i w B_jk = -rho w^2 int phi_k n_j ds   =>  A = -rho Re I, B = -rho w Im I.
+// Far field: phi_k ~ -2 pi i e^{Kz} e^{iK|y|} H, H = int sigma e^{Kb} e^{-iKa} ds, so the wave
+// amplitude ratio is eta/s = K |phi| = 2 pi K |H|; N = rho g^2 (eta/s)^2/w^3 is reported as a check.
+//
+// Irregular frequencies (the eigenfrequencies of the interior Dirichlet problem, first symmetric
+// one of a rectangle at K = (pi/B) coth(pi T/B)) are removed by Ohmatsu's (1975) lid: sources
+// also on the interior waterline |y| < B/2, z = 0, and the extra condition phi = 0 at the lid
+// panel midpoints.  Uniqueness: a homogeneous solution has phi = 0 outside (exterior problem),
+// hence phi = 0 on the body (single layer continuous) and on the lid, so phi = 0 inside, so the
+// body density vanishes (no jump) and the lid density, whose field vanishes in z < 0, vanishes
+// (its Fourier transform times 1/(k-K) is zero).  The exterior field is unchanged: the lid is
+// outside the fluid.
+#include "ch03_potential_2d/close_fit.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <complex>
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "ch03_potential_2d/detail_wave_function.hpp"
+#include "core/constants.hpp"
+#include "core/error.hpp"
+
+namespace seastrip::ch03 {
+
+namespace {
+
+using cplx = std::complex<double>;
+
+constexpr std::array<double, 8> gauss_x = {-0.9602898564975363, -0.7966664774136267,
+                                           -0.5255324099163290, -0.1834346424956498,
+                                           0.1834346424956498,  0.5255324099163290,
+                                           0.7966664774136267,  0.9602898564975363};
+constexpr std::array<double, 8> gauss_w = {0.1012285362903763, 0.2223810344533745,
+                                           0.3137066458778873, 0.3626837833783620,
+                                           0.3626837833783620, 0.3137066458778873,
+                                           0.2223810344533745, 0.1012285362903763};
+constexpr double xi_min = 1e-6;  // as solve_section: xi_b clamped to this
+
+struct Point {
+  double y, z;
+};
+
+struct Panel {
+  Point p1, p2;     // end points (ship axes of this file: z up)
+  Point mid;        // collocation point
+  double length;
+  double ny, nz;    // unit normal into the fluid (lid: +z, unused)
+};
+
+Panel make_panel(Point a, Point b) {
+  Panel p;
+  p.p1 = a;
+  p.p2 = b;
+  p.mid = {0.5 * (a.y + b.y), 0.5 * (a.z + b.z)};
+  const double dy = b.y - a.y, dz = b.z - a.z;
+  p.length = std::hypot(dy, dz);
+  // keel -> waterline on the starboard side (y >= 0): fluid on the right of the direction
+  p.ny = p.length > 0.0 ? dz / p.length : 0.0;
+  p.nz = p.length > 0.0 ? -dy / p.length : 1.0;
+  return p;
+}
+
+// Integral of ln r over the straight panel a -> b and its gradient with respect to the field
+// point x.  self: x is the panel midpoint, the gradient is the limit from the side the normal
+// (dz, -dy)/L points to (the fluid side).
+struct LogIntegral {
+  double value, dy, dz;
+};
+
+LogIntegral log_panel(Point a, Point b, Point x, bool self) {
+  const double dy = b.y - a.y, dz = b.z - a.z;
+  const double len = std::hypot(dy, dz);
+  if (len <= 0.0) return {0.0, 0.0, 0.0};
+  const double ty = dy / len, tz = dz / len;  // tangent
+  const double ny = tz, nz = -ty;             // normal (fluid side for body panels)
+  const double rx = x.y - a.y, rz = x.z - a.z;
+  const double s = rx * ty + rz * tz;         // along the panel from a
+  const double h = self ? 0.0 : rx * ny + rz * nz + 0.0;
+  const double t1 = -s, t2 = len - s;         // source minus field, along the panel
+  auto prim = [h](double t) {  // int 1/2 ln(t^2 + h^2) dt
+    const double q = t * t + h * h;
+    const double lg = q > 0.0 ? 0.5 * t * std::log(q) : 0.0;
+    const double at = h != 0.0 ? h * std::atan(t / h) : 0.0;
+    return lg - t + at;
+  };
+  const double value = prim(t2) - prim(t1);
+  const double q1 = t1 * t1 + h * h, q2 = t2 * t2 + h * h;
+  // d/ds_field = ln(r1/r2); d/dh = atan2(h, s - len) - atan2(h, s)
+  const double d_s = (q1 > 0.0 && q2 > 0.0) ? 0.5 * std::log(q1 / q2) : 0.0;
+  const double d_h = std::atan2(h, s - len) - std::atan2(h, s);
+  return {value, d_s * ty + d_h * ny, d_s * tz + d_h * nz};
+}
+
+// Smooth wave part S + i G_i of G (source at (a, b), field x) and its gradient in x.
+struct WavePart {
+  cplx value, dy, dz;
+};
+
+WavePart wave_part(double k, double a, double b, Point x) {
+  const double xx = x.y - a, yy = x.z + b;  // X and Y (Y <= 0)
+  const double ax = std::fabs(xx);
+  double u_re = -k * yy, u_im = -k * ax;
+  if (u_re < 0.0) u_re = 0.0;
+  if (u_re * u_re + u_im * u_im < 1e-300) u_re = 1e-150;  // never hit (see the file comment)
+  const detail::SourceWave sw = detail::source_wave(u_re, u_im);
+  const double mod = std::hypot(u_re, u_im);
+  const double s_val = 2.0 * (sw.w_bs.re - std::log(mod)) + 2.0 * std::log(k);
+  const double ds_dz = 2.0 * k * sw.w_bs.re;
+  const double ds_dax = -2.0 * k * sw.w_bs.im;
+  const double sign = xx >= 0.0 ? 1.0 : -1.0;
+  const double e = std::exp(k * yy), c = std::cos(k * xx), sn = std::sin(k * xx);
+  const double gi = -2.0 * pi * e * c;
+  const double gi_dy = 2.0 * pi * k * e * sn;
+  const double gi_dz = -2.0 * pi * k * e * c;
+  return {cplx(s_val, gi), cplx(sign * ds_dax, gi_dy), cplx(ds_dz, gi_dz)};
+}
+
+// Potential and gradient at x of a unit-strength constant source on panel (a -> b), full G.
+struct Influence {
+  cplx value, dy, dz;
+};
+
+Influence panel_influence(double k, Point a, Point b, Point x, bool self) {
+  const LogIntegral direct = log_panel(a, b, x, self);
+  const LogIntegral image = log_panel({a.y, -a.z}, {b.y, -b.z}, x, false);
+  Influence inf{cplx(direct.value + image.value), cplx(direct.dy + image.dy),
+                cplx(direct.dz + image.dz)};
+  const double len = std::hypot(b.y - a.y, b.z - a.z);
+  for (std::size_t q = 0; q < gauss_x.size(); ++q) {
+    const double f = 0.5 * (1.0 + gauss_x[q]);
+    const double wq = 0.5 * len * gauss_w[q];
+    const WavePart w = wave_part(k, a.y + f * (b.y - a.y), a.z + f * (b.z - a.z), x);
+    inf.value += wq * w.value;
+    inf.dy += wq * w.dy;
+    inf.dz += wq * w.dz;
+  }
+  return inf;
+}
+
+// Dense complex LU with partial pivoting; solves a x = rhs for each rhs column in place.
+void lu_solve(std::vector<cplx>& a, int n, std::vector<std::vector<cplx>>& rhs, double omega) {
+  auto at = [&a, n](int r, int c) -> cplx& { return a[static_cast<std::size_t>(r * n + c)]; };
+  for (int k = 0; k < n; ++k) {
+    int piv = k;
+    for (int r = k + 1; r < n; ++r) {
+      if (std::abs(at(r, k)) > std::abs(at(piv, k))) piv = r;
+    }
+    if (std::abs(at(piv, k)) == 0.0) {
+      CalcContext where;
+      where.chapter = "ch.3 (2-D potential coefficients)";
+      where.omega = omega;
+      throw CalcError(where, "close-fit source system is singular");
+    }
+    if (piv != k) {
+      for (int c = 0; c < n; ++c) std::swap(at(k, c), at(piv, c));
+      for (auto& b : rhs) std::swap(b[static_cast<std::size_t>(k)], b[static_cast<std::size_t>(piv)]);
+    }
+    const cplx inv = 1.0 / at(k, k);
+    for (int r = k + 1; r < n; ++r) {
+      const cplx f = at(r, k) * inv;
+      if (f == cplx(0.0)) continue;
+      for (int c = k + 1; c < n; ++c) at(r, c) -= f * at(k, c);
+      for (auto& b : rhs) b[static_cast<std::size_t>(r)] -= f * b[static_cast<std::size_t>(k)];
+    }
+  }
+  for (auto& b : rhs) {
+    for (int r = n - 1; r >= 0; --r) {
+      cplx s = b[static_cast<std::size_t>(r)];
+      for (int c = r + 1; c < n; ++c) s -= at(r, c) * b[static_cast<std::size_t>(c)];
+      b[static_cast<std::size_t>(r)] = s / at(r, r);
+    }
+  }
+}
+
+// Re-sample a polyline to n panels of equal arc length.
+std::vector<Point> resample(const std::vector<Point>& pts, int n) {
+  std::vector<double> arc(pts.size(), 0.0);
+  for (std::size_t i = 1; i < pts.size(); ++i) {
+    arc[i] = arc[i - 1] + std::hypot(pts[i].y - pts[i - 1].y, pts[i].z - pts[i - 1].z);
+  }
+  std::vector<Point> out;
+  out.reserve(static_cast<std::size_t>(n + 1));
+  std::size_t seg = 1;
+  for (int i = 0; i <= n; ++i) {
+    const double s = arc.back() * i / n;
+    while (seg + 1 < pts.size() && arc[seg] < s) ++seg;
+    const double l = arc[seg] - arc[seg - 1];
+    const double f = l > 0.0 ? std::clamp((s - arc[seg - 1]) / l, 0.0, 1.0) : 0.0;
+    out.push_back({pts[seg - 1].y + f * (pts[seg].y - pts[seg - 1].y),
+                   pts[seg - 1].z + f * (pts[seg].z - pts[seg - 1].z)});
+  }
+  out.front() = pts.front();
+  out.back() = pts.back();
+  return out;
+}
+
+// One symmetry class: solve for the source strengths of the given right-hand sides (one per
+// mode, values at the body midpoints) and return phi at the body midpoints and H per mode.
+struct ModeSolution {
+  std::vector<cplx> phi;  // at the body midpoints
+  cplx far = 0.0;         // H
+};
+
+std::vector<ModeSolution> solve_class(const std::vector<Panel>& body, const std::vector<Panel>& lid,
+                                      double k, bool symmetric,
+                                      const std::vector<std::vector<double>>& normal_rhs,
+                                      double omega) {
+  const int nb = static_cast<int>(body.size());
+  const int nl = static_cast<int>(lid.size());
+  const int n = nb + nl;
+  const double sgn = symmetric ? 1.0 : -1.0;
+  auto source_panel = [&](int j) -> const Panel& {
+    return j < nb ? body[static_cast<std::size_t>(j)] : lid[static_cast<std::size_t>(j - nb)];
+  };
+  std::vector<cplx> a(static_cast<std::size_t>(n * n));
+  std::vector<cplx> phi_body(static_cast<std::size_t>(nb * n));  // potential influence rows
+  for (int i = 0; i < n; ++i) {
+    const bool body_row = i < nb;
+    const Panel& pi_ = source_panel(i);
+    for (int j = 0; j < n; ++j) {
+      const Panel& pj = source_panel(j);
+      const Influence d = panel_influence(k, pj.p1, pj.p2, pi_.mid, i == j);
+      // port mirror of panel j (same orientation reversed: the ln integral does not care)
+      const Influence m = panel_influence(k, {-pj.p2.y, pj.p2.z}, {-pj.p1.y, pj.p1.z}, pi_.mid, false);
+      const cplx val = d.value + sgn * m.value;
+      if (body_row) {
+        const cplx dn = (d.dy + sgn * m.dy) * pi_.ny + (d.dz + sgn * m.dz) * pi_.nz;
+        a[static_cast<std::size_t>(i * n + j)] = dn;
+        phi_body[static_cast<std::size_t>(i * n + j)] = val;
+      } else {
+        a[static_cast<std::size_t>(i * n + j)] = val;  // lid: phi = 0
+      }
+    }
+  }
+  std::vector<std::vector<cplx>> rhs;
+  for (const auto& r : normal_rhs) {
+    std::vector<cplx> b(static_cast<std::size_t>(n), cplx(0.0));
+    for (int i = 0; i < nb; ++i) b[static_cast<std::size_t>(i)] = r[static_cast<std::size_t>(i)];
+    rhs.push_back(std::move(b));
+  }
+  lu_solve(a, n, rhs, omega);
+  std::vector<ModeSolution> out;
+  for (const auto& sigma : rhs) {
+    ModeSolution ms;
+    ms.phi.assign(static_cast<std::size_t>(nb), cplx(0.0));
+    for (int i = 0; i < nb; ++i) {
+      cplx s = 0.0;
+      for (int j = 0; j < n; ++j) {
+        s += phi_body[static_cast<std::size_t>(i * n + j)] * sigma[static_cast<std::size_t>(j)];
+      }
+      ms.phi[static_cast<std::size_t>(i)] = s;
+    }
+    for (int j = 0; j < n; ++j) {
+      const Panel& pj = source_panel(j);
+      cplx h = 0.0;
+      for (std::size_t q = 0; q < gauss_x.size(); ++q) {
+        const double f = 0.5 * (1.0 + gauss_x[q]);
+        const double ya = pj.p1.y + f * (pj.p2.y - pj.p1.y);
+        const double zb = pj.p1.z + f * (pj.p2.z - pj.p1.z);
+        const double e = 0.5 * pj.length * gauss_w[q] * std::exp(k * zb);
+        // panel + mirror: e^{-iKa} +- e^{iKa}
+        h += symmetric ? cplx(2.0 * e * std::cos(k * ya), 0.0) : cplx(0.0, -2.0 * e * std::sin(k * ya));
+      }
+      ms.far += h * sigma[static_cast<std::size_t>(j)];
+    }
+    out.push_back(std::move(ms));
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<ContourPoint> lewis_offsets(const LewisForm& form, int n) {
+  std::vector<ContourPoint> pts;
+  pts.reserve(static_cast<std::size_t>(n + 1));
+  for (int i = 0; i <= n; ++i) {
+    ContourPoint p = lewis_contour(form, 0.5 * pi * i / n);
+    if (i == 0) p.x = 0.0;
+    if (i == n) p.y = 0.0;
+    pts.push_back(p);
+  }
+  return pts;
+}
+
+SectionHydrodynamics solve_section_close_fit(const std::vector<ContourPoint>& contour, double omega,
+                                             double rho, double g, const CloseFitOptions& options) {
+  SectionHydrodynamics out;
+  out.omega = omega;
+  if (contour.size() < 2) return out;
+  const double half_b = contour.back().x;
+  double draught = 0.0;
+  for (const auto& p : contour) draught = std::max(draught, p.y);
+  if (!(half_b > 0.0) || !(draught > 0.0) || !(omega > 0.0)) return out;
+  const double b_s = 2.0 * half_b;
+  const double xi_b = std::max(omega * omega * b_s / (2.0 * g), xi_min);
+  const double w = std::sqrt(2.0 * g * xi_b / b_s);
+  const double k = w * w / g;
+  out.omega = omega;
+  out.xi = xi_b;
+
+  std::vector<Point> pts;
+  for (const auto& p : contour) {
+    const Point q{p.x, -p.y};
+    if (!pts.empty() && std::hypot(q.y - pts.back().y, q.z - pts.back().z) <= 0.0) continue;
+    pts.push_back(q);
+  }
+  if (pts.size() < 2) return out;
+  if (options.n_segments > 0) pts = resample(pts, options.n_segments);
+  std::vector<Panel> body;
+  double perimeter = 0.0;
+  for (std::size_t i = 1; i < pts.size(); ++i) {
+    body.push_back(make_panel(pts[i - 1], pts[i]));
+    perimeter += body.back().length;
+  }
+  std::vector<Panel> lid;
+  if (options.remove_irregular) {
+    // lid panels about as long as the body panels, at least 4 (from the centre line outwards)
+    const double mean = perimeter / static_cast<double>(body.size());
+    const int nl = std::max(4, static_cast<int>(std::ceil(half_b / mean)));
+    for (int i = 0; i < nl; ++i) {
+      lid.push_back(make_panel({half_b * i / nl, 0.0}, {half_b * (i + 1) / nl, 0.0}));
+    }
+  }
+  const std::size_t nb = body.size();
+  std::vector<double> n2(nb), n3(nb), n4(nb);
+  for (std::size_t i = 0; i < nb; ++i) {
+    const Panel& p = body[i];
+    n2[i] = p.ny;
+    n3[i] = p.nz;
+    n4[i] = p.mid.y * p.nz - p.mid.z * p.ny;
+  }
+  // A_jk + i B_jk/w = -rho int phi_k n_j ds over the whole section (twice the half)
+  auto pressure = [&](const std::vector<cplx>& phi, const std::vector<double>& nj) {
+    cplx s = 0.0;
+    for (std::size_t i = 0; i < nb; ++i) s += phi[i] * nj[i] * body[i].length;
+    return -2.0 * rho * s;
+  };
+  auto mode = [&](const ModeSolution& ms, const std::vector<double>& nj) {
+    const cplx f = pressure(ms.phi, nj);
+    ModeCoefficients m;
+    m.added_mass = f.real();
+    m.damping = w * f.imag();
+    m.wave_amplitude_ratio = 2.0 * pi * k * std::abs(ms.far);
+    return m;
+  };
+  auto energy = [&](const ModeCoefficients& m) {
+    const double radiated = rho * g * g * m.wave_amplitude_ratio * m.wave_amplitude_ratio / (w * w * w);
+    return radiated > 0.0 ? std::fabs(m.damping / radiated - 1.0) : 0.0;
+  };
+
+  const auto sym = solve_class(body, lid, k, true, {n3}, omega);
+  out.heave = mode(sym[0], n3);
+  const auto anti = solve_class(body, lid, k, false, {n2, n4}, omega);
+  out.sway = mode(anti[0], n2);
+  out.roll = mode(anti[1], n4);
+  const cplx f42 = pressure(anti[0].phi, n4);  // roll moment from sway
+  const cplx f24 = pressure(anti[1].phi, n2);  // sway force from roll
+  out.sway_roll_added_mass = f42.real();
+  out.sway_roll_damping = w * f42.imag();
+  out.roll_sway_added_mass = f24.real();
+  out.roll_sway_damping = w * f24.imag();
+  out.energy_error = std::max({energy(out.heave), energy(out.sway), energy(out.roll)});
+  return out;
+}
+
+}  // namespace seastrip::ch03
