@@ -251,7 +251,7 @@ std::vector<ModeSolution> solve_class(const std::vector<Panel>& body, const std:
         a[static_cast<std::size_t>(i * n + j)] = dn;
         phi_body[static_cast<std::size_t>(i * n + j)] = val;
       } else {
-        a[static_cast<std::size_t>(i * n + j)] = val;  // lid: phi = 0
+        a[static_cast<std::size_t>(i * n + j)] = d.dz + sgn * m.dz;  // lid: dphi/dz(0-) = 0
       }
     }
   }

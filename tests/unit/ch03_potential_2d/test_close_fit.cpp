@@ -1,0 +1,275 @@
+// tests/unit/ch03_potential_2d/test_close_fit.cpp — Frank's close-fit source method (close_fit.cpp)
+// against published semicircle data, the Ursell–Tasai multipole solver on exact Lewis contours,
+// its own convergence, energy balance, reciprocity and the irregular-frequency lid.
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "ch03_potential_2d/close_fit.hpp"
+#include "ch03_potential_2d/lewis.hpp"
+#include "ch03_potential_2d/multipole.hpp"
+#include "core/constants.hpp"
+
+using namespace seastrip::ch03;
+using seastrip::pi;
+
+namespace {
+
+constexpr double rho = 1.0, g = 9.81;
+
+LewisForm lewis_of(double h0, double sigma, double breadth = 1.0) {
+  const double draught = breadth / (2.0 * h0);
+  return lewis_form(breadth, draught, sigma * breadth * draught);
+}
+
+double omega_of(double xi, double breadth) { return std::sqrt(2.0 * g * xi / breadth); }
+
+std::vector<std::vector<std::string>> read_rows(const std::string& name) {
+  std::ifstream in(std::string(SEASTRIP_TEST_DATA) + "/" + name);
+  REQUIRE_MESSAGE(in.good(), "cannot open " << name);
+  std::vector<std::vector<std::string>> rows;
+  std::string line;
+  bool header = true;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    if (header) {
+      header = false;
+      continue;
+    }
+    std::vector<std::string> cells;
+    std::stringstream ss(line);
+    std::string cell;
+    while (std::getline(ss, cell, ',')) cells.push_back(cell);
+    rows.push_back(cells);
+  }
+  return rows;
+}
+
+double energy_balance_error(const ModeCoefficients& m, double omega) {
+  const double radiated = rho * g * g * m.wave_amplitude_ratio * m.wave_amplitude_ratio /
+                          (omega * omega * omega);
+  return std::fabs(m.damping / radiated - 1.0);
+}
+
+// Rectangle B x T as offsets keel -> bilge -> waterline.
+std::vector<ContourPoint> rectangle(double breadth, double draught) {
+  return {{0.0, draught}, {0.5 * breadth, draught}, {0.5 * breadth, 0.0}};
+}
+
+}  // namespace
+
+TEST_CASE("ch03: close-fit semicircle heave against the Ursell/Castro reference") {
+  // Same reference as test_multipole.cpp (third-party Ursell multipole evaluation, 6 digits).
+  // 64 panels on the quarter circle; required 1 % in C33, b33* and the wave ratio for xi 0.1-2.0.
+  const auto rows = read_rows("semicircle_heave_ursell_castro_computed.csv");
+  const double breadth = 2.0, radius = 1.0;
+  const LewisForm f = lewis_form(breadth, radius, pi / 4.0 * breadth * radius);
+  const std::vector<ContourPoint> offsets = lewis_offsets(f, 64);
+  const double m_ref = rho * pi * radius * radius / 2.0;
+  double worst = 0.0;
+  int n = 0, row_index = 0;
+  for (const auto& row : rows) {
+    const double xi = std::stod(row[1]);
+    if (xi < 0.1 - 1e-9 || xi > 2.0 + 1e-9 || (row_index++ % 4) != 0) continue;
+    const SectionHydrodynamics r = solve_section_close_fit(offsets, omega_of(xi, breadth), rho, g);
+    const double e1 = std::fabs(r.heave.added_mass / m_ref / std::stod(row[2]) - 1.0);
+    const double e2 = std::fabs(r.heave.damping * std::sqrt(radius / g) / m_ref / std::stod(row[3]) - 1.0);
+    const double e3 = std::fabs(r.heave.wave_amplitude_ratio / std::stod(row[4]) - 1.0);
+    CAPTURE(xi);
+    CHECK(e1 <= 0.01);
+    CHECK(e2 <= 0.01);
+    CHECK(e3 <= 0.01);
+    worst = std::max({worst, e1, e2, e3});
+    ++n;
+  }
+  CHECK(n >= 30);
+  MESSAGE("close-fit semicircle heave: largest relative difference " << worst << " over " << n << " xi");
+}
+
+TEST_CASE("ch03: close-fit agrees with the multipole method on exact Lewis contours") {
+  // 64 panels on the exact Lewis contour (equal steps of the mapping angle).  Observed: heave
+  // added mass within 0.7 %, heave damping within 0.5 % of its largest value over xi 0.2-2 (the
+  // deep form H0 = 0.5 at xi = 2, where N33 is 1/8 of that, is 6 % off relative and converges
+  // like 1/n: 0.0197, 0.0191, 0.0188 with 64, 128, 256 panels against 0.0185), sway, roll and
+  // couplings within 1.5 % of the coefficient's largest magnitude (constant panels and the
+  // midpoint pressure rule; see the convergence test).  Required: heave added mass 1 %
+  // relative, heave damping 1 % of its scale, the others 3 % of their scale (this also fixes
+  // the signs and the reference point O of roll and the couplings).
+  struct Form {
+    double h0, sigma;
+  };
+  const Form forms[] = {{1.0, pi / 4.0}, {1.25, 0.9}, {0.8, 0.7}, {2.0, 0.95}, {0.5, 0.85}};
+  const double xis[] = {0.2, 0.5, 1.0, 1.5, 2.0};
+  double worst_heave = 0.0, worst_other = 0.0;
+  for (const Form& fm : forms) {
+    const LewisForm f = lewis_of(fm.h0, fm.sigma);
+    const std::vector<ContourPoint> offsets = lewis_offsets(f, 64);
+    std::vector<SectionHydrodynamics> mp, cf;
+    for (double xi : xis) {
+      mp.push_back(solve_section(f, omega_of(xi, 1.0), rho, g));
+      cf.push_back(solve_section_close_fit(offsets, omega_of(xi, 1.0), rho, g));
+    }
+    using Getter = double (*)(const SectionHydrodynamics&);
+    const Getter others[] = {
+        [](const SectionHydrodynamics& s) { return s.sway.added_mass; },
+        [](const SectionHydrodynamics& s) { return s.sway.damping; },
+        [](const SectionHydrodynamics& s) { return s.roll.added_mass; },
+        [](const SectionHydrodynamics& s) { return s.roll.damping; },
+        [](const SectionHydrodynamics& s) { return s.sway_roll_added_mass; },
+        [](const SectionHydrodynamics& s) { return s.sway_roll_damping; },
+        [](const SectionHydrodynamics& s) { return s.roll_sway_added_mass; },
+        [](const SectionHydrodynamics& s) { return s.roll_sway_damping; },
+        [](const SectionHydrodynamics& s) { return s.sway.wave_amplitude_ratio; },
+    };
+    const double h0 = fm.h0;
+    CAPTURE(h0);
+    double n33_scale = 0.0;
+    for (const auto& s : mp) n33_scale = std::max(n33_scale, s.heave.damping);
+    for (std::size_t i = 0; i < mp.size(); ++i) {
+      const double xi = xis[i];
+      CAPTURE(xi);
+      const double eh1 = std::fabs(cf[i].heave.added_mass / mp[i].heave.added_mass - 1.0);
+      const double eh2 = std::fabs(cf[i].heave.damping - mp[i].heave.damping) / n33_scale;
+      CHECK(eh1 <= 0.01);
+      CHECK(eh2 <= 0.01);
+      worst_heave = std::max({worst_heave, eh1, eh2});
+    }
+    for (std::size_t q = 0; q < std::size(others); ++q) {
+      double scale = 0.0;
+      for (const auto& s : mp) scale = std::max(scale, std::fabs(others[q](s)));
+      if (scale < 1e-9) continue;  // semicircle: no roll, no couplings
+      for (std::size_t i = 0; i < mp.size(); ++i) {
+        const double e = std::fabs(others[q](cf[i]) - others[q](mp[i])) / scale;
+        CAPTURE(q);
+        CAPTURE(i);
+        CHECK(e <= 0.03);
+        worst_other = std::max(worst_other, e);
+      }
+    }
+  }
+  MESSAGE("close-fit vs multipole, 64 panels: heave " << worst_heave << ", others "
+                                                      << worst_other << " of scale");
+}
+
+TEST_CASE("ch03: close-fit converges with the number of segments") {
+  // Heave and sway of a ship-like Lewis form at xi = 1: the difference from the multipole
+  // solution must fall with the panel count (constant panels, midpoint rule: ~ 1/n).
+  const LewisForm f = lewis_of(1.25, 0.9);
+  const double w = omega_of(1.0, 1.0);
+  const SectionHydrodynamics ref = solve_section(f, w, rho, g);
+  const std::vector<ContourPoint> fine = lewis_offsets(f, 512);
+  double previous = HUGE_VAL;
+  for (int n : {16, 32, 64, 128}) {
+    CloseFitOptions opt;
+    opt.n_segments = n;
+    const SectionHydrodynamics r = solve_section_close_fit(fine, w, rho, g, opt);
+    const double e = std::max({std::fabs(r.heave.added_mass / ref.heave.added_mass - 1.0),
+                               std::fabs(r.heave.damping / ref.heave.damping - 1.0),
+                               std::fabs(r.sway.damping / ref.sway.damping - 1.0)});
+    CAPTURE(n);
+    CHECK(e < 0.7 * previous);
+    previous = e;
+    MESSAGE("close-fit, " << n << " segments: largest relative difference " << e);
+  }
+  CHECK(previous <= 0.005);
+}
+
+TEST_CASE("ch03: close-fit energy balance and reciprocity") {
+  // Energy: N = rho g^2 (eta/s)^2/omega^3 (far field against pressure) within 1 % for heave and
+  // sway with 64 panels.  Reciprocity M24 = M42, N24 = N42 within 1 % of their scale.
+  const LewisForm f = lewis_of(0.8, 0.7);
+  const std::vector<ContourPoint> offsets = lewis_offsets(f, 64);
+  for (double xi : {0.1, 0.5, 1.0, 2.0, 3.0}) {
+    const double w = omega_of(xi, 1.0);
+    const SectionHydrodynamics r = solve_section_close_fit(offsets, w, rho, g);
+    CAPTURE(xi);
+    CHECK(energy_balance_error(r.heave, w) <= 0.01);
+    CHECK(energy_balance_error(r.sway, w) <= 0.01);
+    const double ma = std::max(std::fabs(r.sway_roll_added_mass), std::fabs(r.roll_sway_added_mass));
+    const double da = std::max(std::fabs(r.sway_roll_damping), std::fabs(r.roll_sway_damping));
+    CHECK(std::fabs(r.sway_roll_added_mass - r.roll_sway_added_mass) <= 0.01 * ma);
+    CHECK(std::fabs(r.sway_roll_damping - r.roll_sway_damping) <= 0.01 * da);
+  }
+}
+
+TEST_CASE("ch03: close-fit is smooth through the first irregular frequency of a rectangle") {
+  // Rectangle B/T = 2: first symmetric irregular frequency (interior Dirichlet eigenvalue with
+  // the free-surface condition) at K = (pi/B) coth(pi T/B), i.e. xi = (pi/2) coth(pi/2) = 1.7126.
+  // With the lid the heave coefficients at xi_irr must equal the mean of the neighbours at
+  // +-0.01 within 0.2 % (the curve's own curvature is far smaller); without it the damping is
+  // visibly wrong there (shown, not required beyond a 10 % spike, to prove the test sees it).
+  const double breadth = 2.0, draught = 1.0;
+  const std::vector<ContourPoint> offsets = rectangle(breadth, draught);
+  const double xi_irr = 0.5 * pi / std::tanh(pi * draught / breadth);
+  CloseFitOptions lid;
+  lid.n_segments = 64;
+  CloseFitOptions no_lid = lid;
+  no_lid.remove_irregular = false;
+  auto at = [&](double xi, const CloseFitOptions& o) {
+    return solve_section_close_fit(offsets, omega_of(xi, breadth), rho, g, o);
+  };
+  const SectionHydrodynamics lo = at(xi_irr - 0.01, lid), mid = at(xi_irr, lid), hi = at(xi_irr + 0.01, lid);
+  const double m_mean = 0.5 * (lo.heave.added_mass + hi.heave.added_mass);
+  const double n_mean = 0.5 * (lo.heave.damping + hi.heave.damping);
+  CHECK(std::fabs(mid.heave.added_mass / m_mean - 1.0) <= 0.002);
+  CHECK(std::fabs(mid.heave.damping / n_mean - 1.0) <= 0.002);
+  CHECK(mid.energy_error <= 0.01);
+  const SectionHydrodynamics bad = at(xi_irr, no_lid), bad_lo = at(xi_irr - 0.01, no_lid),
+                             bad_hi = at(xi_irr + 0.01, no_lid);
+  const double bad_mean = 0.5 * (bad_lo.heave.damping + bad_hi.heave.damping);
+  CHECK(std::fabs(bad.heave.damping / bad_mean - 1.0) >= 0.1);
+  MESSAGE("rectangle B/T=2 at xi_irr = " << xi_irr << ": N33 with lid " << mid.heave.damping
+                                         << " (neighbours' mean " << n_mean << "), without lid "
+                                         << bad.heave.damping);
+}
+
+TEST_CASE("ch03: close-fit semicircle sway against Vugts (1968) theory curves") {
+  // Same digitised curves and tolerance as the multipole test (digitising +-0.02 in ordinate
+  // and abscissa): |computed - digitised| <= 0.03 + 0.02 |slope|, slope from our own curve.
+  const auto rows = read_rows("semicircle_sway_heave_vugts1968_digitised.csv");
+  const double breadth = 2.0, radius = 1.0;
+  const LewisForm f = lewis_form(breadth, radius, pi / 4.0 * breadth * radius);
+  const std::vector<ContourPoint> offsets = lewis_offsets(f, 48);
+  const double m_ref = rho * pi * radius * radius / 2.0;
+  auto value = [&](const std::string& q, double w_star) {
+    const double w = std::max(w_star, 1e-4) * std::sqrt(g / radius);
+    const SectionHydrodynamics r = solve_section_close_fit(offsets, w, rho, g);
+    if (q == "a22_star") return r.sway.added_mass / m_ref;
+    if (q == "b22_star") return r.sway.damping * std::sqrt(radius / g) / m_ref;
+    return r.sway.wave_amplitude_ratio;  // Abar_sway
+  };
+  std::map<std::string, double> worst;
+  int n = 0;
+  for (const auto& row : rows) {
+    if (row[1] != "analytical") continue;
+    const std::string& q = row[2];
+    if (q != "a22_star" && q != "b22_star" && q != "Abar_sway") continue;
+    const double ws = std::stod(row[3]), ref = std::stod(row[4]);
+    if (ws < 0.05) continue;
+    const double h = 0.01;
+    const double slope = (value(q, ws + h) - value(q, ws - h)) / (2.0 * h);
+    const double v = value(q, ws);
+    CAPTURE(q);
+    CAPTURE(ws);
+    CHECK(std::fabs(v - ref) <= 0.03 + 0.02 * std::fabs(slope));
+    worst[q] = std::max(worst[q], std::fabs(v - ref));
+    ++n;
+  }
+  CHECK(n >= 80);
+  for (const auto& entry : worst) MESSAGE("close-fit Vugts " << entry.first << ": largest absolute difference " << entry.second);
+}
+
+TEST_CASE("ch03: close-fit degenerate sections give zeros") {
+  const std::vector<ContourPoint> flat = {{0.0, 0.0}, {1.0, 0.0}};
+  const SectionHydrodynamics r = solve_section_close_fit(flat, 1.0, rho, g);
+  CHECK(r.heave.added_mass == 0.0);
+  CHECK(r.sway.damping == 0.0);
+  const SectionHydrodynamics one = solve_section_close_fit({{0.0, 1.0}}, 1.0, rho, g);
+  CHECK(one.heave.damping == 0.0);
+}
