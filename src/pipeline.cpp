@@ -140,7 +140,9 @@ Results run_case(const deck::Deck& deck, Diagnostics& diag, const RunOptions& op
   clock.lap("ch.2 ship and hydrostatics");
   std::vector<ch03::LewisForm> lewis = ch03::lewis_forms(ship, diag);        // ch.3 intro
   ch03::SectionCoefficients sections_2d =                                    // ch.3.2-3.4
-      ch03::section_coefficients(ship, lewis, conditions.frequencies.omegas, diag, options.threads);
+      ch03::section_coefficients(ship, lewis, conditions.frequencies.omegas, diag, options.threads,
+                                 deck.section_close_fit.value ? ch03::SectionMethod::close_fit
+                                                              : ch03::SectionMethod::lewis);
   clock.lap("ch.3 2-D coefficients");
   ch04::ViscousDamping viscous =                                             // ch.4
       ch04::viscous_damping(ship, lewis, conditions.speeds, ch04_options(deck, ship), diag);
@@ -150,6 +152,8 @@ Results run_case(const deck::Deck& deck, Diagnostics& diag, const RunOptions& op
   ch05_options.threads = options.threads;
   ch05_options.surge = deck.surge_longitudinal_lewis.value ? ch05::SurgeMethod::longitudinal_lewis
                                                            : ch05::SurgeMethod::sargent_kaplan;
+  ch05_options.section_method = deck.section_close_fit.value ? ch03::SectionMethod::close_fit
+                                                              : ch03::SectionMethod::lewis;
   ch05::ShipCoefficients coefficients = ch05::ship_coefficients(ship, lewis, conditions, ch05_options, diag);
   clock.lap("ch.5 hydromechanic coefficients");
   ch06::Options ch06_options;                                                // ch.6 (deck: ORBITAL_VELOCITY)

@@ -327,6 +327,11 @@ SectionHydrodynamics solve_section_close_fit(const std::vector<ContourPoint>& co
     if (!pts.empty() && std::hypot(q.y - pts.back().y, q.z - pts.back().z) <= 0.0) continue;
     pts.push_back(q);
   }
+  // A stem or stern contour running up the centre plane (y = 0) before it leaves it has no
+  // thickness there: start at the last centre-line point (the mirror panels would coincide).
+  std::size_t first = 0;
+  while (first + 2 < pts.size() && pts[first + 1].y <= 1e-9 * half_b) ++first;
+  pts.erase(pts.begin(), pts.begin() + static_cast<std::ptrdiff_t>(first));
   if (pts.size() < 2) return out;
   if (options.n_segments > 0) pts = resample(pts, options.n_segments);
   std::vector<Panel> body;

@@ -23,7 +23,8 @@ struct CloseFitOptions {
 
 /// Solve sway, heave and roll of one symmetric section at one frequency.
 /// contour: half-breadth x >= 0 and depth below the waterline y >= 0 [m], from the keel on the
-/// centre line (x = 0) to the waterline (y = 0), at least 2 points.  Degenerate sections (zero
+/// centre line (x = 0) to the waterline (y = 0), at least 2 points (leading points on the centre
+/// line, a stem or skeg without thickness, are dropped up to the last one).  Degenerate sections (zero
 /// half-breadth or draught) return zeros.  fit_residual is 0 and n_multipoles is 0 (no series);
 /// energy_error is the largest |N'/(rho g^2 (eta/s)^2/omega^3) - 1| of the three modes.
 SectionHydrodynamics solve_section_close_fit(const std::vector<ContourPoint>& contour, double omega,

@@ -1,4 +1,5 @@
 // ch03_potential_2d/section_coefficients.cpp — Lewis forms and 2-D coefficients of all sections.
+#include <algorithm>
 #include <cmath>
 
 #include <fmt/format.h>
@@ -13,6 +14,8 @@ namespace {
 // A fit is called poor (and warned about) above these; see manual/ch03_potential_coefficients.md.
 constexpr double poor_energy_error = 1e-3;
 constexpr double poor_fit_residual = 2e-2;
+// Panels of a ship section for SECTION_METHOD CLOSE_FIT (half contour, keel to waterline).
+constexpr int ship_close_fit_segments = 32;
 }  // namespace
 
 std::vector<LewisForm> lewis_forms(const ch02::Ship& ship, Diagnostics& diag) {
@@ -51,11 +54,40 @@ std::vector<LewisForm> lewis_forms(const ch02::Ship& ship, Diagnostics& diag) {
   return forms;
 }
 
+SectionMethod section_method_used(const ch02::Section& section, SectionMethod wanted) {
+  if (wanted != SectionMethod::close_fit) return SectionMethod::lewis;
+  const auto& c = section.wet_contour;
+  if (c.size() < 2 || !(section.breadth > 0.0) || !(section.draught > 0.0)) return SectionMethod::lewis;
+  if (c.front().y != 0.0 || !(c.back().y > 0.0)) return SectionMethod::lewis;
+  return SectionMethod::close_fit;
+}
+
+std::vector<ContourPoint> close_fit_contour(const ch02::Section& section) {
+  std::vector<ContourPoint> out;
+  if (section.wet_contour.empty()) return out;
+  const double waterline = section.wet_contour.back().z;
+  for (const auto& p : section.wet_contour) out.push_back({p.y, std::max(0.0, waterline - p.z)});
+  return out;
+}
+
+SectionHydrodynamics solve_ship_section(const ch02::Section& section, const LewisForm& form,
+                                        SectionMethod wanted, double omega, double rho, double g) {
+  if (section_method_used(section, wanted) == SectionMethod::close_fit) {
+    // Deck offsets give only a few points on the wet contour: re-sampled to ship_close_fit_segments
+    // equal panels (heave within ~1 % of the converged value, see manual/ch03_close_fit.md).
+    CloseFitOptions options;
+    options.n_segments = ship_close_fit_segments;
+    return solve_section_close_fit(close_fit_contour(section), omega, rho, g, options);
+  }
+  return solve_section(form, omega, rho, g);
+}
+
 SectionCoefficients section_coefficients(const ch02::Ship& ship, const std::vector<LewisForm>& forms,
                                          const std::vector<double>& omegas, Diagnostics& diag,
-                                         unsigned threads) {
+                                         unsigned threads, SectionMethod method) {
   SectionCoefficients out;
   out.omegas = omegas;
+  for (std::size_t i = 0; i < forms.size(); ++i) out.methods.push_back(section_method_used(ship.sections[i], method));
   out.values.resize(forms.size());
   for (auto& v : out.values) v.resize(omegas.size());
   // Independent solves: one work item per (section, frequency), each writing its own slot.
@@ -63,7 +95,7 @@ SectionCoefficients section_coefficients(const ch02::Ship& ship, const std::vect
   parallel_for(forms.size() * n_omega, threads, [&](std::size_t k) {
     const std::size_t i = k / n_omega, j = k % n_omega;
     try {
-      out.values[i][j] = solve_section(forms[i], omegas[j], ship.rho, ship.g);
+      out.values[i][j] = solve_ship_section(ship.sections[i], forms[i], method, omegas[j], ship.rho, ship.g);
     } catch (const CalcError& e) {
       CalcContext where = e.where();
       where.section = static_cast<int>(i) + 1;
@@ -72,6 +104,9 @@ SectionCoefficients section_coefficients(const ch02::Ship& ship, const std::vect
     }
   });
   for (std::size_t i = 0; i < forms.size(); ++i) {
+    // close-fit: energy_error measures the panel discretisation (~3e-3 with ship offsets as
+    // given), not a fit; no warning (manual/ch03_close_fit.md)
+    if (out.methods[i] == SectionMethod::close_fit) continue;
     int n_poor = 0;
     std::size_t worst = 0;
     double worst_residual = 0.0;

@@ -67,6 +67,7 @@ struct Options {
   double nodes_per_log_unit = 12.0;  ///< table nodes per unit of ln(omega) [-]
   double floor_factor = 0.05;        ///< |omega_e| >= floor_factor * sqrt(g / L_pp) [-]
   SurgeMethod surge = SurgeMethod::sargent_kaplan;  ///< SURGE_METHOD card
+  ch03::SectionMethod section_method = ch03::SectionMethod::lewis;  ///< SECTION_METHOD card
   unsigned threads = 1;              ///< worker threads (results do not depend on the count)
 };
 

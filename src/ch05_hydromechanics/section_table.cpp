@@ -1,7 +1,8 @@
 // ch05_hydromechanics/section_table.cpp — 2-D coefficients at the encounter frequency
 // [R815 ch.3 values, used at omega_e as ch.5 requires].
 //
-// Interpolated method: per section, direct multipole solves (ch03::solve_section) at nodes uniform
+// Interpolated method: per section, direct solves (ch03::solve_ship_section: Lewis multipoles or
+// close-fit, per the SECTION_METHOD card) at nodes uniform
 // in ln(omega) over the range needed, and a natural cubic spline in ln(omega) through each of the
 // ten coefficients. ln(omega) is the natural variable: the heave added mass is ~ ln(omega) at low
 // frequency, and the nodes are dense where the coefficients change fastest per octave.
@@ -10,6 +11,7 @@
 #include <cmath>
 
 #include "core/parallel.hpp"
+#include "ch03_potential_2d/ch03_potential_2d.hpp"
 #include "ch03_potential_2d/surge.hpp"
 #include "ch05_hydromechanics/ch05_hydromechanics.hpp"
 
@@ -88,7 +90,8 @@ SectionTable::SectionTable(const ch02::Ship& ship, const std::vector<ch03::Lewis
   parallel_for(n_sec, options.threads, [&](std::size_t i) {
     if (forms[i].is_degenerate()) return;  // all zero
     for (std::size_t j = 0; j < log_omega_.size(); ++j) {
-      const auto q = pack(ch03::solve_section(forms[i], std::exp(log_omega_[j]), ship.rho, ship.g));
+      const auto q = pack(ch03::solve_ship_section(ship.sections[i], forms[i], options.section_method,
+                                                   std::exp(log_omega_[j]), ship.rho, ship.g));
       for (std::size_t c = 0; c < n_quantities; ++c) value_[i][c][j] = q[c];
     }
     for (std::size_t c = 0; c < n_quantities; ++c) second_[i][c] = spline_second(log_omega_, value_[i][c]);
@@ -128,7 +131,9 @@ std::vector<SectionValues> SectionTable::at(double omega) const {
   if (options_.method == EncounterMethod::direct) {
     for (std::size_t i = 0; i < n_sec; ++i) {
       if (forms[i].is_degenerate()) continue;
-      unpack(pack(ch03::solve_section(forms[i], omega, ship_->rho, ship_->g)), out[i]);
+      unpack(pack(ch03::solve_ship_section(ship_->sections[i], forms[i], options_.section_method, omega,
+                                           ship_->rho, ship_->g)),
+             out[i]);
     }
     return out;
   }

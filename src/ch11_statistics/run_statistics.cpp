@@ -71,18 +71,21 @@ bool has_restoring(Dof d) { return d == Dof::heave || d == Dof::roll || d == Dof
 
 }  // namespace
 
-ch07::Rao speed_slice(const ch07::Rao& rao, std::size_t speed) {
-  SEASTRIP_ASSERT(speed < rao.n_speeds(), "speed_slice: speed index out of range");
+namespace {
+/// The entries [first, first + count) of a Rao's flat arrays, with the given axes.
+ch07::Rao sub_rao(const ch07::Rao& rao, std::size_t first, std::size_t count, std::vector<double> speeds,
+                  std::vector<double> froude, std::vector<double> headings) {
   ch07::Rao out;
-  out.speeds_ms = {rao.speeds_ms[speed]};
-  out.froude = {rao.froude[speed]};
-  out.headings_rad = rao.headings_rad;
+  out.speeds_ms = std::move(speeds);
+  out.froude = std::move(froude);
+  out.headings_rad = std::move(headings);
   out.omegas = rao.omegas;
   out.wave_numbers = rao.wave_numbers;
   out.wave_amplitude = rao.wave_amplitude;
-  const std::size_t a = rao.flat(speed, 0, 0), b = a + rao.n_headings() * rao.n_frequencies();
-  const auto part = [&](const auto& v) { return std::vector(v.begin() + static_cast<std::ptrdiff_t>(a),
-                                                            v.begin() + static_cast<std::ptrdiff_t>(b)); };
+  const auto part = [&](const auto& v) {
+    return std::vector(v.begin() + static_cast<std::ptrdiff_t>(first),
+                       v.begin() + static_cast<std::ptrdiff_t>(first + count));
+  };
   out.omega_e = part(rao.omega_e);
   out.motion = part(rao.motion);
   out.residual = part(rao.residual);
@@ -90,22 +93,20 @@ ch07::Rao speed_slice(const ch07::Rao& rao, std::size_t speed) {
   out.roll_iterations = part(rao.roll_iterations);
   return out;
 }
+}  // namespace
+
+ch07::Rao speed_slice(const ch07::Rao& rao, std::size_t speed) {
+  SEASTRIP_ASSERT(speed < rao.n_speeds(), "speed_slice: speed index out of range");
+  return sub_rao(rao, rao.flat(speed, 0, 0), rao.n_headings() * rao.n_frequencies(), {rao.speeds_ms[speed]},
+                 {rao.froude[speed]}, rao.headings_rad);
+}
 
 /// One heading of a one-speed Rao (long-crested seas need no other: the transfer functions of the
 /// other headings would be computed and not used).
 ch07::Rao heading_slice(const ch07::Rao& rao, std::size_t heading) {
   SEASTRIP_ASSERT(rao.n_speeds() == 1 && heading < rao.n_headings(), "heading_slice: one speed, heading in range");
-  ch07::Rao out = rao;
-  out.headings_rad = {rao.headings_rad[heading]};
-  const std::size_t a = rao.flat(0, heading, 0), b = a + rao.n_frequencies();
-  const auto part = [&](const auto& v) { return std::vector(v.begin() + static_cast<std::ptrdiff_t>(a),
-                                                            v.begin() + static_cast<std::ptrdiff_t>(b)); };
-  out.omega_e = part(rao.omega_e);
-  out.motion = part(rao.motion);
-  out.residual = part(rao.residual);
-  out.roll_amplitude = part(rao.roll_amplitude);
-  out.roll_iterations = part(rao.roll_iterations);
-  return out;
+  return sub_rao(rao, rao.flat(0, heading, 0), rao.n_frequencies(), rao.speeds_ms, rao.froude,
+                 {rao.headings_rad[heading]});
 }
 
 std::vector<TransferFunction> kinematic_transfer_functions(const ch07::Rao& rao, double omega_e_floor) {

@@ -1,16 +1,22 @@
 // cli/section_tool.cpp — `seastrip section`: 2-D potential coefficients of one Lewis section
-// (R815 ch.3.2-3.4) at a list of frequencies, as CSV.
+// (R815 ch.3.2-3.4) at a list of frequencies, as CSV; or of a section given by offsets, by the
+// Lewis form of its breadth, draught and area or by Frank's close-fit method (close_fit.hpp).
 #include "cli/section_tool.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <exception>
+#include <fstream>
+#include <sstream>
 #include <ostream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <fmt/format.h>
 
+#include "ch03_potential_2d/close_fit.hpp"
 #include "ch03_potential_2d/lewis.hpp"
 #include "ch03_potential_2d/multipole.hpp"
 #include "core/constants.hpp"
@@ -22,7 +28,9 @@ namespace {
 
 constexpr const char* usage_text =
     "usage: seastrip section --breadth B --draught T --area-coefficient S --omega LIST\n"
-    "                        [--rho R] [--g G] [--multipoles N]\n"
+    "                        [--rho R] [--g G] [--multipoles N] [--method lewis|close-fit]\n"
+    "       seastrip section --offsets FILE --omega LIST [--method lewis|close-fit]\n"
+    "                        [--segments N] [--rho R] [--g G]\n"
     "\n"
     "2-D potential added mass and damping of one Lewis section, deep water, zero speed\n"
     "(Ursell-Tasai multipole method, report 815 ch.3.2-3.4). CSV on stdout:\n"
@@ -40,6 +48,15 @@ constexpr const char* usage_text =
     "  --rho R                water density [kg/m^3], default 1025\n"
     "  --g G                  acceleration of gravity [m/s^2], default 9.81\n"
     "  --multipoles N         number of multipoles (default: chosen from xi, adaptive)\n"
+    "  --offsets FILE         the section as offsets instead of B, T, S: one point a line,\n"
+    "                         half-breadth y and height z above the keel [m] (comma or blank\n"
+    "                         separated, '#' comments), from the keel on the centre line\n"
+    "                         (y = 0) to the waterline (the last point; its z is the draught)\n"
+    "  --method M             lewis (default): Lewis form of B, T and area, multipole method;\n"
+    "                         close-fit: Frank's source method on the offsets (without\n"
+    "                         --offsets: on the exact Lewis contour, 64 segments), irregular\n"
+    "                         frequencies removed by an interior lid\n"
+    "  --segments N           close-fit: re-sample to N equal panels (default: as given)\n"
     "  --help                 this text\n";
 
 struct BadArgument {
@@ -98,6 +115,52 @@ std::vector<double> parse_omega_list(const std::string& text) {
   return out;
 }
 
+// Offsets file -> contour (half-breadth, depth below the waterline), keel to waterline.
+std::vector<ch03::ContourPoint> read_offsets(const std::string& path) {
+  std::ifstream in(path);
+  if (!in.good()) throw BadArgument{fmt::format("--offsets: cannot open '{}'", path)};
+  std::vector<std::pair<double, double>> yz;
+  std::string line;
+  int number = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    const auto hash = line.find('#');
+    if (hash != std::string::npos) line.erase(hash);
+    for (char& c : line) {
+      if (c == ',' || c == ';' || c == '\t') c = ' ';
+    }
+    std::istringstream ss(line);
+    double y = 0.0, z = 0.0;
+    if (!(ss >> y)) continue;  // blank line
+    std::string rest;
+    if (!(ss >> z) || (ss >> rest) || !std::isfinite(y) || !std::isfinite(z) || y < 0.0) {
+      throw BadArgument{fmt::format("--offsets: {} line {}: expected 'y z' with y >= 0 [m]", path, number)};
+    }
+    yz.emplace_back(y, z);
+  }
+  if (yz.size() < 2) throw BadArgument{fmt::format("--offsets: {}: expected at least 2 points", path)};
+  const double draught = yz.back().second - yz.front().second;
+  if (!(draught > 0.0) || !(yz.back().first > 0.0)) {
+    throw BadArgument{fmt::format("--offsets: {}: expected the waterline (last point) above the keel "
+                                  "(first point) and a half-breadth > 0 there", path)};
+  }
+  std::vector<ch03::ContourPoint> c;
+  for (const auto& p : yz) c.push_back({p.first, yz.back().second - p.second});
+  return c;
+}
+
+// Breadth, draught and area of a contour (trapezoidal area of the half section, doubled).
+void contour_main_dimensions(const std::vector<ch03::ContourPoint>& c, double& breadth, double& draught,
+                             double& area) {
+  breadth = 2.0 * c.back().x;
+  draught = 0.0;
+  area = 0.0;
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    draught = std::max(draught, c[i].y);
+    if (i > 0) area += (c[i - 1].y - c[i].y) * (c[i - 1].x + c[i].x);  // 2 * 1/2 (dy)(x1 + x2)
+  }
+}
+
 }  // namespace
 
 int run_section_tool(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
@@ -105,6 +168,9 @@ int run_section_tool(const std::vector<std::string>& args, std::ostream& out, st
   double rho = default_water_density, g = default_gravity;
   std::vector<double> omegas;
   ch03::MultipoleOptions options;
+  ch03::CloseFitOptions close_fit_options;
+  bool close_fit = false;
+  std::vector<ch03::ContourPoint> offsets;
   try {
     bool have_omega = false;
     for (std::size_t i = 0; i < args.size(); ++i) {
@@ -137,9 +203,36 @@ int run_section_tool(const std::vector<std::string>& args, std::ostream& out, st
           throw BadArgument{fmt::format("{}: expected an integer number of multipoles 1 .. 64, found '{}'", a, v)};
         }
         options.n_multipoles = static_cast<int>(n);
+      } else if (a == "--offsets") {
+        offsets = read_offsets(value());
+      } else if (a == "--method") {
+        const std::string& v = value();
+        if (v == "lewis") {
+          close_fit = false;
+        } else if (v == "close-fit") {
+          close_fit = true;
+        } else {
+          throw BadArgument{fmt::format("{}: expected lewis or close-fit, found '{}'", a, v)};
+        }
+      } else if (a == "--segments") {
+        const std::string& v = value();
+        const double n = parse_number(a, v, "an integer number of segments 2 .. 1000");
+        if (n != std::floor(n) || n < 2 || n > 1000) {
+          throw BadArgument{fmt::format("{}: expected an integer number of segments 2 .. 1000, found '{}'", a, v)};
+        }
+        close_fit_options.n_segments = static_cast<int>(n);
       } else {
         throw BadArgument{fmt::format("unknown option '{}' (see seastrip section --help)", a)};
       }
+    }
+    if (!offsets.empty()) {
+      if (breadth >= 0.0 || draught >= 0.0 || sigma >= 0.0) {
+        throw BadArgument{"--offsets: expected either --offsets or --breadth/--draught/--area-coefficient, found both"};
+      }
+      double area = 0.0;
+      contour_main_dimensions(offsets, breadth, draught, area);
+      sigma = area / (breadth * draught);
+      if (!(sigma > 0.0)) throw BadArgument{"--offsets: expected a section with a positive area"};
     }
     if (breadth < 0.0) throw BadArgument{"--breadth: expected a waterline breadth in m > 0, found nothing"};
     if (draught < 0.0) throw BadArgument{"--draught: expected a draught in m > 0, found nothing"};
@@ -157,10 +250,13 @@ int run_section_tool(const std::vector<std::string>& args, std::ostream& out, st
         "area coefficient {:.6g} instead of {:.6g}\n",
         ch03::name(form.clip), form.breadth, form.draught, form.sigma, form.sigma_input);
   }
+  if (close_fit && offsets.empty()) offsets = ch03::lewis_offsets(form, 64);
   out << "omega,xi,mode,added_mass,damping,wave_amplitude_ratio\n";
   try {
     for (const double w : omegas) {
-      const ch03::SectionHydrodynamics r = ch03::solve_section(form, w, rho, g, options);
+      const ch03::SectionHydrodynamics r =
+          close_fit ? ch03::solve_section_close_fit(offsets, w, rho, g, close_fit_options)
+                    : ch03::solve_section(form, w, rho, g, options);
       const double xi = w * w * breadth / (2.0 * g);
       auto row = [&](const char* mode, double m, double n, const std::string& ratio) {
         out << fmt::format("{:.10g},{:.10g},{},{:.10g},{:.10g},{}\n", w, xi, mode, m, n, ratio);
@@ -171,7 +267,12 @@ int run_section_tool(const std::vector<std::string>& args, std::ostream& out, st
       row("roll", r.roll.added_mass, r.roll.damping, num(r.roll.wave_amplitude_ratio));
       row("sway_roll", r.sway_roll_added_mass, r.sway_roll_damping, "");
       row("roll_sway", r.roll_sway_added_mass, r.roll_sway_damping, "");
-      if (r.energy_error > 1e-3 || r.fit_residual > 1e-2) {
+      if (close_fit && r.energy_error > 2e-2) {
+        err << fmt::format(
+            "seastrip section: warning: omega = {:.6g} rad/s: close-fit energy-balance error {:.2g} "
+            "(use more --segments)\n",
+            w, r.energy_error);
+      } else if (!close_fit && (r.energy_error > 1e-3 || r.fit_residual > 1e-2)) {
         err << fmt::format(
             "seastrip section: warning: omega = {:.6g} rad/s: multipole fit poor (energy-balance "
             "error {:.2g}, relative residual {:.2g}, N = {})\n",

@@ -129,6 +129,7 @@ struct Deck {
   std::vector<RollDecayCard> roll_decays;                          ///< ROLL_DECAY cards
   Given<double> roll_amplitude_deg{5.0};  ///< ROLL_AMPLITUDE: amplitude for the linearisation [deg]
   Given<bool> surge_longitudinal_lewis{false};  ///< SURGE_METHOD LONGITUDINAL_LEWIS (default SARGENT_KAPLAN)
+  Given<bool> section_close_fit{false};  ///< SECTION_METHOD CLOSE_FIT (default LEWIS)
   Given<double> wave_amplitude{0.0};  ///< WAVE_AMPLITUDE: regular-wave amplitude for the roll iteration [m]; 0: none
   Given<std::vector<double>> resistance;  ///< RESISTANCE pairs V [m/s], R [N] (converted from kN)
   Given<double> form_factor{-1.0};        ///< RESISTANCE ITTC57 [k]: form factor; < 0: empirical

@@ -484,6 +484,17 @@ void on_surge_method(const Card& card, ParseContext& c) {
   c.deck.surge_longitudinal_lewis = {w == "longitudinal_lewis", card.values[0].loc, true};
 }
 
+void on_section_method(const Card& card, ParseContext& c) {
+  if (!expect_count(c, card, 1, "LEWIS or CLOSE_FIT")) return;
+  const std::string w = lower(card.values[0].text);
+  if (w != "lewis" && w != "close_fit") {
+    error_at(c, card.values[0], fmt::format("SECTION_METHOD: expected LEWIS or CLOSE_FIT; found \"{}\"",
+                                            card.values[0].text));
+    return;
+  }
+  c.deck.section_close_fit = {w == "close_fit", card.values[0].loc, true};
+}
+
 void on_wave_amplitude(const Card& card, ParseContext& c) {
   set_scalar(c, card, c.deck.wave_amplitude, "regular wave amplitude zeta_a", "m", 0.0, true, inf);
 }
@@ -901,7 +912,11 @@ constexpr std::array<KeywordSpec, 41> table{{
   {"SLAM_THRESHOLD", "SLAM_THRESHOLD <c>", "-", "0.093", "ch.11",
    "Ochi's (1964) threshold relative velocity for slamming, v_cr = c sqrt(g L_pp), at POINTs below the "
    "still-water line.", false, on_slam_threshold},
-  {"SECTION_METHOD", "SECTION_METHOD <LEWIS|CLOSE_FIT>", "-", "-", "ch.3", "2-D method (reserved).", false, nullptr},
+  {"SECTION_METHOD", "SECTION_METHOD <LEWIS|CLOSE_FIT>", "-", "LEWIS", "ch.3",
+   "2-D potential coefficients of the sections (sway, heave, roll): LEWIS, the Lewis form of B_s, D_s, "
+   "A_s by Ursell-Tasai multipoles; CLOSE_FIT, Frank's (1967) close-fit sources on the wet contour of the "
+   "offsets as given, irregular frequencies removed by an interior lid. Used in ch.3 and ch.5; the ch.4 "
+   "roll wave damping stays Lewis.", false, on_section_method},
 }};
 // clang-format on
 

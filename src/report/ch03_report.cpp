@@ -30,6 +30,24 @@ std::string ch03_lewis_part(const Results& r) {
     out += t.row({s.number, s.x, f.h0, f.sigma_input, f.sigma, f.a1, f.a3, f.scale, std::string(name(f.kind)),
                   std::string(f.clip == ch03::LewisClip::none ? "-" : name(f.clip))});
   }
+  // SECTION_METHOD CLOSE_FIT: say which sections used which method (nothing for Lewis only, so
+  // Lewis reports are unchanged).
+  std::string close_fit, lewis;
+  for (std::size_t i = 0; i < r.sections_2d.methods.size() && i < r.ship.sections.size(); ++i) {
+    std::string& list = r.sections_2d.methods[i] == ch03::SectionMethod::close_fit ? close_fit : lewis;
+    list += fmt::format(" {}", r.ship.sections[i].number);
+  }
+  if (!close_fit.empty()) {
+    out += "\n 2-D coefficients (ch.3, ch.5) by Frank's close-fit method on the wet contour for stations:";
+    out += close_fit;
+    out += "\n";
+    if (!lewis.empty()) {
+      out += " by the Lewis form (Ursell-Tasai) for stations (no usable contour):";
+      out += lewis;
+      out += "\n";
+    }
+    out += " (the ch.4 roll wave damping uses the Lewis forms)\n";
+  }
   return out;
 }
 
@@ -50,7 +68,12 @@ std::string ch03_coefficients_part(const Results& r) {
                  {"N42", "kg/s", 12, 4, 'E'}});
   for (std::size_t i = 0; i < r.sections_2d.n_sections(); ++i) {
     const auto& s = r.ship.sections[i];
-    out += fmt::format("\n SECTION {}  X = {:.4f} m  FORM {}\n", s.number, s.x, name(r.lewis[i].kind));
+    // METHOD is printed for close-fit sections only (SECTION_METHOD CLOSE_FIT), so Lewis reports
+    // are unchanged.
+    const bool close_fit = i < r.sections_2d.methods.size() &&
+                           r.sections_2d.methods[i] == ch03::SectionMethod::close_fit;
+    out += fmt::format("\n SECTION {}  X = {:.4f} m  FORM {}{}\n", s.number, s.x, name(r.lewis[i].kind),
+                       close_fit ? "  METHOD CLOSE_FIT (Frank)" : "");
     out += t.header();
     for (const auto& c : r.sections_2d.values[i])
       out += t.row({c.omega, c.xi, c.sway.added_mass, c.sway.damping, c.heave.added_mass, c.heave.damping,

@@ -4,16 +4,21 @@
 #include <doctest/doctest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "ch03_potential_2d/ch03_potential_2d.hpp"
 #include "ch03_potential_2d/close_fit.hpp"
 #include "ch03_potential_2d/lewis.hpp"
 #include "ch03_potential_2d/multipole.hpp"
+#include "cli/section_tool.hpp"
 #include "core/constants.hpp"
 
 using namespace seastrip::ch03;
@@ -60,6 +65,12 @@ double energy_balance_error(const ModeCoefficients& m, double omega) {
 // Rectangle B x T as offsets keel -> bilge -> waterline.
 std::vector<ContourPoint> rectangle(double breadth, double draught) {
   return {{0.0, draught}, {0.5 * breadth, draught}, {0.5 * breadth, 0.0}};
+}
+
+std::string fmt_heave(double v) {
+  std::array<char, 64> buf{};
+  std::snprintf(buf.data(), buf.size(), ",heave,%.10g,", v);
+  return std::string(buf.data());
 }
 
 }  // namespace
@@ -272,4 +283,70 @@ TEST_CASE("ch03: close-fit degenerate sections give zeros") {
   CHECK(r.sway.damping == 0.0);
   const SectionHydrodynamics one = solve_section_close_fit({{0.0, 1.0}}, 1.0, rho, g);
   CHECK(one.heave.damping == 0.0);
+}
+
+TEST_CASE("ch03: close-fit routing of ship sections (SECTION_METHOD)") {
+  // A ship section with a wet contour (y, z above base) keel -> waterline goes to close-fit with
+  // 32 re-sampled panels; without a usable contour, or for LEWIS, to the Lewis form.
+  seastrip::ch02::Section s;
+  s.wet_contour = {{0.0, 0.5}, {1.0, 0.5}, {1.0, 1.5}};  // rectangle B = 2, T = 1, keel at z = 0.5
+  s.breadth = 2.0;
+  s.draught = 1.0;
+  s.area = 2.0;
+  const LewisForm f = lewis_form(2.0, 1.0, 2.0);
+  CHECK(section_method_used(s, SectionMethod::close_fit) == SectionMethod::close_fit);
+  CHECK(section_method_used(s, SectionMethod::lewis) == SectionMethod::lewis);
+  const std::vector<ContourPoint> c = close_fit_contour(s);
+  REQUIRE(c.size() == 3);
+  CHECK(c.front().y == doctest::Approx(1.0));
+  CHECK(c.back().y == doctest::Approx(0.0));
+  const double w = omega_of(1.0, 2.0);
+  CloseFitOptions opt;
+  opt.n_segments = 32;
+  const SectionHydrodynamics direct = solve_section_close_fit(rectangle(2.0, 1.0), w, rho, g, opt);
+  const SectionHydrodynamics routed = solve_ship_section(s, f, SectionMethod::close_fit, w, rho, g);
+  CHECK(routed.heave.added_mass == doctest::Approx(direct.heave.added_mass).epsilon(1e-12));
+  CHECK(routed.roll.damping == doctest::Approx(direct.roll.damping).epsilon(1e-12));
+  const SectionHydrodynamics lewis = solve_ship_section(s, f, SectionMethod::lewis, w, rho, g);
+  CHECK(lewis.heave.added_mass == doctest::Approx(solve_section(f, w, rho, g).heave.added_mass));
+  seastrip::ch02::Section bare = s;
+  bare.wet_contour.clear();
+  CHECK(section_method_used(bare, SectionMethod::close_fit) == SectionMethod::lewis);
+  // a stern contour up the centre plane first (no thickness) is cut to its last centre-line point
+  const std::vector<ContourPoint> skeg = {{0.0, 2.0}, {0.0, 1.0}, {1.0, 1.0}, {1.0, 0.0}};
+  const SectionHydrodynamics cut = solve_section_close_fit(skeg, w, rho, g, opt);
+  CHECK(cut.heave.added_mass == doctest::Approx(direct.heave.added_mass).epsilon(1e-9));
+}
+
+TEST_CASE("ch03: close-fit through seastrip section --offsets --method") {
+  const auto path = std::filesystem::temp_directory_path() / "seastrip_close_fit_offsets.txt";
+  {
+    std::ofstream f(path);
+    f << "# rectangle B = 2 m, T = 1 m\n0 0\n1, 0\n1 1\n";
+  }
+  std::ostringstream out, err;
+  const int rc = seastrip::cli::run_section_tool(
+      {"--offsets", path.string(), "--omega", "2", "--method", "close-fit", "--segments", "32", "--rho", "1"}, out, err);
+  CHECK(rc == 0);
+  CloseFitOptions opt;
+  opt.n_segments = 32;
+  const SectionHydrodynamics r = solve_section_close_fit(rectangle(2.0, 1.0), 2.0, 1.0, 9.81, opt);
+  std::string row;
+  std::istringstream lines(out.str());
+  std::string line;
+  while (std::getline(lines, line)) {
+    if (line.find(",heave,") != std::string::npos) row = line;
+  }
+  REQUIRE(!row.empty());
+  const auto a = row.find(",heave,") + 7;
+  CHECK(std::stod(row.substr(a)) == doctest::Approx(r.heave.added_mass).epsilon(1e-8));
+  // Lewis from the same offsets: B, T and area of the rectangle (sigma = 1)
+  std::ostringstream out2, err2;
+  CHECK(seastrip::cli::run_section_tool({"--offsets", path.string(), "--omega", "2", "--rho", "1"}, out2, err2) == 0);
+  const LewisForm f = lewis_form(2.0, 1.0, 2.0);
+  const SectionHydrodynamics l = solve_section(f, 2.0, 1.0, 9.81);
+  CHECK(out2.str().find(fmt_heave(l.heave.added_mass)) != std::string::npos);
+  std::ostringstream out3, err3;
+  CHECK(seastrip::cli::run_section_tool({"--offsets", path.string(), "--omega", "2", "--method", "frank"}, out3, err3) == 2);
+  std::filesystem::remove(path);
 }

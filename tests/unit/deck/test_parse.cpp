@@ -62,10 +62,14 @@ TEST_CASE("deck: unknown keyword gets a did-you-mean and all errors are reported
   CHECK(out.find("t.dat:12:9: error: DENSITY: water density rho must be a number; found \"abc\"") != std::string::npos);
 }
 
-TEST_CASE("deck: reserved keywords are rejected with the chapter they serve") {
+TEST_CASE("deck: SECTION_METHOD takes LEWIS or CLOSE_FIT") {
+  // SECTION_METHOD was the last reserved keyword (implemented with close_fit.cpp, ch.3).
   Diagnostics diag;
-  parse(with("SECTION_METHOD LEWIS\n"), diag);  // CUTS (the earlier example) is implemented now (ch.8)
-  CHECK(diag.render().find("keyword SECTION_METHOD is reserved for ch.3") != std::string::npos);
+  CHECK_FALSE(parse(with("SECTION_METHOD LEWIS\n"), diag).section_close_fit.value);
+  CHECK(parse(with("SECTION_METHOD close_fit\n"), diag).section_close_fit.value);
+  CHECK(diag.n_errors() == 0);
+  parse(with("SECTION_METHOD FRANK\n"), diag);
+  CHECK(diag.render().find("SECTION_METHOD: expected LEWIS or CLOSE_FIT; found \"FRANK\"") != std::string::npos);
 }
 
 TEST_CASE("deck: OMEGA_RANGE includes its end point") {
