@@ -332,6 +332,9 @@ RollIterationResult iterate_irregular_roll(const RunInputs& in, std::size_t spee
 
 /// One speed of a Rao as a Rao of its own (same headings and frequencies).
 ch07::Rao speed_slice(const ch07::Rao& rao, std::size_t speed);
+/// A transfer function on the axes of speed `speed` of a Rao (amplitudes zero, to be filled).
+TransferFunction empty_transfer_function(const ch07::Rao& rao, std::size_t speed, std::string response,
+                                         std::string unit, double omega_e_floor = 0.0);
 
 /// Motions of G with their velocities and accelerations (18 per speed: "heave", "heave_velocity",
 /// "heave_acceleration", ...). Surge, sway, yaw and their velocities exclude the low-encounter band.

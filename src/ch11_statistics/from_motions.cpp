@@ -7,26 +7,11 @@
 
 namespace seastrip::ch11 {
 
-namespace {
-
-TransferFunction empty_like(const ch07::Rao& rao, std::size_t speed, std::string response, std::string unit) {
-  TransferFunction tf;
-  tf.response = std::move(response);
-  tf.unit = std::move(unit);
-  tf.speed_ms = rao.speeds_ms[speed];
-  tf.headings_rad = rao.headings_rad;
-  tf.omegas = rao.omegas;
-  tf.amplitude.resize(rao.n_headings() * rao.n_frequencies());
-  return tf;
-}
-
-}  // namespace
-
 std::vector<TransferFunction> motion_transfer_functions(const ch07::Rao& rao) {
   std::vector<TransferFunction> out;
   for (Dof d : all_dofs)
     for (std::size_t s = 0; s < rao.n_speeds(); ++s) {
-      TransferFunction tf = empty_like(rao, s, std::string(name(d)), is_rotation(d) ? "rad/m" : "m/m");
+      TransferFunction tf = empty_transfer_function(rao, s, std::string(name(d)), is_rotation(d) ? "rad/m" : "m/m");
       for (std::size_t h = 0; h < rao.n_headings(); ++h)
         for (std::size_t w = 0; w < rao.n_frequencies(); ++w)
           tf.amplitude[h * rao.n_frequencies() + w] = std::abs(rao.at(s, h, w)(idx(d)));
@@ -40,7 +25,7 @@ std::vector<TransferFunction> relative_motion_transfer_functions(const ch07::Rao
   std::vector<TransferFunction> out;
   for (std::size_t p = 0; p < points.points.size(); ++p)
     for (std::size_t s = 0; s < rao.n_speeds(); ++s) {
-      TransferFunction tf = empty_like(rao, s, points.points[p].name, "m/m");
+      TransferFunction tf = empty_transfer_function(rao, s, points.points[p].name, "m/m");
       for (std::size_t h = 0; h < rao.n_headings(); ++h)
         for (std::size_t w = 0; w < rao.n_frequencies(); ++w)
           tf.amplitude[h * rao.n_frequencies() + w] = std::abs(points.response[p][rao.flat(s, h, w)].relative_motion);

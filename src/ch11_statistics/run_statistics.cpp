@@ -33,8 +33,10 @@ constexpr double phi_min = 1e-6;      // [rad]
 /// Absolute floor of the convergence test: tolerance x max(phi_a, phi_scale).
 constexpr double phi_scale = 1e-2;    // [rad] (0.57 deg)
 
-TransferFunction empty_tf(const ch07::Rao& rao, std::size_t speed, std::string response, std::string unit,
-                          double floor) {
+}  // namespace
+
+TransferFunction empty_transfer_function(const ch07::Rao& rao, std::size_t speed, std::string response,
+                                         std::string unit, double floor) {
   TransferFunction tf;
   tf.response = std::move(response);
   tf.unit = std::move(unit);
@@ -45,6 +47,8 @@ TransferFunction empty_tf(const ch07::Rao& rao, std::size_t speed, std::string r
   tf.omega_e_floor = floor;
   return tf;
 }
+
+namespace {
 
 /// |value(flat)| for every heading and frequency of one speed.
 template <class F>
@@ -115,7 +119,7 @@ std::vector<TransferFunction> kinematic_transfer_functions(const ch07::Rao& rao,
     for (Dof d : all_dofs) {
       const std::string n(name(d));
       const std::string u = is_rotation(d) ? "rad" : "m";
-      TransferFunction tf = empty_tf(rao, s, n, u + "/m", omega_e_floor);
+      TransferFunction tf = empty_transfer_function(rao, s, n, u + "/m", omega_e_floor);
       fill(tf, rao, s, [&](std::size_t f) { return rao.motion[f](idx(d)); });
       // No hydrostatic restoring: the floored solve near omega_e = 0 is not a linear response.
       tf.exclude_low_encounter = !has_restoring(d);
@@ -145,21 +149,21 @@ std::vector<TransferFunction> point_transfer_functions(const ch07::Rao& rao, con
     const auto& resp = points.response[p];
     for (std::size_t s = 0; s < rao.n_speeds(); ++s) {
       for (int a = 0; a < 3; ++a) {
-        TransferFunction tf = empty_tf(rao, s, pn + "." + axes[a], "m/m", omega_e_floor);
+        TransferFunction tf = empty_transfer_function(rao, s, pn + "." + axes[a], "m/m", omega_e_floor);
         fill(tf, rao, s, [&](std::size_t f) { return resp[f].displacement(a); });
         tf.exclude_low_encounter = a < 2;  // x_P, y_P contain surge, sway, yaw
         out.push_back(std::move(tf));
       }
       for (int a = 0; a < 2; ++a) {  // felt: with the gravity component of the tilted axes (ch07.2)
-        TransferFunction tf = empty_tf(rao, s, pn + "." + axes[a] + "_acceleration", "m/s^2/m", omega_e_floor);
+        TransferFunction tf = empty_transfer_function(rao, s, pn + "." + axes[a] + "_acceleration", "m/s^2/m", omega_e_floor);
         fill(tf, rao, s, [&](std::size_t f) { return resp[f].felt_acceleration(a); });
         out.push_back(std::move(tf));
       }
-      TransferFunction az = empty_tf(rao, s, pn + ".z_acceleration", "m/s^2/m", omega_e_floor);
+      TransferFunction az = empty_transfer_function(rao, s, pn + ".z_acceleration", "m/s^2/m", omega_e_floor);
       fill(az, rao, s, [&](std::size_t f) { return resp[f].displacement(2); });
       az.derivative = 2;  // -omega_e^2 z_P (no gravity term in z to first order)
       out.push_back(std::move(az));
-      TransferFunction rel = empty_tf(rao, s, pn + ".relative_motion", "m/m", omega_e_floor);
+      TransferFunction rel = empty_transfer_function(rao, s, pn + ".relative_motion", "m/m", omega_e_floor);
       fill(rel, rao, s, [&](std::size_t f) { return resp[f].relative_motion; });
       out.push_back(rel);
       rel.response = pn + ".relative_velocity";
@@ -236,7 +240,7 @@ RollIterationResult iterate_irregular_roll(const RunInputs& in, std::size_t spee
         out.rao.roll_iterations[f] = 0;
       }
     }
-    TransferFunction tf = empty_tf(out.rao, 0, "roll", "rad/m", 0.0);
+    TransferFunction tf = empty_transfer_function(out.rao, 0, "roll", "rad/m", 0.0);
     fill(tf, out.rao, 0, [&](std::size_t f) { return out.rao.motion[f](i4); });
     return response_statistics(tf, heading, sea, water).significant_amplitude;
   };
