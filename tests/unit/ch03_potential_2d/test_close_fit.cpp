@@ -240,6 +240,43 @@ TEST_CASE("ch03: close-fit is smooth through the first irregular frequency of a 
                                          << bad.heave.damping);
 }
 
+TEST_CASE("ch03: close-fit rectangle B/T = 2 against the published added masses of a square") {
+  // A rectangle B/T = 2 doubled about its waterline is a square of side 2a, a = B/2 = T.  In two
+  // of the free-surface limits the half-immersed section moves exactly like half of that square
+  // in an unbounded fluid (images about the still-water line):
+  //   omega -> 0   (rigid free surface, even image):  sway is the square translating;
+  //   omega -> inf (phi = 0 on the free surface, odd image): heave is the square translating and
+  //                roll about O (the square's centre) is the square rotating.
+  // Published (conformal mapping, Schwarz-Christoffel): m11 = 4.754 rho a^2, m66 = 0.725 rho a^4
+  // for the square (Newman 1977, Marine Hydrodynamics, table of 2-D added-mass coefficients; the
+  // same 1.51 rho pi a^2 as the DNV/Korotkin tables).  So per unit length
+  //   M22'(0) = M33'(inf) = 2.377 rho a^2,  M44'(inf) = 0.3625 rho a^4.
+  // Tolerance 0.5 %: the published figures carry 4 digits (0.01-0.1 %), 128 constant-strength
+  // panels are within 0.1 % (the convergence with 64/128/256 panels is < 0.1 % per doubling
+  // here), and at xi = 1e-4 and xi = 100 the limits are reached to ~0.3 % (they are approached
+  // like xi ln xi and 1/xi).  A Lewis form, a missed factor 2 of the image or a wrong roll axis
+  // are all off by far more.
+  const double a = 1.0, breadth = 2.0 * a, draught = a;
+  const std::vector<ContourPoint> offsets = rectangle(breadth, draught);
+  CloseFitOptions o;
+  o.n_segments = 128;
+  const double m_translation = 0.5 * 4.754 * rho * a * a;
+  const double i_rotation = 0.5 * 0.725 * rho * a * a * a * a;
+  const SectionHydrodynamics low = solve_section_close_fit(offsets, omega_of(1e-4, breadth), rho, g, o);
+  const SectionHydrodynamics high = solve_section_close_fit(offsets, omega_of(100.0, breadth), rho, g, o);
+  CHECK(std::fabs(low.sway.added_mass / m_translation - 1.0) <= 0.005);
+  CHECK(std::fabs(high.heave.added_mass / m_translation - 1.0) <= 0.005);
+  CHECK(std::fabs(high.roll.added_mass / i_rotation - 1.0) <= 0.005);
+  // And the damping vanishes in both limits (no waves): below 0.1 % of rho a^2 omega scale.
+  CHECK(std::fabs(low.sway.damping) <= 1e-3 * rho * a * a * low.omega);
+  CHECK(std::fabs(high.heave.damping) <= 1e-3 * rho * a * a * high.omega);
+  MESSAGE("rectangle B/T=2: M22'(xi=1e-4) = " << low.sway.added_mass << ", M33'(xi=100) = "
+                                               << high.heave.added_mass << " (published "
+                                               << m_translation << "), M44'(xi=100) = "
+                                               << high.roll.added_mass << " (published "
+                                               << i_rotation << ") [rho = 1, a = 1]");
+}
+
 TEST_CASE("ch03: close-fit semicircle sway against Vugts (1968) theory curves") {
   // Same digitised curves and tolerance as the multipole test (digitising +-0.02 in ordinate
   // and abscissa): |computed - digitised| <= 0.03 + 0.02 |slope|, slope from our own curve.
