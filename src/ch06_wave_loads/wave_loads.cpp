@@ -10,6 +10,7 @@
 #include "core/constants.hpp"
 #include "core/dof.hpp"
 #include "core/error.hpp"
+#include "core/quadrature.hpp"
 
 namespace seastrip::ch06 {
 
@@ -18,42 +19,10 @@ namespace {
 using cd = std::complex<double>;
 constexpr cd I{0.0, 1.0};
 
-struct GaussRule {
-  std::vector<double> t, w;  // nodes and weights on (0, pi/2)
-};
-
-/// Gauss-Legendre rule with n points on (0, pi/2) (Newton on P_n; Golub-Welsch not needed).
-GaussRule make_rule(int n) {
-  GaussRule r;
-  const auto un = static_cast<std::size_t>(n);
-  r.t.resize(un);
-  r.w.resize(un);
-  for (int i = 0; i < n; ++i) {
-    double x = std::cos(pi * (i + 0.75) / (n + 0.5));
-    double dp = 0.0;
-    for (int it = 0; it < 100; ++it) {
-      double p0 = 1.0, p1 = x;
-      for (int m = 2; m <= n; ++m) {
-        const double p2 = ((2.0 * m - 1.0) * x * p1 - (m - 1.0) * p0) / m;
-        p0 = p1;
-        p1 = p2;
-      }
-      dp = n * (x * p1 - p0) / (x * x - 1.0);
-      const double step = p1 / dp;
-      x -= step;
-      if (std::abs(step) < 1e-15) break;
-    }
-    const auto ui = static_cast<std::size_t>(i);
-    r.t[ui] = 0.25 * pi * (1.0 + x);
-    r.w[ui] = 0.25 * pi * 2.0 / ((1.0 - x * x) * dp * dp);
-  }
-  return r;
-}
-
 const GaussRule& rule(int n) {
   thread_local std::map<int, GaussRule> cache;
   auto it = cache.find(n);
-  if (it == cache.end()) it = cache.emplace(n, make_rule(n)).first;
+  if (it == cache.end()) it = cache.emplace(n, gauss_legendre(n, 0.0, 0.5 * pi)).first;
   return it->second;
 }
 
@@ -75,8 +44,8 @@ SectionExcitation section_excitation(const ch03::LewisForm& form, double k, doub
   const double den = deep ? 1.0 : 1.0 + std::exp(-2.0 * k * depth);
   double I_S = 0, I_Y = 0, I_Z = 0, I_K = 0, I_W = 0, area = 0;
   const GaussRule& r = rule(options.n_contour);
-  for (std::size_t j = 0; j < r.t.size(); ++j) {
-    const double th = r.t[j];
+  for (std::size_t j = 0; j < r.x.size(); ++j) {
+    const double th = r.x[j];
     // Lewis contour, theta from the keel (0) to the waterline (pi/2); y half-breadth, z up.
     const double y = M * ((1.0 + a1) * std::sin(th) - a3 * std::sin(3.0 * th));
     const double z = -M * ((1.0 - a1) * std::cos(th) + a3 * std::cos(3.0 * th));
