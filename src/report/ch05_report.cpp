@@ -1,4 +1,6 @@
 // report/ch05_report.cpp — "5. HYDROMECHANIC COEFFICIENTS" and coefficients.csv.
+#include <cmath>
+
 #include <fmt/format.h>
 
 #include "core/dof.hpp"
@@ -9,7 +11,29 @@ namespace seastrip::report {
 
 namespace {
 const std::string double_rule = std::string(100, '=') + "\n";
-}
+
+/// The problem's own scale of a_kj, b_kj, c_kj (k, j = 0..5): rho nabla, rho nabla sqrt(g/L) and
+/// rho g nabla/L, times L for each rotational index.  Round-off (<= 1e-12 of it, e.g. A35 of a
+/// fore-and-aft symmetric barge at zero speed) is printed as 0.
+struct CoefficientScales {
+  double a, b, c, length;
+  explicit CoefficientScales(const ch02::Ship& ship)
+      : a(ship.hydrostatics.displacement), b(a * std::sqrt(ship.g / ship.lpp)), c(a * ship.g / ship.lpp),
+        length(ship.lpp) {}
+  [[nodiscard]] double factor(int k, int j) const {
+    return (k >= 3 ? length : 1.0) * (j >= 3 ? length : 1.0);
+  }
+  [[nodiscard]] double A(const ch05::EncounterCoefficients& e, int k, int j) const {
+    return printed_value(e.A(k, j), a * factor(k, j));
+  }
+  [[nodiscard]] double B(const ch05::EncounterCoefficients& e, int k, int j) const {
+    return printed_value(e.B(k, j), b * factor(k, j));
+  }
+  [[nodiscard]] double C(const ch05::EncounterCoefficients& e, int k, int j) const {
+    return printed_value(e.C(k, j), c * factor(k, j));
+  }
+};
+}  // namespace
 
 std::string ch05_part(const Results& r) {
   const auto& co = r.coefficients;
@@ -41,6 +65,7 @@ std::string ch05_part(const Results& r) {
                   {"B44", "kg.m2/s", 11, 3, 'E'},
                   {"A66", "kg.m2", 11, 3, 'E'},
                   {"B66", "kg.m2/s", 11, 3, 'E'}});
+  const CoefficientScales sc(r.ship);
   const int i2 = idx(Dof::sway), i3 = idx(Dof::heave), i4 = idx(Dof::roll), i5 = idx(Dof::pitch), i6 = idx(Dof::yaw);
   for (std::size_t s = 0; s < co.n_speeds(); ++s) {
     const auto& vals = co.values[s];
@@ -52,13 +77,13 @@ std::string ch05_part(const Results& r) {
     out += "\n VERTICAL PLANE (heave, pitch)\n";
     out += tv.header();
     for (const auto& e : vals)
-      out += tv.row({e.omega_e, e.A(i3, i3), e.B(i3, i3), e.A(i3, i5), e.B(i3, i5), e.C(i3, i5), e.A(i5, i3),
-                     e.B(i5, i3), e.A(i5, i5), e.B(i5, i5), e.C(i5, i5)});
+      out += tv.row({e.omega_e, sc.A(e, i3, i3), sc.B(e, i3, i3), sc.A(e, i3, i5), sc.B(e, i3, i5), sc.C(e, i3, i5),
+                     sc.A(e, i5, i3), sc.B(e, i5, i3), sc.A(e, i5, i5), sc.B(e, i5, i5), sc.C(e, i5, i5)});
     out += "\n HORIZONTAL PLANE (sway, roll about G, yaw; potential roll damping only)\n";
     out += tl.header();
     for (const auto& e : vals)
-      out += tl.row({e.omega_e, e.A(i2, i2), e.B(i2, i2), e.A(i2, i4), e.B(i2, i4), e.A(i2, i6), e.B(i2, i6),
-                     e.A(i4, i4), e.B(i4, i4), e.A(i6, i6), e.B(i6, i6)});
+      out += tl.row({e.omega_e, sc.A(e, i2, i2), sc.B(e, i2, i2), sc.A(e, i2, i4), sc.B(e, i2, i4), sc.A(e, i2, i6),
+                     sc.B(e, i2, i6), sc.A(e, i4, i4), sc.B(e, i4, i4), sc.A(e, i6, i6), sc.B(e, i6, i6)});
   }
   return out;
 }
@@ -67,12 +92,13 @@ std::string coefficients_csv(const Results& r) {
   // omega_e = the |omega_e| (after the floor) the coefficients belong to; i, j = 1..6 (surge..yaw).
   std::string out = "speed_ms,omega_e,i,j,added_mass,damping,restoring\n";
   const auto& co = r.coefficients;
+  const CoefficientScales sc(r.ship);
   for (std::size_t s = 0; s < co.n_speeds(); ++s)
     for (const auto& e : co.values[s])
       for (int i = 0; i < 6; ++i)
         for (int j = 0; j < 6; ++j)
           out += fmt::format("{},{},{},{},{},{},{}\n", csv_number(co.speeds_ms[s]), csv_number(e.omega_e), i + 1,
-                             j + 1, csv_number(e.A(i, j)), csv_number(e.B(i, j)), csv_number(e.C(i, j)));
+                             j + 1, csv_number(sc.A(e, i, j)), csv_number(sc.B(e, i, j)), csv_number(sc.C(e, i, j)));
   return out;
 }
 

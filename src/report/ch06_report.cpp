@@ -25,6 +25,8 @@ double printed_amplitude(std::complex<double> v, double amplitude_scale) {
   return std::abs(v) <= 1e-12 * amplitude_scale ? 0.0 : std::abs(v);
 }
 
+double printed_value(double v, double scale) { return std::abs(v) <= 1e-12 * std::abs(scale) ? 0.0 : v; }
+
 std::string ch06_part(const Results& r) {
   const auto& wl = r.wave_loads;
   std::string out = "\n" + double_rule +

@@ -52,7 +52,8 @@ std::string ch08_part(const Results& r) {
                      md.r2_roll, md.r2_pitch, md.r2_yaw);
   out += fmt::format("\n STILL WATER LOADS (report 815, ch.8.1); equilibrium correction: sinkage {:.4g} m, trim {:.4g} "
                      "rad (bow down > 0)\n",
-                     L.still_water.sinkage, L.still_water.trim);
+                     printed_value(L.still_water.sinkage, L.moment_scale / L.force_scale),  // scale: L
+                     printed_value(L.still_water.trim, 1.0));
   const Table ts({{"X", "m", 10, 3, 'F'}, {"SHEAR", "N", 14, 5, 'E'}, {"BENDING", "N m", 14, 5, 'E'}});
   out += ts.header();
   for (std::size_t i = 0; i < L.still_water.x.size(); ++i)

@@ -52,10 +52,13 @@ std::string ch09_part(const Results& r) {
       for (std::size_t w = 0; w < ar.n_frequencies(); ++w) {
         const auto& e = ar.at(s, h, w);
         const double lam = 2.0 * pi / ar.wave_numbers[w] / ar.lpp;
-        out += t.row({ar.omegas[w], ar.omega_e[ar.flat(s, h, w)], lam, e.radiated_energy(),
-                      e.radiated_energy() / ar.scale, e.radiated_vertical / ar.scale, e.radiated_lateral / ar.scale,
-                      e.integrated_pressure(), e.integrated_pressure() / ar.scale,
-                      e.pressure_waterline / ar.scale, e.pressure_pitch / ar.scale, ch09::flag_codes(e.flags)});
+        // round-off (<= 1e-12 rho g B^2/L, e.g. a symmetric hull in beam seas) is printed as 0
+        auto v = [&](double raw) { return printed_value(raw, ar.scale); };
+        out += t.row({ar.omegas[w], ar.omega_e[ar.flat(s, h, w)], lam, v(e.radiated_energy()),
+                      v(e.radiated_energy()) / ar.scale, v(e.radiated_vertical) / ar.scale,
+                      v(e.radiated_lateral) / ar.scale, v(e.integrated_pressure()),
+                      v(e.integrated_pressure()) / ar.scale, v(e.pressure_waterline) / ar.scale,
+                      v(e.pressure_pitch) / ar.scale, ch09::flag_codes(e.flags)});
       }
     }
   return out;
@@ -64,6 +67,7 @@ std::string ch09_part(const Results& r) {
 std::string added_resistance_csv(const Results& r) {
   // R_aw/zeta_a^2 [N/m^2] (raw_per_za2) and sigma_aw = R_aw/(rho g zeta_a^2 B^2/L) [-] of each method;
   // omega_e signed [rad/s]; wave_length [m]. Validity flags are printed in the report part (ch.9).
+  // Round-off (<= 1e-12 of rho g B^2/L in R_aw/zeta_a^2, 1e-12 in sigma_aw) is printed as 0.
   std::string out = "speed_ms,heading_deg,omega,omega_e,wave_length,method,raw_per_za2,sigma_aw\n";
   const auto& ar = r.added_resistance;
   for (std::size_t s = 0; s < ar.n_speeds(); ++s)
@@ -73,7 +77,8 @@ std::string added_resistance_csv(const Results& r) {
           out += fmt::format("{},{},{},{},{},{},{},{}\n", csv_number(ar.speeds_ms[s]),
                              csv_number(rad_to_deg(ar.headings_rad[h])), csv_number(ar.omegas[w]),
                              csv_number(ar.omega_e[ar.flat(s, h, w)]), csv_number(2.0 * pi / ar.wave_numbers[w]),
-                             ch09::name(m), csv_number(ar.per_za2(m, s, h, w)), csv_number(ar.sigma(m, s, h, w)));
+                             ch09::name(m), csv_number(printed_value(ar.per_za2(m, s, h, w), ar.scale)),
+                             csv_number(printed_value(ar.sigma(m, s, h, w), 1.0)));
   return out;
 }
 

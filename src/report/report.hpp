@@ -65,6 +65,9 @@ double phase_deg(std::complex<double> v, double amplitude_scale);
 /// |v|, or 0 when it is at round-off level (<= 1e-12 amplitude_scale): noise is never printed,
 /// so outputs agree between compilers where the physics gives exactly zero.
 double printed_amplitude(std::complex<double> v, double amplitude_scale);
+/// v, or 0 when |v| <= 1e-12 scale (a real quantity that is zero up to round-off, e.g. the added
+/// resistance of a symmetric case or the still-water correction of a barge in equilibrium).
+double printed_value(double v, double scale);
 
 // ch.8 (structural loads): empty part / no files when the loads were not computed
 std::string ch08_part(const Results& r);
