@@ -23,10 +23,12 @@
 #include <cmath>
 #include <complex>
 #include <vector>
+#include <utility>
 
 #include "ch03_potential_2d/detail_wave_function.hpp"
 #include "core/constants.hpp"
 #include "core/error.hpp"
+#include "core/quadrature.hpp"
 
 namespace seastrip::ch03 {
 
@@ -80,36 +82,6 @@ struct Rule {
   std::vector<double> trig;  // [k-1][j] for sin k theta (k = 1..4) then cos k theta (k = 1..4)
   BasisTable heave, sway;
 };
-
-// Gauss–Legendre nodes and weights on [0, pi/2] (Newton iteration on P_n; standard method).
-void gauss_legendre_quarter(int n, std::vector<double>& x, std::vector<double>& w) {
-  x.assign(static_cast<std::size_t>(n), 0.0);
-  w.assign(static_cast<std::size_t>(n), 0.0);
-  const double half = 0.25 * pi;  // half length and midpoint of [0, pi/2]
-  auto legendre = [n](double t, double& dp) {
-    double p0 = 1.0, p1 = t;
-    for (int k = 2; k <= n; ++k) {
-      const double p2 = ((2.0 * k - 1.0) * t * p1 - (k - 1.0) * p0) / k;
-      p0 = p1;
-      p1 = p2;
-    }
-    dp = n * (t * p1 - p0) / (t * t - 1.0);
-    return p1;
-  };
-  for (int i = 0; i < n; ++i) {
-    double t = std::cos(pi * (i + 0.75) / (n + 0.5));
-    double dp = 0.0;
-    for (int it = 0; it < 100; ++it) {
-      const double dt = legendre(t, dp) / dp;
-      t -= dt;
-      if (std::fabs(dt) < 1e-16) break;
-    }
-    legendre(t, dp);
-    const auto ii = static_cast<std::size_t>(n - 1 - i);  // ascending theta
-    x[ii] = half * (1.0 + t);
-    w[ii] = half * 2.0 / ((1.0 - t * t) * dp * dp);
-  }
-}
 
 // Tabulate the four parts of every basis column of one family at the nodes (and at pi/2).
 // e^{ik theta} by rotation (exact enough: 1e-13 after the longest tail).
@@ -184,7 +156,9 @@ Rule make_rule(int n_multipoles, int n_points) {
   Rule r;
   r.n_multipoles = n_multipoles;
   r.n_points = n_points;
-  gauss_legendre_quarter(n_points, r.theta, r.weight);
+  GaussRule gl = gauss_legendre(n_points, 0.0, 0.5 * pi);
+  r.theta = std::move(gl.x);
+  r.weight = std::move(gl.w);
   r.sqrt_weight.resize(static_cast<std::size_t>(n_points));
   r.trig.resize(static_cast<std::size_t>(8 * n_points));
   for (int j = 0; j < n_points; ++j) {
@@ -200,11 +174,18 @@ Rule make_rule(int n_multipoles, int n_points) {
   return r;
 }
 
-// Default number of collocation angles (= Gauss nodes) for N multipoles: N + 16.  The fit is
-// insensitive to it (energy error for N = 14 with 24 .. 40 nodes: 6.5e-6 .. 7.0e-6 over the
-// benchmark mix); 16 extra nodes keep the pressure integrals of the wave terms exact enough at
-// high xi_b (at most ~ xi_b/2 oscillations along the contour).
-int default_n_points(int n_multipoles) { return std::min(max_collocation, n_multipoles + 16); }
+// Default number of collocation angles (= Gauss nodes) for N multipoles (N + 2 tail columns, and
+// P0 for sway/roll): N + 8 up to N = 20 (xi_b <= 5), N + 16 above.  The coefficients are
+// insensitive to it: over the benchmark mix (28 forms, xi_b 0.05 .. 5) N + 8 and N + 16 nodes both
+// agree with N = 64 on 160 nodes to 7e-7 of each mode's scale (hypot(M, N/omega)), and over a
+// wider mix (H0 0.3 .. 4.5, sigma 0.5 .. 1.05, xi_b 0.01 .. 20) to 1.3e-6; the solve costs about
+// the number of nodes, so N + 8 is 35 % faster.  Above N = 20 (xi_b > 5: the wave terms oscillate
+// ~xi_b/2 times along the contour, and the adaptive refinement reaches N = 52, 64 for difficult
+// forms) 16 extra nodes keep the fit well over-determined; with only N + 6 the refinement met
+// numerically singular matrices at xi_b 13 .. 19 on the wide mix.
+int default_n_points(int n_multipoles) {
+  return std::min(max_collocation, n_multipoles + (n_multipoles <= 20 ? 8 : 16));
+}
 
 // Rule for the number of multipoles N (R815 ch.3.2 leaves N open).  With the tail columns,
 // N = 10 gives an energy-balance error ~1e-7 for conventional forms at xi_b <= 2; the error grows
@@ -383,8 +364,9 @@ double energy_error(double p0, double q0, double m0, double n0) {
 }
 
 // One solve of heave, sway and roll with a given rule [R815 ch.3.2-3.4].  xi_b: frequency
-// parameter used; w: the corresponding omega [rad/s].
-void solve_with_rule(const LewisForm& form, double xi_b, double w, double rho, const Rule& rule_ref,
+// parameter used; w: the corresponding omega [rad/s].  Returns false (out then unusable) when a
+// least-squares matrix is numerically rank-deficient.
+bool solve_with_rule(const LewisForm& form, double xi_b, double w, double rho, const Rule& rule_ref,
                      SectionHydrodynamics& out) {
   const Rule* rule = &rule_ref;
   const double b_s = form.breadth;  // called B_s in [R815 ch.3]
@@ -589,9 +571,7 @@ void solve_with_rule(const LewisForm& form, double xi_b, double w, double rho, c
   out.fit_residual = resid;
 
   constexpr double cond_limit = 1e-13;  // min|R_kk|/max|R_kk| below this: numerically rank-deficient
-  if (!(cond_h > cond_limit) || !(cond_s > cond_limit)) {
-    fail(w, "multipole least-squares matrix is singular (xi_b = " + std::to_string(xi_b) + ")");
-  }
+  return cond_h > cond_limit && cond_s > cond_limit;
 }
 
 }  // namespace
@@ -635,14 +615,25 @@ SectionHydrodynamics solve_section(const LewisForm& form, double omega, double r
                                                 : default_n[choose_default(xi_b)];
     int np_opt = options.n_collocation > 0 ? options.n_collocation : default_n_points(nm_opt);
     np_opt = std::clamp(np_opt, nm_opt + n_tail + 2, max_collocation);
-    solve_with_rule(form, xi_b, w, rho, make_rule(nm_opt, np_opt), out);
+    if (!solve_with_rule(form, xi_b, w, rho, make_rule(nm_opt, np_opt), out)) {
+      fail(omega, "multipole least-squares matrix is singular (xi_b = " + std::to_string(xi_b) +
+                      ", N = " + std::to_string(nm_opt) + ")");
+    }
   } else {
+    // Refine while the energy balance misses adapt_tolerance; a refinement whose matrix is
+    // singular is skipped (the best usable result is kept), and only when no N gives a usable
+    // matrix is it an error.
     std::size_t i = choose_default(xi_b);
-    solve_with_rule(form, xi_b, w, rho, default_rule(i), out);
-    while (out.energy_error > adapt_tolerance && i + 1 < default_n.size()) {
+    bool usable = solve_with_rule(form, xi_b, w, rho, default_rule(i), out);
+    while ((!usable || out.energy_error > adapt_tolerance) && i + 1 < default_n.size()) {
       SectionHydrodynamics finer = out;
-      solve_with_rule(form, xi_b, w, rho, default_rule(++i), finer);
-      if (finer.energy_error < out.energy_error) out = finer;
+      if (!solve_with_rule(form, xi_b, w, rho, default_rule(++i), finer)) continue;
+      if (!usable || finer.energy_error < out.energy_error) out = finer;
+      usable = true;
+    }
+    if (!usable) {
+      fail(omega, "multipole least-squares matrix is singular for every N (xi_b = " +
+                      std::to_string(xi_b) + ")");
     }
   }
 
