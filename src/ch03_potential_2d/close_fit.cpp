@@ -371,9 +371,14 @@ SectionHydrodynamics solve_section_close_fit(const std::vector<ContourPoint>& co
     m.wave_amplitude_ratio = 2.0 * pi * k * std::abs(ms.far);
     return m;
   };
+  // Energy balance N = rho g^2 (eta/s)^2/omega^3 (pressure against far field), relative to the
+  // larger of the two and 5 % of omega |M|: where a mode radiates almost nothing (roll about O
+  // passes through a zero of its wave amplitude, e.g. H0 = 1.25, sigma = 0.9 at xi ~ 1.15) the
+  // added mass dominates the impedance and a relative error of two tiny numbers says nothing.
   auto energy = [&](const ModeCoefficients& m) {
     const double radiated = rho * g * g * m.wave_amplitude_ratio * m.wave_amplitude_ratio / (w * w * w);
-    return radiated > 0.0 ? std::fabs(m.damping / radiated - 1.0) : 0.0;
+    const double scale = std::max({std::fabs(m.damping), radiated, 0.05 * w * std::fabs(m.added_mass)});
+    return scale > 0.0 ? std::fabs(m.damping - radiated) / scale : 0.0;
   };
 
   const auto sym = solve_class(body, lid, k, true, {n3}, omega);

@@ -209,6 +209,24 @@ TEST_CASE("ch03: close-fit energy balance and reciprocity") {
   }
 }
 
+TEST_CASE("ch03: close-fit energy check through a zero of the roll radiation") {
+  // H0 = 1.25, sigma = 0.9: roll about O radiates (almost) no wave near xi = 1.145 (N44' passes
+  // through ~0).  The energy check measures |N - N_radiated| against max(N, N_rad, 0.05 omega M):
+  // it stays at the discretisation level (64 panels: < 2 %) across the zero, where the plain
+  // relative error |N/N_rad - 1| of two tiny numbers reached 2.3.
+  const LewisForm f = lewis_form(20.0, 8.0, 0.9 * 20.0 * 8.0);
+  const std::vector<ContourPoint> offsets = lewis_offsets(f, 64);
+  double smallest_roll_ratio = HUGE_VAL, worst = 0.0;
+  for (double w = 1.00; w <= 1.12 + 1e-9; w += 0.005) {
+    const SectionHydrodynamics r = solve_section_close_fit(offsets, w, rho, g);
+    smallest_roll_ratio = std::min(smallest_roll_ratio, r.roll.wave_amplitude_ratio);
+    worst = std::max(worst, r.energy_error);
+  }
+  CHECK(smallest_roll_ratio < 0.01);  // the zero is inside the sweep (0.05 at its ends)
+  CHECK(worst <= 0.02);
+  MESSAGE("roll wave ratio down to " << smallest_roll_ratio << " m/rad; largest energy_error " << worst);
+}
+
 TEST_CASE("ch03: close-fit is smooth through the first irregular frequency of a rectangle") {
   // Rectangle B/T = 2: first symmetric irregular frequency (interior Dirichlet eigenvalue with
   // the free-surface condition) at K = (pi/B) coth(pi T/B), i.e. xi = (pi/2) coth(pi/2) = 1.7126.
