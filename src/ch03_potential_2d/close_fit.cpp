@@ -11,7 +11,7 @@
 // detail_wave_function (Porter series / exponential integral).  Split used for the panels:
 //     G = ln r + ln r' + S + i G_i,   S = 2[Re w_Bs(u) - ln|u|] + 2 ln K  (continuous),
 // ln r and ln r' integrated analytically over each straight panel (potential and gradient),
-// S and G_i by 8-point Gauss–Legendre per panel.  dS/dz = 2K Re w_Bs, dS/d|y-a| = -2K Im w_Bs
+// S and G_i by Gauss–Legendre per panel, 8 points near the panel, 2 or 4 far from it (wave_order).  dS/dz = 2K Re w_Bs, dS/d|y-a| = -2K Im w_Bs
 // (w_Bs' = -w_Bs + 1/u).  Body condition at the panel midpoints: pi sigma_i + sum_j sigma_j
 // dG_j/dn_i = n_k (constant strength per panel, mirror panel on the port side with sigma of the
 // same sign for heave and opposite sign for sway/roll).
@@ -23,12 +23,12 @@
 //
 // Irregular frequencies (the eigenfrequencies of the interior Dirichlet problem, first symmetric
 // one of a rectangle at K = (pi/B) coth(pi T/B)) are removed by Ohmatsu's (1975) lid: sources
-// also on the interior waterline |y| < B/2, z = 0, and the extra condition phi = 0 at the lid
-// panel midpoints.  Uniqueness: a homogeneous solution has phi = 0 outside (exterior problem),
-// hence phi = 0 on the body (single layer continuous) and on the lid, so phi = 0 inside, so the
-// body density vanishes (no jump) and the lid density, whose field vanishes in z < 0, vanishes
-// (its Fourier transform times 1/(k-K) is zero).  The exterior field is unchanged: the lid is
-// outside the fluid.
+// also on the interior waterline |y| < B/2, z = 0, and the extra condition dphi/dz = 0 just below
+// the lid at its panel midpoints.  The interior problem (phi = 0 on the body, dphi/dn = 0 on the
+// lid) then has only the zero solution at every frequency, so the extended system is uniquely
+// solvable; the exterior field is unchanged (the lid is outside the fluid).  The alternative
+// phi = 0 on the lid gives interior data discontinuous at the waterline corner and converges far
+// more slowly (manual/ch03_close_fit.md).
 #include "ch03_potential_2d/close_fit.hpp"
 
 #include <algorithm>
@@ -143,15 +143,52 @@ struct Influence {
   cplx value, dy, dz;
 };
 
-Influence panel_influence(double k, Point a, Point b, Point x, bool self) {
+// Gauss–Legendre order for the smooth wave part S + i G_i over a source panel of length len.
+// Its scales are the distance r' from the field point to the image of the panel (S ~ r' ln r'
+// near the free surface) and the wave length (e^{Kz} cos Ky); it has a kink in y - a where the
+// panel spans the field point's y (S depends on |y - a|).  8 points wherever one of these is
+// within reach of the panel, else 4 or 2: the error of an m-point rule for a function with
+// scale d is ~ (len/d)^{2m}/(2m)!, below 1e-6 of the panel integral for the limits used
+// (len/r' <= 1/8 with 2 points, <= 1/3 with 4, K len <= 0.5 resp. 1); with all pairs at 8
+// points (CloseFitOptions::adaptive_quadrature = false) the coefficients differ by < 1e-5 of
+// their scale (test "close-fit adaptive quadrature").
+int wave_order(double k, Point a, Point b, double len, Point x) {
+  const double my = 0.5 * (a.y + b.y), mz = 0.5 * (a.z + b.z);
+  const double r_image = std::hypot(x.y - my, x.z + mz);  // to the image (my, -mz) of the midpoint
+  const bool spans_y = (std::min(a.y, b.y) <= x.y + 0.5 * len) && (x.y - 0.5 * len <= std::max(a.y, b.y));
+  if (spans_y || r_image < 3.0 * len || k * len > 1.0) return 8;
+  if (r_image < 8.0 * len || k * len > 0.5) return 4;
+  return 2;
+}
+
+struct GaussPoints {
+  const double* x;
+  const double* w;
+};
+
+GaussPoints gauss_points(int order) {
+  static constexpr std::array<double, 2> x2 = {-0.5773502691896258, 0.5773502691896258};
+  static constexpr std::array<double, 2> w2 = {1.0, 1.0};
+  static constexpr std::array<double, 4> x4 = {-0.8611363115940526, -0.3399810435848563,
+                                               0.3399810435848563, 0.8611363115940526};
+  static constexpr std::array<double, 4> w4 = {0.3478548451374538, 0.6521451548625461,
+                                               0.6521451548625461, 0.3478548451374538};
+  if (order == 2) return {x2.data(), w2.data()};
+  if (order == 4) return {x4.data(), w4.data()};
+  return {gauss_x.data(), gauss_w.data()};
+}
+
+Influence panel_influence(double k, Point a, Point b, Point x, bool self, bool adaptive) {
   const LogIntegral direct = log_panel(a, b, x, self);
   const LogIntegral image = log_panel({a.y, -a.z}, {b.y, -b.z}, x, false);
   Influence inf{cplx(direct.value + image.value), cplx(direct.dy + image.dy),
                 cplx(direct.dz + image.dz)};
   const double len = std::hypot(b.y - a.y, b.z - a.z);
-  for (std::size_t q = 0; q < gauss_x.size(); ++q) {
-    const double f = 0.5 * (1.0 + gauss_x[q]);
-    const double wq = 0.5 * len * gauss_w[q];
+  const int order = adaptive ? wave_order(k, a, b, len, x) : 8;
+  const GaussPoints gp = gauss_points(order);
+  for (int q = 0; q < order; ++q) {
+    const double f = 0.5 * (1.0 + gp.x[q]);
+    const double wq = 0.5 * len * gp.w[q];
     const WavePart w = wave_part(k, a.y + f * (b.y - a.y), a.z + f * (b.z - a.z), x);
     inf.value += wq * w.value;
     inf.dy += wq * w.dy;
@@ -159,6 +196,14 @@ Influence panel_influence(double k, Point a, Point b, Point x, bool self) {
   }
   return inf;
 }
+
+// Influences of every source panel j (starboard, and its port mirror) at every collocation
+// point i (body midpoints, then lid midpoints): the same for both symmetry classes, which only
+// combine them with a different sign, so they are computed once per frequency.
+struct InfluenceTable {
+  int n = 0;
+  std::vector<Influence> direct, mirror;  // [i * n + j]
+};
 
 // Dense complex LU with partial pivoting; solves a x = rhs for each rhs column in place.
 void lu_solve(std::vector<cplx>& a, int n, std::vector<std::vector<cplx>>& rhs, double omega) {
@@ -224,8 +269,32 @@ struct ModeSolution {
   cplx far = 0.0;         // H
 };
 
+InfluenceTable influence_table(const std::vector<Panel>& body, const std::vector<Panel>& lid, double k,
+                               bool adaptive) {
+  const int nb = static_cast<int>(body.size());
+  const int n = nb + static_cast<int>(lid.size());
+  auto panel = [&](int j) -> const Panel& {
+    return j < nb ? body[static_cast<std::size_t>(j)] : lid[static_cast<std::size_t>(j - nb)];
+  };
+  InfluenceTable t;
+  t.n = n;
+  t.direct.resize(static_cast<std::size_t>(n * n));
+  t.mirror.resize(static_cast<std::size_t>(n * n));
+  for (int i = 0; i < n; ++i) {
+    const Point x = panel(i).mid;
+    for (int j = 0; j < n; ++j) {
+      const Panel& pj = panel(j);
+      const auto ij = static_cast<std::size_t>(i * n + j);
+      t.direct[ij] = panel_influence(k, pj.p1, pj.p2, x, i == j, adaptive);
+      // port mirror of panel j (same orientation reversed: the ln integral does not care)
+      t.mirror[ij] = panel_influence(k, {-pj.p2.y, pj.p2.z}, {-pj.p1.y, pj.p1.z}, x, false, adaptive);
+    }
+  }
+  return t;
+}
+
 std::vector<ModeSolution> solve_class(const std::vector<Panel>& body, const std::vector<Panel>& lid,
-                                      double k, bool symmetric,
+                                      const InfluenceTable& table, double k, bool symmetric,
                                       const std::vector<std::vector<double>>& normal_rhs,
                                       double omega) {
   const int nb = static_cast<int>(body.size());
@@ -241,10 +310,8 @@ std::vector<ModeSolution> solve_class(const std::vector<Panel>& body, const std:
     const bool body_row = i < nb;
     const Panel& pi_ = source_panel(i);
     for (int j = 0; j < n; ++j) {
-      const Panel& pj = source_panel(j);
-      const Influence d = panel_influence(k, pj.p1, pj.p2, pi_.mid, i == j);
-      // port mirror of panel j (same orientation reversed: the ln integral does not care)
-      const Influence m = panel_influence(k, {-pj.p2.y, pj.p2.z}, {-pj.p1.y, pj.p1.z}, pi_.mid, false);
+      const Influence& d = table.direct[static_cast<std::size_t>(i * n + j)];
+      const Influence& m = table.mirror[static_cast<std::size_t>(i * n + j)];
       const cplx val = d.value + sgn * m.value;
       if (body_row) {
         const cplx dn = (d.dy + sgn * m.dy) * pi_.ny + (d.dz + sgn * m.dz) * pi_.nz;
@@ -381,9 +448,10 @@ SectionHydrodynamics solve_section_close_fit(const std::vector<ContourPoint>& co
     return scale > 0.0 ? std::fabs(m.damping - radiated) / scale : 0.0;
   };
 
-  const auto sym = solve_class(body, lid, k, true, {n3}, omega);
+  const InfluenceTable table = influence_table(body, lid, k, options.adaptive_quadrature);
+  const auto sym = solve_class(body, lid, table, k, true, {n3}, omega);
   out.heave = mode(sym[0], n3);
-  const auto anti = solve_class(body, lid, k, false, {n2, n4}, omega);
+  const auto anti = solve_class(body, lid, table, k, false, {n2, n4}, omega);
   out.sway = mode(anti[0], n2);
   out.roll = mode(anti[1], n4);
   const cplx f42 = pressure(anti[0].phi, n4);  // roll moment from sway

@@ -18,7 +18,8 @@ namespace seastrip::ch03 {
 struct CloseFitOptions {
   int n_segments = 0;           ///< 0: straight panels between the given points; else re-sample
                                 ///< the half contour to this many panels of equal length
-  bool remove_irregular = true; ///< add the interior-waterline lid (phi = 0 there)
+  bool remove_irregular = true; ///< add the interior-waterline lid (dphi/dz = 0 below it)
+  bool adaptive_quadrature = true; ///< wave part: 2/4/8 Gauss points by distance (false: 8 always)
 };
 
 /// Solve sway, heave and roll of one symmetric section at one frequency.

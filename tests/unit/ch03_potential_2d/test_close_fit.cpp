@@ -12,6 +12,7 @@
 #include <map>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "ch03_potential_2d/ch03_potential_2d.hpp"
@@ -207,6 +208,45 @@ TEST_CASE("ch03: close-fit energy balance and reciprocity") {
     CHECK(std::fabs(r.sway_roll_added_mass - r.roll_sway_added_mass) <= 0.01 * ma);
     CHECK(std::fabs(r.sway_roll_damping - r.roll_sway_damping) <= 0.01 * da);
   }
+}
+
+TEST_CASE("ch03: close-fit adaptive quadrature of the wave part") {
+  // The smooth wave part of the Green function is integrated with 2, 4 or 8 Gauss points per
+  // panel by distance and wave length (close_fit.cpp, wave_order); against 8 points everywhere
+  // every coefficient must agree to 1e-5 of its mode's scale hypot(M, N/omega) (the panel
+  // discretisation itself is ~1e-3).  Lewis contours, a rectangle (sharp corners) and xi up to 8.
+  auto scale = [](double m, double n, double w) { return std::hypot(m, n / w); };
+  std::vector<std::vector<ContourPoint>> shapes = {lewis_offsets(lewis_of(1.25, 0.9), 64),
+                                                   lewis_offsets(lewis_of(0.6, 0.7), 48),
+                                                   rectangle(2.0, 1.0)};
+  CloseFitOptions adaptive, full;
+  adaptive.n_segments = full.n_segments = 0;
+  full.adaptive_quadrature = false;
+  double worst = 0.0;
+  for (std::size_t k = 0; k < shapes.size(); ++k) {
+    CloseFitOptions a = adaptive, f = full;
+    if (k == 2) a.n_segments = f.n_segments = 64;
+    const double breadth = 2.0 * shapes[k].back().x;  // last point: the waterline
+    for (double xi : {0.05, 0.5, 1.5, 3.0, 8.0}) {
+      const double w = omega_of(xi, breadth);
+      const SectionHydrodynamics ra = solve_section_close_fit(shapes[k], w, rho, g, a);
+      const SectionHydrodynamics rf = solve_section_close_fit(shapes[k], w, rho, g, f);
+      const std::array<std::pair<ModeCoefficients, ModeCoefficients>, 3> modes = {
+          {{ra.sway, rf.sway}, {ra.heave, rf.heave}, {ra.roll, rf.roll}}};
+      for (const auto& mode : modes) {
+        const ModeCoefficients& ma = mode.first;
+        const ModeCoefficients& mf = mode.second;
+        const double sc = scale(mf.added_mass, mf.damping, w);
+        const double d = std::max(std::fabs(ma.added_mass - mf.added_mass), std::fabs(ma.damping - mf.damping) / w) / sc;
+        worst = std::max(worst, d);
+        CHECK(d <= 1e-5);
+      }
+      const double sc24 = scale(rf.sway_roll_added_mass, rf.sway_roll_damping, w) +
+                          scale(rf.roll.added_mass, rf.roll.damping, w) * 1e-3;
+      CHECK(std::fabs(ra.sway_roll_added_mass - rf.sway_roll_added_mass) <= 1e-5 * sc24);
+    }
+  }
+  MESSAGE("adaptive against full 8-point quadrature: largest difference " << worst << " of the mode's scale");
 }
 
 TEST_CASE("ch03: close-fit energy check through a zero of the roll radiation") {
