@@ -33,6 +33,7 @@ ch04::Options ch04_options(const deck::Deck& deck, const ch02::Ship& ship) {
   const auto& r = deck.resistance.value;
   for (std::size_t i = 0; i + 1 < r.size(); i += 2) o.resistance.emplace_back(r[i], r[i + 1]);
   o.form_factor = deck.form_factor.value;
+  o.section_method = deck.section_close_fit.value ? ch03::SectionMethod::close_fit : ch03::SectionMethod::lewis;
   return o;
 }
 

@@ -91,6 +91,8 @@ struct Options {
   double kinematic_viscosity = 1.1883e-6;  ///< nu [m^2/s] (sea water, 15 deg C, ITTC 2011)
   std::vector<std::pair<double, double>> resistance;  ///< (V [m/s], R [N]); empty: ITTC-1957 line
   double form_factor = -1.0;  ///< k of the ITTC line; < 0: empirical estimate (see surge.cpp)
+  /// 2-D method of the potential (wave) roll damping and added inertia, as ch.5 (SECTION_METHOD)
+  ch03::SectionMethod section_method = ch03::SectionMethod::lewis;
 };
 
 /// Geometry of the ship needed by the roll damping, computed once from the ship and its Lewis forms.
@@ -108,6 +110,8 @@ struct RollHull {
   std::vector<EddySection> eddy;   ///< per section (degenerate: draught 0)
   std::vector<double> bilge_radius;  ///< R_b per section [m] (see bilge_radius_from_offsets)
   std::vector<ch03::LewisForm> lewis;  ///< for the wave part
+  std::vector<ch02::Section> sections;  ///< the ship's sections (close-fit contours of the wave part)
+  ch03::SectionMethod section_method = ch03::SectionMethod::lewis;  ///< 2-D method of the wave part
   std::vector<BilgeKeel> bilge_keels;
 };
 
@@ -151,7 +155,7 @@ RollPotential roll_potential(const RollHull& hull, double omega);
 RollDampingComponents ikeda_roll_damping(const RollHull& hull, double speed, double omega, double phi_a,
                                          double wave_zero_speed = -1.0);
 
-/// Natural roll frequency omega0 = sqrt(c44/(I_xx + a44(omega0))), by fixed-point iteration.
+/// Natural roll frequency omega0 = sqrt(c44/(I_xx + a44(omega0))), by the secant method.
 double roll_natural_frequency(const RollHull& hull);
 
 /// Viscous surge damping at one speed [R815 ch.4.1].

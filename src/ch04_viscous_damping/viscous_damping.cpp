@@ -118,6 +118,8 @@ RollHull roll_hull(const ch02::Ship& ship, const std::vector<ch03::LewisForm>& l
   h.inertia_xx = ship.loading.mass * ship.loading.kxx * ship.loading.kxx;
   h.c44 = ship.rho * ship.g * ship.hydrostatics.volume * ship.hydrostatics.gm_t;  // c44 = rho g nabla GM_T
   h.lewis = lewis;
+  h.sections = ship.sections;
+  h.section_method = options.section_method;
   std::vector<double> g2, gz;
   for (std::size_t i = 0; i < ship.n_sections(); ++i) {
     const ch02::Section& s = ship.sections[i];
@@ -165,7 +167,9 @@ RollPotential roll_potential(const RollHull& hull, double omega) {
   std::vector<double> b(hull.x.size(), 0.0), a(hull.x.size(), 0.0);
   for (std::size_t i = 0; i < hull.x.size(); ++i) {
     if (hull.lewis[i].is_degenerate()) continue;
-    const ch03::SectionHydrodynamics sh = ch03::solve_section(hull.lewis[i], omega, hull.fluid.rho, hull.fluid.g);
+    // the same 2-D method as ch.5 (Lewis multipoles, or close-fit on the section's offsets)
+    const ch03::SectionHydrodynamics sh = ch03::solve_ship_section(hull.sections[i], hull.lewis[i], hull.section_method,
+                                                                   omega, hull.fluid.rho, hull.fluid.g);
     b[i] = sh.roll.damping + zg * (sh.roll_sway_damping + sh.sway_roll_damping) + zg * zg * sh.sway.damping;
     a[i] = sh.roll.added_mass + zg * (sh.roll_sway_added_mass + sh.sway_roll_added_mass) +
            zg * zg * sh.sway.added_mass;
@@ -175,14 +179,25 @@ RollPotential roll_potential(const RollHull& hull, double omega) {
 
 double roll_natural_frequency(const RollHull& hull) {
   if (hull.c44 <= 0.0 || hull.inertia_xx <= 0.0) return 0.0;
-  double omega = std::sqrt(hull.c44 / hull.inertia_xx);
+  // Root of f(w) = w - sqrt(c44/(I_xx + max(0, a44(w)))) by the secant method from the dry
+  // frequency and one fixed-point step (a44 varies slowly: 4-6 evaluations of the strip integral,
+  // each a 2-D solve per section); damped fixed-point steps if the secant misbehaves.
+  auto next_of = [&](double w) {
+    return std::sqrt(hull.c44 / (hull.inertia_xx + std::max(0.0, roll_potential(hull, w).a44)));
+  };
+  double w0 = std::sqrt(hull.c44 / hull.inertia_xx);
+  double f0 = next_of(w0) - w0;
+  double w1 = w0 + f0;
   for (int it = 0; it < 30; ++it) {
-    const double a44 = roll_potential(hull, omega).a44;
-    const double next = std::sqrt(hull.c44 / (hull.inertia_xx + std::max(0.0, a44)));
-    if (std::abs(next - omega) < 1e-6 * omega) return next;
-    omega = 0.5 * (omega + next);
+    const double f1 = next_of(w1) - w1;
+    if (std::abs(f1) < 1e-7 * w1) return w1 + f1;
+    double w2 = (f1 != f0) ? w1 - f1 * (w1 - w0) / (f1 - f0) : w1 + 0.5 * f1;
+    if (!(w2 > 0.0) || !std::isfinite(w2)) w2 = w1 + 0.5 * f1;  // fall back to a damped step
+    w0 = w1;
+    f0 = f1;
+    w1 = w2;
   }
-  return omega;
+  return w1;
 }
 
 RollDampingComponents ikeda_roll_damping(const RollHull& hull, double speed, double omega, double phi_a,
@@ -293,9 +308,12 @@ ViscousDamping viscous_damping(const ch02::Ship& ship, const std::vector<ch03::L
   for (double a : amps) known = known || std::abs(a - options.roll_amplitude) < 1e-9;
   if (!known) amps.insert(options.roll_amplitude);
   v.amplitudes.assign(amps.begin(), amps.end());
+  std::vector<RollPotential> pots;  // independent of the speed: once per frequency
+  for (double omega : v.omegas) pots.push_back(roll_potential(v.hull, omega));
   for (std::size_t si = 0; si < v.speeds.size(); ++si) {
-    for (double omega : v.omegas) {
-      const RollPotential pot = roll_potential(v.hull, omega);
+    for (std::size_t wi = 0; wi < v.omegas.size(); ++wi) {
+      const double omega = v.omegas[wi];
+      const RollPotential& pot = pots[wi];
       const double critical = 2.0 * std::sqrt((v.hull.inertia_xx + std::max(0.0, pot.a44)) * v.hull.c44);
       for (double amp : v.amplitudes) {
         RollDampingPoint p;

@@ -8,6 +8,7 @@
 #include <numbers>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "ch02_ship/ch02_ship.hpp"
 #include "ch03_potential_2d/ch03_potential_2d.hpp"
@@ -303,6 +304,34 @@ TEST_CASE("ch04: Ikeda's trends on the Series 60 hull") {
   const double crit = 2.0 * std::sqrt((c.hull.inertia_xx + ch04::roll_potential(c.hull, w0).a44) * c.hull.c44);
   CHECK(a5.total / crit > 0.01);
   CHECK(a5.total / crit < 0.10);
+}
+
+TEST_CASE("ch04: the wave part follows SECTION_METHOD (close-fit sections)") {
+  // With section_method = close_fit the potential roll damping and added inertia are the strip
+  // integrals of the close-fit 2-D coefficients about G (as ch.5), not of the Lewis forms.
+  Diagnostics diag;
+  ShipCase c = make_case(1.0, 1.1883e-6);
+  ch04::Options o;
+  o.section_method = ch03::SectionMethod::close_fit;
+  const ch04::RollHull cf = ch04::roll_hull(c.ship, c.lewis, o, diag);
+  const double w = 0.5;
+  const ch04::RollPotential lewis = ch04::roll_potential(c.hull, w), close = ch04::roll_potential(cf, w);
+  // independent strip integral of the close-fit values, about G (z_G = -OG)
+  const double zg = -cf.og;
+  std::vector<double> b(cf.x.size(), 0.0);
+  for (std::size_t i = 0; i < cf.x.size(); ++i) {
+    if (c.lewis[i].is_degenerate()) continue;
+    const ch03::SectionHydrodynamics sh = ch03::solve_ship_section(
+        c.ship.sections[i], c.lewis[i], ch03::SectionMethod::close_fit, w, c.ship.rho, c.ship.g);
+    b[i] = sh.roll.damping + zg * (sh.roll_sway_damping + sh.sway_roll_damping) + zg * zg * sh.sway.damping;
+  }
+  CHECK(close.b44 == doctest::Approx(ch02::integrate_along_length(cf.x, b)).epsilon(1e-12));
+  // the two methods differ on this hull (skeg sections) but stay within 30 % of each other
+  CHECK(close.b44 != doctest::Approx(lewis.b44).epsilon(1e-6));
+  CHECK(std::abs(close.b44 / lewis.b44 - 1.0) < 0.3);
+  CHECK(std::abs(close.a44 / lewis.a44 - 1.0) < 0.3);
+  MESSAGE("Series 60 (bilge keels) at 0.5 rad/s: B44 wave Lewis " << lewis.b44 << ", close-fit " << close.b44
+          << " N m s/rad; A44 Lewis " << lewis.a44 << ", close-fit " << close.a44 << " kg m2");
 }
 
 TEST_CASE("ch04: B44_hat is invariant under Froude scaling") {
