@@ -108,6 +108,7 @@ struct RollHull {
   double volume = 0.0;             ///< nabla [m^3]
   std::vector<double> x;           ///< section positions [m]
   std::vector<EddySection> eddy;   ///< per section (degenerate: draught 0)
+  std::vector<double> eddy_cr;     ///< Ikeda's C_R per section (eddy_coefficient at og), computed once
   std::vector<double> bilge_radius;  ///< R_b per section [m] (see bilge_radius_from_offsets)
   std::vector<ch03::LewisForm> lewis;  ///< for the wave part
   std::vector<ch02::Section> sections;  ///< the ship's sections (close-fit contours of the wave part)

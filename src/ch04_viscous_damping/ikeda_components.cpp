@@ -101,10 +101,16 @@ double eddy_coefficient(const EddySection& s, double og) {
 double eddy_zero_speed_per_length(const Fluid& fl, const EddySection& s, double og, double omega,
                                   double phi_a) {
   if (s.draught <= 0.0 || s.breadth <= 0.0) return 0.0;
+  return eddy_zero_speed_from_cr(fl, s, eddy_coefficient(s, og), omega, phi_a);
+}
+
+double eddy_zero_speed_from_cr(const Fluid& fl, const EddySection& s, double c_r, double omega, double phi_a) {
+  if (s.draught <= 0.0 || s.breadth <= 0.0) return 0.0;
   // B_E0' = (4/(3 pi)) rho d^4 omega phi_a C_R [Ikeda 1978]; a negative C_R (fine sections with G
   // low) has no physical meaning for a dissipative term and is set to 0.
-  const double cr = std::max(0.0, eddy_coefficient(s, og));
-  return 4.0 / (3.0 * pi) * fl.rho * std::pow(s.draught, 4) * omega * phi_a * cr;
+  const double cr = std::max(0.0, c_r);
+  const double d2 = s.draught * s.draught;
+  return 4.0 / (3.0 * pi) * fl.rho * (d2 * d2) * omega * phi_a * cr;
 }
 
 double eddy_speed_factor(double speed, double omega, double lpp) {

@@ -143,6 +143,8 @@ RollHull roll_hull(const ch02::Ship& ship, const std::vector<ch03::LewisForm>& l
     }
     h.eddy.push_back(e);
   }
+  for (const EddySection& e : h.eddy)
+    h.eddy_cr.push_back(e.draught > 0.0 && e.breadth > 0.0 ? eddy_coefficient(e, h.og) : 0.0);
   h.wetted_surface = ch02::integrate_along_length(h.x, g2);  // S_f = int 2 girth dx
   h.z_wetted_centroid = h.wetted_surface > 0.0 ? ch02::integrate_along_length(h.x, gz) / h.wetted_surface : 0.0;
   if (std::abs(h.og) > 0.5 * ship.draught)
@@ -211,8 +213,10 @@ RollDampingComponents ikeda_roll_damping(const RollHull& hull, double speed, dou
                friction_speed_factor(speed, omega, hull.lpp);
   // (b) eddy making, per section, integrated along the length [Ikeda 1978]
   std::vector<double> be(hull.x.size(), 0.0);
+  const bool cached = hull.eddy_cr.size() == hull.eddy.size();  // roll_hull() fills it
   for (std::size_t i = 0; i < hull.x.size(); ++i)
-    be[i] = eddy_zero_speed_per_length(fl, hull.eddy[i], hull.og, omega, phi_a);
+    be[i] = cached ? eddy_zero_speed_from_cr(fl, hull.eddy[i], hull.eddy_cr[i], omega, phi_a)
+                   : eddy_zero_speed_per_length(fl, hull.eddy[i], hull.og, omega, phi_a);
   c.eddy = ch02::integrate_along_length(hull.x, be) * eddy_speed_factor(speed, omega, hull.lpp);
   // (c) hull lift [Ikeda, Himeno & Tanaka 1978]
   c.lift = lift_damping(fl, speed, hull.lpp, hull.breadth, hull.draught, hull.cm, hull.og);

@@ -131,6 +131,30 @@ ResponseSpectrum response_spectrum(const TransferFunction& tf, std::size_t headi
 ResponseStatistics response_statistics(const TransferFunction& tf, std::size_t heading,
                                        const ch10::WaveSpectrum& sea, const Water& water, int derivative = 0);
 
+/// What response_statistics needs besides |H|, for one sea state, one main heading and one family
+/// of transfer functions (the same speed, headings and wave frequencies): the fine grid, S_zeta on
+/// it, the interpolation of the family's frequencies, the spreading weights and the encounter
+/// frequencies of the directions that carry weight, and the share of the wave energy inside the
+/// range.  Built once and shared by every response of the family (a run has dozens), it gives the
+/// same numbers, to the last bit, as response_statistics without it.
+struct SpectralGrid {
+  double speed_ms = 0.0;               ///< of the family [m/s]
+  std::vector<double> headings_rad;    ///< of the family [rad]
+  std::vector<double> tf_omegas;       ///< of the family [rad/s]
+  std::size_t heading = 0;             ///< main heading (index into headings_rad)
+  std::vector<double> omegas;          ///< fine grid of wave frequencies [rad/s]
+  std::vector<double> s_zeta;          ///< S_zeta on it [m^2 s/rad]
+  std::vector<std::size_t> cell;       ///< tf_omegas interval of each fine point
+  std::vector<double> fraction;        ///< position in it (< 0: exactly tf_omegas[cell])
+  std::vector<double> weights;         ///< spreading weight per family heading
+  std::vector<std::vector<double>> omega_e;  ///< [heading][fine point] where weights > 0, signed [rad/s]
+  double energy_fraction = 0.0;        ///< wave m0 inside [tf_omegas.front(), .back()] / wave m0
+};
+SpectralGrid spectral_grid(const TransferFunction& family, std::size_t heading, const ch10::WaveSpectrum& sea,
+                           const Water& water);
+/// response_statistics of tf (a member of the grid's family) on a prepared grid.
+ResponseStatistics response_statistics(const TransferFunction& tf, const SpectralGrid& grid, int derivative = 0);
+
 /// S_r(omega_e) on bins [edges[k], edges[k+1]] of |omega_e| (increasing edges): the energy of
 /// every wave-frequency interval is put on the |omega_e| interval it maps to, the branches of a
 /// following sea (omega < omega*, omega* < omega < g/(V cos mu), beyond) are summed, and an
@@ -191,6 +215,8 @@ double mean_added_resistance(std::span<const double> omegas, std::span<const dou
 /// Same with S_zeta from the spectrum on the fine grid (R_aw interpolated linearly).
 double mean_added_resistance(std::span<const double> omegas, std::span<const double> raw_per_zeta2,
                              const ch10::WaveSpectrum& sea);
+/// The same on a prepared grid (raw_per_zeta2 on the grid's family frequencies).
+double mean_added_resistance(std::span<const double> raw_per_zeta2, const SpectralGrid& grid);
 
 // ---- a run's table of statistics ----------------------------------------------------------
 
@@ -272,6 +298,9 @@ std::vector<EventEntry> events(const std::vector<TransferFunction>& relative, co
 EventEntry event_entry(const TransferFunction& relative, std::size_t heading, const EventSite& site,
                        std::size_t sea_index, const ch10::WaveSpectrum& sea, const Water& water,
                        const EventOptions& options);
+/// The same on a prepared grid of the relative motion's family (main heading = grid.heading).
+EventEntry event_entry(const TransferFunction& relative, const SpectralGrid& grid, const EventSite& site,
+                       std::size_t sea_index, const EventOptions& options, double g);
 
 // ---- adapters from ch.7 (thin: |complex| onto the plain TransferFunction) -------------------
 

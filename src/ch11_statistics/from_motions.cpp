@@ -37,17 +37,22 @@ std::vector<TransferFunction> relative_motion_transfer_functions(const ch07::Rao
 EventEntry event_entry(const TransferFunction& relative, std::size_t heading, const EventSite& site,
                        std::size_t sea_index, const ch10::WaveSpectrum& sea, const Water& water,
                        const EventOptions& options) {
-  const ResponseStatistics st = response_statistics(relative, heading, sea, water);
+  return event_entry(relative, spectral_grid(relative, heading, sea, water), site, sea_index, options, water.g);
+}
+
+EventEntry event_entry(const TransferFunction& relative, const SpectralGrid& grid, const EventSite& site,
+                       std::size_t sea_index, const EventOptions& options, double g) {
+  const ResponseStatistics st = response_statistics(relative, grid);
   EventEntry e;
   e.sea_state = sea_index;
   e.speed_ms = relative.speed_ms;
-  e.heading_rad = relative.headings_rad[heading];
+  e.heading_rad = relative.headings_rad[grid.heading];
   e.point = site.name;
   e.significant_amplitude = st.significant_amplitude;
   if (site.green_water) {
     e.event = "green_water";
     const double swell = site.swell_applies ? static_swell_up(options.swell, options.breadth,
-                                                              options.entrance_length, relative.speed_ms, water.g)
+                                                              options.entrance_length, relative.speed_ms, g)
                                             : 0.0;
     const double c_dyn = site.swell_applies ? options.swell.dynamic_factor : 1.0;
     e.level = site.level - swell;  // effective freeboard

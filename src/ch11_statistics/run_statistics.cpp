@@ -15,6 +15,7 @@
 #include <cmath>
 #include <iterator>
 #include <limits>
+#include <optional>
 
 #include <fmt/format.h>
 
@@ -58,16 +59,15 @@ void fill(TransferFunction& tf, const ch07::Rao& rao, std::size_t speed, F&& val
       tf.amplitude[h * rao.n_frequencies() + w] = std::abs(value(rao.flat(speed, h, w)));
 }
 
-StatisticsEntry entry(const TransferFunction& tf, std::size_t heading, std::size_t sea_index,
-                      const ch10::WaveSpectrum& sea, const Water& water) {
+StatisticsEntry entry(const TransferFunction& tf, const SpectralGrid& grid, std::size_t sea_index) {
   StatisticsEntry e;
   e.sea_state = sea_index;
   e.speed_ms = tf.speed_ms;
-  e.heading_rad = tf.headings_rad[heading];
+  e.heading_rad = tf.headings_rad[grid.heading];
   e.response = tf.response;
   e.unit = tf.unit;
   if (e.unit.size() > 2 && e.unit.ends_with("/m")) e.unit.resize(e.unit.size() - 2);
-  e.stats = response_statistics(tf, heading, sea, water);
+  e.stats = response_statistics(tf, grid);
   return e;
 }
 
@@ -226,6 +226,9 @@ RollIterationResult iterate_irregular_roll(const RunInputs& in, std::size_t spee
   out.rao = speed_slice(rao, speed);
   const std::size_t nw = rao.n_frequencies();
   const int i4 = idx(Dof::roll);
+  // sea, encounter frequencies and interpolation on the fine grid: the same in every iteration
+  const SpectralGrid grid =
+      spectral_grid(empty_transfer_function(out.rao, 0, "roll", "rad/m", 0.0), heading, sea, water);
   // F(phi_a): significant roll amplitude of the motions solved with the damping linearised at phi_a.
   auto significant_roll = [&](double phi_a) {
     for (std::size_t j = 0; j < weights.size(); ++j) {
@@ -242,7 +245,7 @@ RollIterationResult iterate_irregular_roll(const RunInputs& in, std::size_t spee
     }
     TransferFunction tf = empty_transfer_function(out.rao, 0, "roll", "rad/m", 0.0);
     fill(tf, out.rao, 0, [&](std::size_t f) { return out.rao.motion[f](i4); });
-    return response_statistics(tf, heading, sea, water).significant_amplitude;
+    return response_statistics(tf, grid).significant_amplitude;
   };
   IrregularRoll& rec = out.roll;
   rec.sea_state = sea_index;
@@ -329,23 +332,39 @@ Statistics run_statistics(const RunInputs& in, const std::vector<ch10::WaveSpect
       }
     }
     const SpeedTfs& t = iterate ? iterated : fixed[v];
-    for (const auto& tf : t.motion) o.responses.push_back(entry(tf, th, s, seas[s], water));
-    for (const auto& tf : all_loads)
-      if (tf.speed_ms == rao.speeds_ms[v]) o.responses.push_back(entry(tf, h, s, seas[s], water));
-    for (const auto& site : in.sites)
-      for (const auto& tf : t.relative)
-        if (tf.response == site.name) o.events.push_back(event_entry(tf, th, site, s, seas[s], water, in.event_options));
+    // One fine-grid preparation per family of transfer functions (motions, points and relative
+    // motions share the slice's axes; the loads have all headings of their speed).
+    if (!t.motion.empty()) {
+      const SpectralGrid grid = spectral_grid(t.motion.front(), th, seas[s], water);
+      for (const auto& tf : t.motion) o.responses.push_back(entry(tf, grid, s));
+      for (const auto& site : in.sites)
+        for (const auto& tf : t.relative)
+          if (tf.response == site.name)
+            o.events.push_back(event_entry(tf, grid, site, s, in.event_options, water.g));
+    }
+    std::optional<SpectralGrid> loads_grid;
+    for (const auto& tf : all_loads) {
+      if (tf.speed_ms != rao.speeds_ms[v]) continue;
+      if (!loads_grid) loads_grid = spectral_grid(tf, h, seas[s], water);
+      o.responses.push_back(entry(tf, *loads_grid, s));
+    }
     if (ar == nullptr) return;
     // R_aw mean = 2 int (R_aw/zeta_a^2) S_zeta d omega, directions summed with the spreading weights.
     const std::vector<double> weights =
         ch10::spreading_weights(ar->headings_rad, ar->headings_rad[h], seas[s].spec.spreading_n);
+    TransferFunction ar_family;  // the axes of the added resistance (S_zeta and interpolation only)
+    ar_family.speed_ms = rao.speeds_ms[v];
+    ar_family.headings_rad = ar->headings_rad;
+    ar_family.omegas = ar->omegas;
+    ar_family.amplitude.assign(ar->n_headings() * ar->n_frequencies(), 0.0);
+    const SpectralGrid ar_grid = spectral_grid(ar_family, h, seas[s], water);
     for (ch09::Method m : ch09::all_methods) {
       double mean = 0.0;
       for (std::size_t j = 0; j < weights.size(); ++j) {
         if (weights[j] <= 0.0) continue;
         std::vector<double> raw(ar->n_frequencies());
         for (std::size_t w = 0; w < raw.size(); ++w) raw[w] = ar->per_za2(m, v, j, w);
-        mean += weights[j] * mean_added_resistance(ar->omegas, raw, seas[s]);
+        mean += weights[j] * mean_added_resistance(raw, ar_grid);
       }
       o.added_resistance.push_back({s, rao.speeds_ms[v], rao.headings_rad[h], m, mean});
     }

@@ -45,13 +45,6 @@ void check_tf(const TransferFunction& tf) {
                                 tf.response));
 }
 
-double fraction_of_wave_energy(const TransferFunction& tf, const ch10::WaveSpectrum& sea) {
-  const auto w = fine_grid(tf.omegas.front(), tf.omegas.back());
-  std::vector<double> s(w.size());
-  for (std::size_t i = 0; i < w.size(); ++i) s[i] = sea.at(w[i]);
-  return sea.moments.m0 > 0.0 ? trapezoid(w, s) / sea.moments.m0 : 0.0;
-}
-
 }  // namespace
 
 double encounter_frequency(double omega, double speed_ms, double heading_rad, const Water& water) {
@@ -110,37 +103,91 @@ ResponseSpectrum response_spectrum(const TransferFunction& tf, std::size_t headi
   return r;
 }
 
-ResponseStatistics response_statistics(const TransferFunction& tf, std::size_t heading, const ch10::WaveSpectrum& sea,
-                                       const Water& water, int derivative) {
+SpectralGrid spectral_grid(const TransferFunction& family, std::size_t heading, const ch10::WaveSpectrum& sea,
+                           const Water& water) {
+  check_tf(family);
+  SEASTRIP_ASSERT(heading < family.n_headings(), "spectral_grid: heading index out of range");
+  SpectralGrid g;
+  g.speed_ms = family.speed_ms;
+  g.headings_rad = family.headings_rad;
+  g.tf_omegas = family.omegas;
+  g.heading = heading;
+  g.omegas = fine_grid(family.omegas.front(), family.omegas.back());
+  const std::size_t n = g.omegas.size();
+  g.s_zeta.resize(n);
+  g.cell.resize(n);
+  g.fraction.resize(n);
+  const std::span<const double> x = g.tf_omegas;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double t = g.omegas[i];
+    g.s_zeta[i] = sea.at(t);
+    // the interval of lerp() (same arithmetic, so the same bits)
+    if (t <= x.front()) {
+      g.cell[i] = 0;
+      g.fraction[i] = -1.0;
+    } else if (t >= x.back()) {
+      g.cell[i] = x.size() - 1;
+      g.fraction[i] = -1.0;
+    } else {
+      const std::size_t k = static_cast<std::size_t>(std::upper_bound(x.begin(), x.end(), t) - x.begin());
+      g.cell[i] = k - 1;
+      g.fraction[i] = (t - x[k - 1]) / (x[k] - x[k - 1]);
+    }
+  }
+  g.energy_fraction = sea.moments.m0 > 0.0 ? trapezoid(g.omegas, g.s_zeta) / sea.moments.m0 : 0.0;
+  g.weights = ch10::spreading_weights(family.headings_rad, family.headings_rad[heading], sea.spec.spreading_n);
+  g.omega_e.resize(g.weights.size());
+  for (std::size_t j = 0; j < g.weights.size(); ++j) {
+    if (g.weights[j] <= 0.0) continue;
+    g.omega_e[j].resize(n);
+    for (std::size_t i = 0; i < n; ++i)
+      g.omega_e[j][i] = encounter_frequency(g.omegas[i], family.speed_ms, family.headings_rad[j], water);
+  }
+  return g;
+}
+
+ResponseStatistics response_statistics(const TransferFunction& tf, const SpectralGrid& grid, int derivative) {
   check_tf(tf);
-  const std::vector<double> weights =
-      ch10::spreading_weights(tf.headings_rad, tf.headings_rad[heading], sea.spec.spreading_n);
+  SEASTRIP_ASSERT(tf.speed_ms == grid.speed_ms && tf.headings_rad == grid.headings_rad && tf.omegas == grid.tf_omegas,
+                  "response_statistics: the transfer function is not of the grid's family");
+  const std::size_t nw = tf.n_frequencies(), n = grid.omegas.size();
+  std::vector<double> h2(nw), density(n), band(n), kept(n);
+  const std::vector<double> ones(n, 1.0);
   ResponseMoments total;
   double m0_all = 0.0, m0_band = 0.0;  // with the low-encounter band, and the band alone
-  for (std::size_t j = 0; j < weights.size(); ++j) {
-    if (weights[j] <= 0.0) continue;
+  for (std::size_t j = 0; j < grid.weights.size(); ++j) {
+    if (grid.weights[j] <= 0.0) continue;
     // Long-crested: spreading_weights puts weight 1 on the main heading itself.
-    const ResponseSpectrum r = response_spectrum(tf, j, sea, water, derivative);
-    std::vector<double> band(r.omegas.size(), 0.0), kept(r.omegas.size(), 1.0);
-    for (std::size_t i = 0; i < r.omegas.size(); ++i)
-      if (std::abs(r.omega_e[i]) < tf.omega_e_floor) {
-        band[i] = 1.0;
-        if (tf.exclude_low_encounter) kept[i] = 0.0;
-      }
-    const ResponseMoments m = response_moments(r.omegas, r.omega_e, kept, r.density);
-    const std::vector<double> ones(r.omegas.size(), 1.0);
-    m0_all += weights[j] * (tf.exclude_low_encounter ? response_moments(r.omegas, r.omega_e, ones, r.density).m0 : m.m0);
-    m0_band += weights[j] * response_moments(r.omegas, r.omega_e, band, r.density).m0;
-    total.m0 += weights[j] * m.m0;
-    total.m1 += weights[j] * m.m1;
-    total.m2 += weights[j] * m.m2;
-    total.m4 += weights[j] * m.m4;
+    for (std::size_t w = 0; w < nw; ++w) h2[w] = tf.at(j, w) * tf.at(j, w);
+    const std::vector<double>& we = grid.omega_e[j];
+    for (std::size_t i = 0; i < n; ++i) {
+      double factor = 1.0;
+      for (int d = 0; d < tf.derivative + derivative; ++d) factor *= we[i] * we[i];  // |omega_e|^(2 derivative)
+      const std::size_t c = grid.cell[i];
+      const double h2_i = grid.fraction[i] < 0.0 ? h2[c] : h2[c] + grid.fraction[i] * (h2[c + 1] - h2[c]);
+      density[i] = h2_i * factor * grid.s_zeta[i];
+      const bool low = std::abs(we[i]) < tf.omega_e_floor;
+      band[i] = low ? 1.0 : 0.0;
+      kept[i] = low && tf.exclude_low_encounter ? 0.0 : 1.0;
+    }
+    const ResponseMoments m = response_moments(grid.omegas, we, kept, density);
+    m0_all += grid.weights[j] * (tf.exclude_low_encounter ? response_moments(grid.omegas, we, ones, density).m0 : m.m0);
+    m0_band += grid.weights[j] * response_moments(grid.omegas, we, band, density).m0;
+    total.m0 += grid.weights[j] * m.m0;
+    total.m1 += grid.weights[j] * m.m1;
+    total.m2 += grid.weights[j] * m.m2;
+    total.m4 += grid.weights[j] * m.m4;
   }
   ResponseStatistics s = statistics_from_moments(total);
-  s.energy_fraction = fraction_of_wave_energy(tf, sea);
+  s.energy_fraction = grid.energy_fraction;
   s.low_encounter_fraction = m0_all > 0.0 ? m0_band / m0_all : 0.0;
   s.low_encounter_excluded = tf.exclude_low_encounter && tf.omega_e_floor > 0.0;
   return s;
+}
+
+ResponseStatistics response_statistics(const TransferFunction& tf, std::size_t heading, const ch10::WaveSpectrum& sea,
+                                       const Water& water, int derivative) {
+  return response_statistics(tf, spectral_grid(tf, heading, sea, water), derivative);
 }
 
 EncounterSpectrum fold_to_encounter(std::span<const double> omegas, std::span<const double> omega_e,
@@ -241,6 +288,17 @@ double mean_added_resistance(std::span<const double> omegas, std::span<const dou
   std::vector<double> f(omegas.size());
   for (std::size_t i = 0; i < f.size(); ++i) f[i] = raw_per_zeta2[i] * s_zeta[i];
   return 2.0 * trapezoid(omegas, f);  // [R815 ch.11.8]
+}
+
+double mean_added_resistance(std::span<const double> raw_per_zeta2, const SpectralGrid& grid) {
+  SEASTRIP_ASSERT(raw_per_zeta2.size() == grid.tf_omegas.size(), "mean_added_resistance: not on the grid's frequencies");
+  std::vector<double> r(grid.omegas.size());
+  for (std::size_t i = 0; i < r.size(); ++i) {
+    const std::size_t c = grid.cell[i];
+    r[i] = grid.fraction[i] < 0.0 ? raw_per_zeta2[c]
+                                  : raw_per_zeta2[c] + grid.fraction[i] * (raw_per_zeta2[c + 1] - raw_per_zeta2[c]);
+  }
+  return mean_added_resistance(grid.omegas, r, grid.s_zeta);
 }
 
 double mean_added_resistance(std::span<const double> omegas, std::span<const double> raw_per_zeta2,
