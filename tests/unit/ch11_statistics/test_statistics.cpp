@@ -106,6 +106,40 @@ TEST_CASE("ch11: short-crested sea with |H|^2 = cos^2(psi) integrates D(theta) c
   CHECK(s.moments.m0 == doctest::Approx(0.75 * m0_closed(sea0, 0.1, 4.0)).epsilon(1e-3));
 }
 
+TEST_CASE("ch11: one spectral grid shared by a family gives each response's own statistics") {
+  // A run prepares the fine grid once per sea state, heading and family (same speed, headings,
+  // frequencies) and passes it to every response: the statistics must equal those computed
+  // alone, to the last bit, short-crested and at speed, and for the added resistance.
+  auto sea = bretschneider(4.0, 9.0);
+  sea.spec.spreading_n = 2.0;
+  std::vector<double> deg;
+  for (int d = 0; d <= 180; d += 15) deg.push_back(d);
+  auto a = constant_tf(1.0, 6.0, deg, 0.2, 2.5, 30), b = a;
+  for (std::size_t h = 0; h < a.n_headings(); ++h)
+    for (std::size_t w = 0; w < a.n_frequencies(); ++w) {
+      a.amplitude[h * a.n_frequencies() + w] = 1.0 + 0.3 * std::sin(0.7 * static_cast<double>(w + h));
+      b.amplitude[h * b.n_frequencies() + w] = 0.5 * std::cos(0.2 * static_cast<double>(w)) + 0.6;
+    }
+  b.derivative = 1;
+  b.omega_e_floor = 0.3;
+  b.exclude_low_encounter = true;
+  for (std::size_t h : {std::size_t{0}, std::size_t{6}, std::size_t{12}}) {
+    const ch11::SpectralGrid grid = ch11::spectral_grid(a, h, sea, deep);
+    for (const auto* tf : {&a, &b}) {
+      const auto alone = ch11::response_statistics(*tf, h, sea, deep);
+      const auto shared = ch11::response_statistics(*tf, grid);
+      CHECK(shared.moments.m0 == alone.moments.m0);
+      CHECK(shared.moments.m2 == alone.moments.m2);
+      CHECK(shared.moments.m4 == alone.moments.m4);
+      CHECK(shared.low_encounter_fraction == alone.low_encounter_fraction);
+      CHECK(shared.energy_fraction == alone.energy_fraction);
+    }
+    std::vector<double> raw(a.n_frequencies());
+    for (std::size_t w = 0; w < raw.size(); ++w) raw[w] = 1e4 * std::exp(-static_cast<double>(w) / 10.0);
+    CHECK(ch11::mean_added_resistance(raw, grid) == ch11::mean_added_resistance(a.omegas, raw, sea));
+  }
+}
+
 TEST_CASE("ch11: the folded S(omega_e) conserves energy in head, beam, quartering and following seas") {
   const auto sea = bretschneider(4.0, 9.0);
   const auto tf = constant_tf(1.0, 7.5, {180, 90, 45, 0}, 0.2, 2.5, 47);
