@@ -21,6 +21,7 @@
 #include "ch03_potential_2d/multipole.hpp"
 #include "cli/section_tool.hpp"
 #include "core/constants.hpp"
+#include "semicircle_reference.hpp"
 
 using namespace seastrip::ch03;
 using seastrip::pi;
@@ -37,24 +38,8 @@ LewisForm lewis_of(double h0, double sigma, double breadth = 1.0) {
 double omega_of(double xi, double breadth) { return std::sqrt(2.0 * g * xi / breadth); }
 
 std::vector<std::vector<std::string>> read_rows(const std::string& name) {
-  std::ifstream in(std::string(SEASTRIP_TEST_DATA) + "/" + name);
-  REQUIRE_MESSAGE(in.good(), "cannot open " << name);
-  std::vector<std::vector<std::string>> rows;
-  std::string line;
-  bool header = true;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    if (header) {
-      header = false;
-      continue;
-    }
-    std::vector<std::string> cells;
-    std::stringstream ss(line);
-    std::string cell;
-    while (std::getline(ss, cell, ',')) cells.push_back(cell);
-    rows.push_back(cells);
-  }
-  return rows;
+  std::vector<std::string> columns;
+  return seastrip::test::read_csv(name, columns);
 }
 
 double energy_balance_error(const ModeCoefficients& m, double omega) {
@@ -336,39 +321,20 @@ TEST_CASE("ch03: close-fit rectangle B/T = 2 against the published added masses 
 }
 
 TEST_CASE("ch03: close-fit semicircle sway against Vugts (1968) theory curves") {
-  // Same digitised curves and tolerance as the multipole test (digitising +-0.02 in ordinate
-  // and abscissa): |computed - digitised| <= 0.03 + 0.02 |slope|, slope from our own curve.
-  const auto rows = read_rows("semicircle_sway_heave_vugts1968_digitised.csv");
+  // Same digitised curves and tolerance as the multipole test (semicircle_reference.hpp).
   const double breadth = 2.0, radius = 1.0;
   const LewisForm f = lewis_form(breadth, radius, pi / 4.0 * breadth * radius);
   const std::vector<ContourPoint> offsets = lewis_offsets(f, 48);
   const double m_ref = rho * pi * radius * radius / 2.0;
-  auto value = [&](const std::string& q, double w_star) {
-    const double w = std::max(w_star, 1e-4) * std::sqrt(g / radius);
-    const SectionHydrodynamics r = solve_section_close_fit(offsets, w, rho, g);
-    if (q == "a22_star") return r.sway.added_mass / m_ref;
-    if (q == "b22_star") return r.sway.damping * std::sqrt(radius / g) / m_ref;
-    return r.sway.wave_amplitude_ratio;  // Abar_sway
-  };
-  std::map<std::string, double> worst;
-  int n = 0;
-  for (const auto& row : rows) {
-    if (row[1] != "analytical") continue;
-    const std::string& q = row[2];
-    if (q != "a22_star" && q != "b22_star" && q != "Abar_sway") continue;
-    const double ws = std::stod(row[3]), ref = std::stod(row[4]);
-    if (ws < 0.05) continue;
-    const double h = 0.01;
-    const double slope = (value(q, ws + h) - value(q, ws - h)) / (2.0 * h);
-    const double v = value(q, ws);
-    CAPTURE(q);
-    CAPTURE(ws);
-    CHECK(std::fabs(v - ref) <= 0.03 + 0.02 * std::fabs(slope));
-    worst[q] = std::max(worst[q], std::fabs(v - ref));
-    ++n;
-  }
-  CHECK(n >= 80);
-  for (const auto& entry : worst) MESSAGE("close-fit Vugts " << entry.first << ": largest absolute difference " << entry.second);
+  seastrip::test::check_vugts_semicircle_sway(
+      [&](const std::string& q, double w_star) {
+        const double w = std::max(w_star, 1e-4) * std::sqrt(g / radius);
+        const SectionHydrodynamics r = solve_section_close_fit(offsets, w, rho, g);
+        if (q == "a22_star") return r.sway.added_mass / m_ref;
+        if (q == "b22_star") return r.sway.damping * std::sqrt(radius / g) / m_ref;
+        return r.sway.wave_amplitude_ratio;  // Abar_sway
+      },
+      "close-fit");
 }
 
 TEST_CASE("ch03: close-fit degenerate sections give zeros") {

@@ -14,6 +14,7 @@
 #include "ch03_potential_2d/detail_wave_function.hpp"
 #include "ch03_potential_2d/lewis.hpp"
 #include "ch03_potential_2d/multipole.hpp"
+#include "semicircle_reference.hpp"
 #include "cli/section_tool.hpp"
 #include "core/constants.hpp"
 #include "core/error.hpp"
@@ -33,28 +34,7 @@ LewisForm form_of(double h0, double sigma, double breadth = 1.0) {
 
 double omega_of(double xi, double breadth = 1.0) { return std::sqrt(2.0 * g * xi / breadth); }
 
-// Rows of a CSV file below its '#' header lines and the column-name line.
-std::vector<std::vector<std::string>> read_csv(const std::string& name, std::vector<std::string>& columns) {
-  std::ifstream in(std::string(SEASTRIP_TEST_DATA) + "/" + name);
-  REQUIRE_MESSAGE(in.good(), "cannot open " << name);
-  std::vector<std::vector<std::string>> rows;
-  std::string line;
-  bool header = true;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    std::vector<std::string> cells;
-    std::stringstream ss(line);
-    std::string cell;
-    while (std::getline(ss, cell, ',')) cells.push_back(cell);
-    if (header) {
-      columns = cells;
-      header = false;
-    } else {
-      rows.push_back(cells);
-    }
-  }
-  return rows;
-}
+using seastrip::test::read_csv;
 
 // Energy balance N' = rho g^2 (eta/s)^2/omega^3 of one mode, as a relative error.
 double energy_balance_error(const ModeCoefficients& m, double omega) {
@@ -198,43 +178,19 @@ TEST_CASE("ch03: semicircle heave against Ursell's method (Castro's computation)
 }
 
 TEST_CASE("ch03: semicircle sway against Vugts (1968) theory curves") {
-  // The file holds curves digitised from Vugts' figures, about +-0.02 in ordinate AND abscissa
-  // (w* = omega sqrt(R/g)).  Required: |computed - digitised| <= 0.03 + 0.02 |d value/d w*|
-  // (ordinate error plus the abscissa error through the local slope, slope from our own curve).
-  std::vector<std::string> cols;
-  const auto rows = read_csv("semicircle_sway_heave_vugts1968_digitised.csv", cols);
+  // Digitised curves and tolerance: semicircle_reference.hpp (check_vugts_semicircle_sway).
   const double breadth = 2.0, radius = 1.0;
   const LewisForm f = lewis_form(breadth, radius, pi / 4.0 * breadth * radius);
   const double m_ref = rho * pi * radius * radius / 2.0;
-  auto value = [&](const std::string& q, double w_star) {
-    const double w = std::max(w_star, 1e-4) * std::sqrt(g / radius);
-    const SectionHydrodynamics r = solve_section(f, w, rho, g);
-    if (q == "a22_star") return r.sway.added_mass / m_ref;
-    if (q == "b22_star") return r.sway.damping * std::sqrt(radius / g) / m_ref;
-    if (q == "Abar_sway") return r.sway.wave_amplitude_ratio;
-    if (q == "a33_star") return r.heave.added_mass / m_ref;
-    if (q == "b33_star") return r.heave.damping * std::sqrt(radius / g) / m_ref;
-    return r.heave.wave_amplitude_ratio;  // Abar_heave
-  };
-  std::map<std::string, double> worst;
-  int n = 0;
-  for (const auto& row : rows) {
-    if (row[1] != "analytical") continue;
-    const std::string& q = row[2];
-    if (q != "a22_star" && q != "b22_star" && q != "Abar_sway") continue;
-    const double ws = std::stod(row[3]), ref = std::stod(row[4]);
-    if (ws < 0.05) continue;  // w* -> 0: sway limits only
-    const double h = 0.01;
-    const double slope = (value(q, ws + h) - value(q, ws - h)) / (2.0 * h);
-    const double v = value(q, ws);
-    CAPTURE(q);
-    CAPTURE(ws);
-    CHECK(std::fabs(v - ref) <= 0.03 + 0.02 * std::fabs(slope));
-    worst[q] = std::max(worst[q], std::fabs(v - ref));
-    ++n;
-  }
-  CHECK(n >= 80);
-  for (const auto& entry : worst) MESSAGE("Vugts " << entry.first << ": largest absolute difference " << entry.second);
+  seastrip::test::check_vugts_semicircle_sway(
+      [&](const std::string& q, double w_star) {
+        const double w = std::max(w_star, 1e-4) * std::sqrt(g / radius);
+        const SectionHydrodynamics r = solve_section(f, w, rho, g);
+        if (q == "a22_star") return r.sway.added_mass / m_ref;
+        if (q == "b22_star") return r.sway.damping * std::sqrt(radius / g) / m_ref;
+        return r.sway.wave_amplitude_ratio;  // Abar_sway
+      },
+      "multipoles");
 }
 
 TEST_CASE("ch03: theory-note check values (Checks 5, 6, 7, 9)") {
