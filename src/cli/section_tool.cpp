@@ -244,7 +244,7 @@ int run_section_tool(const std::vector<std::string>& args, std::ostream& out, st
   }
 
   const ch03::LewisForm form = ch03::lewis_form(breadth, draught, sigma * breadth * draught);
-  if (form.clip != ch03::LewisClip::none) {
+  if (form.clip != ch03::LewisClip::none && !(close_fit && !offsets.empty())) {  // close-fit on offsets: unused
     err << fmt::format(
         "seastrip section: warning: Lewis form clipped ({}): mapped with B = {:.6g} m, T = {:.6g} m, "
         "area coefficient {:.6g} instead of {:.6g}\n",
