@@ -2,6 +2,7 @@
 #include "pipeline.hpp"
 
 #include <chrono>
+#include <optional>
 
 #include "core/constants.hpp"
 
@@ -65,12 +66,19 @@ std::vector<ch10::SeaStateSpec> sea_states(const deck::Deck& deck) {
 /// ch.11: statistics of every response (motions of G with velocities and accelerations, POINTs,
 /// loads when ch.8 ran), mean added resistance, green water / slamming at the POINTs (a point above
 /// the still-water line counts green water, one below it slamming), roll linearised per sea state.
+/// The ch.8 and ch.9 inputs ch.11 needs to recompute them for the motions it re-solves.
+struct LoadInputs {
+  const std::vector<ch03::LewisForm>* lewis = nullptr;
+  std::optional<ch08::Options> loads;  ///< unset: no ch.8 loads in this run
+  ch09::Options added_resistance;
+};
+
 ch11::Statistics statistics_of_run(const deck::Deck& deck, const ch02::Ship& ship, const ch02::Conditions& cond,
                                    const ch05::ShipCoefficients& coefficients, const ch06::WaveLoads& wave_loads,
                                    const ch07::MotionOptions& motion, const ch07::Rao& rao,
                                    const ch07::PointMotions& pm, const ch08::StructuralLoads& loads,
                                    const ch09::AddedResistance& added_resistance,
-                                   const std::vector<ch10::WaveSpectrum>& spectra) {
+                                   const std::vector<ch10::WaveSpectrum>& spectra, const LoadInputs& load_inputs) {
   if (spectra.empty()) return {};
   const ch11::Water water{ship.g, cond.water_depth};
   ch11::RunInputs in;
@@ -81,6 +89,27 @@ ch11::Statistics statistics_of_run(const deck::Deck& deck, const ch02::Ship& shi
   in.added_resistance = &added_resistance;
   in.roll = {&coefficients, &wave_loads, motion};
   in.omega_e_floor = coefficients.omega_e_floor;
+  // ch.8 / ch.9 again for the motions with the roll linearised per sea state (ch.11 asks for the
+  // cases it re-solved). Their warnings were given by the run's own ch.8 / ch.9 already.
+  // (Called from several threads at once: nothing shared is written.)
+  if (load_inputs.loads && !loads.empty())
+    in.loads_for = [&](const ch07::Rao& m, const ch07::CaseSelection& sel) {
+      Diagnostics quiet;
+      ch08::Options o = *load_inputs.loads;
+      o.only = &sel;
+      return ch08::structural_loads(ship, cond, *load_inputs.lewis, coefficients, m, o, quiet);
+    };
+  std::optional<ch09::OrbitalVelocities> orbital;  // ch.9's speed-independent part, once
+  if (!added_resistance.empty() && ch11::irregular_roll_active(in)) {
+    orbital = ch09::orbital_velocities(ship, *load_inputs.lewis, cond, wave_loads, load_inputs.added_resistance);
+    in.added_resistance_for = [&](const ch07::Rao& m, const ch07::CaseSelection& sel) {
+      Diagnostics quiet;
+      ch09::Options o = load_inputs.added_resistance;
+      o.only = &sel;
+      o.orbital = &*orbital;
+      return ch09::added_resistance(ship, *load_inputs.lewis, cond, coefficients, wave_loads, m, o, quiet);
+    };
+  }
   std::vector<double> x, b;
   for (const auto& s : ship.sections) {
     x.push_back(s.x);
@@ -174,13 +203,16 @@ Results run_case(const deck::Deck& deck, Diagnostics& diag, const RunOptions& op
   for (const auto& p : deck.points) points.push_back({p.name, p.x, p.y, p.z});
   ch07::PointMotions point_motions = ch07::point_motions(ship, rao, points);
   clock.lap("ch.7 motions");
+  LoadInputs load_inputs;  // for ch.11, which recomputes ch.8 and ch.9 for the motions it re-solves
+  load_inputs.lewis = &lewis;
+  if (wants_loads(deck)) load_inputs.loads = ch08_options(deck, ch06_options, ch07_options.viscous);
   ch08::StructuralLoads structural_loads =                                   // ch.8 (structural loads)
-      wants_loads(deck) ? ch08::structural_loads(ship, conditions, lewis, coefficients, rao,
-                                                 ch08_options(deck, ch06_options, ch07_options.viscous), diag)
+      load_inputs.loads ? ch08::structural_loads(ship, conditions, lewis, coefficients, rao, *load_inputs.loads, diag)
                         : ch08::StructuralLoads{};
   clock.lap("ch.8 structural loads");
   ch09::Options ch09_options;                                                // ch.9 (deck: END_TERMS)
   ch09_options.end_terms = deck.end_terms.value;
+  load_inputs.added_resistance = ch09_options;
   ch09::AddedResistance added_resistance =
       ch09::added_resistance(ship, lewis, conditions, coefficients, wave_loads, rao, ch09_options, diag);
   clock.lap("ch.9 added resistance");
@@ -189,7 +221,7 @@ Results run_case(const deck::Deck& deck, Diagnostics& diag, const RunOptions& op
   clock.lap("ch.10 wave spectra");
   ch11::Statistics statistics =                                              // ch.11
       statistics_of_run(deck, ship, conditions, coefficients, wave_loads, ch07_options, rao, point_motions,
-                        structural_loads, added_resistance, spectra);
+                        structural_loads, added_resistance, spectra, load_inputs);
   clock.lap("ch.11 statistics");
   return Results{std::move(ship),         std::move(conditions), std::move(lewis),
                  std::move(sections_2d),  std::move(viscous), std::move(coefficients), std::move(wave_loads),

@@ -30,6 +30,7 @@
 //    a_x = -omega_e^2 x_P - g theta, a_y = -omega_e^2 y_P + g phi.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <complex>
 #include <string>
@@ -74,6 +75,35 @@ struct Rao {
   [[nodiscard]] Vector6cd velocity(std::size_t s, std::size_t h, std::size_t w) const;
   [[nodiscard]] Vector6cd acceleration(std::size_t s, std::size_t h, std::size_t w) const;
 };
+
+/// A subset of a Rao's cases: one speed index and some heading indices, optionally with other
+/// motions for them.  ch.8 and ch.9 compute only these when given one (ch.11 recomputes the loads
+/// and the added resistance of the motions it re-solved with the roll damping linearised per sea
+/// state); the other entries stay empty.
+struct CaseSelection {
+  std::size_t speed = 0;
+  std::vector<std::size_t> headings;
+  /// nullptr: the Rao's own motions.  Else a Rao of ONE speed on the same headings and
+  /// frequencies whose motion and roll_amplitude at (0, h, w) replace the Rao's at (speed, h, w).
+  const Rao* motions = nullptr;
+  [[nodiscard]] bool contains(std::size_t s, std::size_t h) const {
+    return s == speed && std::find(headings.begin(), headings.end(), h) != headings.end();
+  }
+};
+
+/// The motion of case (s, h, w): the selection's replacement where it has one, else the Rao's.
+inline const Vector6cd& motion_of(const Rao& rao, const CaseSelection* only, std::size_t s, std::size_t h,
+                                  std::size_t w) {
+  return only != nullptr && only->motions != nullptr && s == only->speed ? only->motions->at(0, h, w)
+                                                                         : rao.at(s, h, w);
+}
+/// The roll amplitude the viscous roll damping of case (s, h, w) was linearised at (same rule).
+inline double roll_amplitude_of(const Rao& rao, const CaseSelection* only, std::size_t s, std::size_t h,
+                                std::size_t w) {
+  return only != nullptr && only->motions != nullptr && s == only->speed
+             ? only->motions->roll_amplitude[only->motions->flat(0, h, w)]
+             : rao.roll_amplitude[rao.flat(s, h, w)];
+}
 
 /// How the viscous damping of ch.4 enters the equations.
 struct MotionOptions {

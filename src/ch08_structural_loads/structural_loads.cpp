@@ -124,6 +124,7 @@ StructuralLoads structural_loads(const ch02::Ship& ship, const ch02::Conditions&
   for (std::size_t s = 0; s < rao.n_speeds(); ++s)
     for (std::size_t h = 0; h < rao.n_headings(); ++h)
       for (std::size_t w = 0; w < rao.n_frequencies(); ++w) {
+        if (options.only != nullptr && !options.only->contains(s, h)) continue;
         const std::size_t f = rao.flat(s, h, w);
         const auto& co = coefficients.at(s, h, w);
         const double V = rao.speeds_ms[s];  // called V in [R815]
@@ -131,7 +132,7 @@ StructuralLoads structural_loads(const ch02::Ship& ship, const ch02::Conditions&
         const double fl = coefficients.omega_e_floor;
         const double om = std::abs(we) < fl ? (we < 0.0 ? -fl : fl) : we;  // the omega_e ch.7 solved at
         const double om2 = om * om;
-        const auto& m = rao.motion[f];
+        const auto& m = ch07::motion_of(rao, options.only, s, h, w);
         const cd sx = m(idx(Dof::surge)), sy = m(idx(Dof::sway)), sz = m(idx(Dof::heave));
         const cd phi = m(idx(Dof::roll)), theta = m(idx(Dof::pitch)), psi = m(idx(Dof::yaw));
         const std::vector<ch06::Vector6cd> wave =
@@ -144,7 +145,8 @@ StructuralLoads structural_loads(const ch02::Ship& ship, const ch02::Conditions&
           visc_pitch = -I * om * (sd.n15 * sx + sd.n55 * theta);
           if (roll_free)
             visc_roll = -I * om * phi *
-                        ch04::viscous_roll_damping(*options.viscous, V, std::abs(om), rao.roll_amplitude[f]);
+                        ch04::viscous_roll_damping(*options.viscous, V, std::abs(om),
+                                                       ch07::roll_amplitude_of(rao, options.only, s, h, w));
           visc_pitch /= girth_total;
           visc_roll /= girth_total;
         }

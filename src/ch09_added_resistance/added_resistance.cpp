@@ -40,6 +40,41 @@ std::string flag_codes(unsigned flags) {
   return out;
 }
 
+OrbitalVelocities orbital_velocities(const ch02::Ship& ship, const std::vector<ch03::LewisForm>& forms,
+                                     const ch02::Conditions& conditions, const ch06::WaveLoads& loads,
+                                     const Options& options, const ch07::CaseSelection* only) {
+  OrbitalVelocities ov;
+  ov.n_headings = loads.n_headings();
+  ov.n_frequencies = loads.n_frequencies();
+  ov.n_sections = ship.n_sections();
+  ov.vz.assign(ov.n_headings * ov.n_frequencies * ov.n_sections, cd(0.0));
+  ov.vy = ov.vz;
+  ov.computed.assign(ov.n_headings, false);
+  ch06::Options exc_options;  // the orbital velocities exactly as ch06 made them
+  exc_options.orbital = loads.orbital;
+  exc_options.n_contour = options.n_contour;
+  exc_options.end_terms = loads.end_terms;
+  const double xg = ship.loading.xg;
+  for (std::size_t h = 0; h < ov.n_headings; ++h) {
+    if (only != nullptr && !only->contains(only->speed, h)) continue;
+    ov.computed[h] = true;
+    const double mu = loads.headings_rad[h];
+    const double cmu = std::cos(mu);
+    for (std::size_t w = 0; w < ov.n_frequencies; ++w) {
+      const double omega = loads.omegas[w];
+      const double k = loads.wave_numbers[w];
+      for (std::size_t i = 0; i < ov.n_sections; ++i) {
+        const ch06::SectionExcitation q = ch06::section_excitation(forms[i], k, omega, mu, conditions.water_depth,
+                                                                  ship.rho, ship.g, exc_options);
+        const cd E = std::exp(-I * k * (ship.sections[i].x - xg) * cmu);  // E(x) = e^{-i k x_b cos mu}
+        ov.vz[ov.index(h, w, i)] = q.acc_z * E / (I * omega);
+        ov.vy[ov.index(h, w, i)] = q.acc_y * E / (I * omega);
+      }
+    }
+  }
+  return ov;
+}
+
 AddedResistance added_resistance(const ch02::Ship& ship, const std::vector<ch03::LewisForm>& forms,
                                  const ch02::Conditions& conditions, const ch05::ShipCoefficients& coefficients,
                                  const ch06::WaveLoads& loads, const ch07::Rao& rao, const Options& options,
@@ -73,36 +108,38 @@ AddedResistance added_resistance(const ch02::Ship& ship, const std::vector<ch03:
   const std::vector<double> wt = ch05::length_weights(x);
   const std::vector<double> yw_x = ch03::station_derivative(x, yw);  // dy_w/dx_b
 
-  ch06::Options exc_options;  // the orbital velocities exactly as ch06 made them
-  exc_options.orbital = loads.orbital;
-  exc_options.n_contour = options.n_contour;
-  exc_options.end_terms = loads.end_terms;
+  // Speed-independent: equivalent orbital velocities zeta_dot* = zeta_ddot*/(i omega) [theory ch06.2].
+  const OrbitalVelocities own =
+      options.orbital != nullptr ? OrbitalVelocities{} : orbital_velocities(ship, forms, conditions, loads, options, options.only);
+  const OrbitalVelocities& ov = options.orbital != nullptr ? *options.orbital : own;
+  SEASTRIP_ASSERT(ov.n_headings == nh && ov.n_frequencies == nw && ov.n_sections == n,
+                  "added_resistance: orbital velocities on other axes");
 
   std::vector<cd> vz_star(n), vy_star(n), E(n);  // zeta_dot*_z, zeta_dot*_y (with E(x)), E(x)
   std::vector<double> m22(n), m33(n);
   std::vector<double> qz(n), qy(n), s2(n);        // |V_z|^2, |V_y|^2, s_a^2 per section
   std::size_t n_low = 0;
   for (std::size_t h = 0; h < nh; ++h) {
+    if (options.only != nullptr && !options.only->contains(options.only->speed, h)) continue;
     const double mu = out.headings_rad[h];
     const double cmu = std::cos(mu), smu = std::sin(mu);
     for (std::size_t w = 0; w < nw; ++w) {
       const double omega = out.omegas[w];
       const double k = out.wave_numbers[w];
-      // Speed-independent: equivalent orbital velocities zeta_dot* = zeta_ddot*/(i omega) [theory ch06.2].
+      SEASTRIP_ASSERT(ov.computed[h], "added_resistance: orbital velocities of this heading not computed");
       for (std::size_t i = 0; i < n; ++i) {
-        const ch06::SectionExcitation q =
-            ch06::section_excitation(forms[i], k, omega, mu, conditions.water_depth, rho, g, exc_options);
         E[i] = std::exp(-I * k * x[i] * cmu);  // E(x) = e^{-i k x_b cos mu}
-        vz_star[i] = q.acc_z * E[i] / (I * omega);
-        vy_star[i] = q.acc_y * E[i] / (I * omega);
+        vz_star[i] = ov.vz[ov.index(h, w, i)];
+        vy_star[i] = ov.vy[ov.index(h, w, i)];
       }
       const double lambda = 2.0 * pi / k;
       for (std::size_t s = 0; s < ns; ++s) {
+        if (options.only != nullptr && !options.only->contains(s, h)) continue;
         const double V = out.speeds_ms[s];
         const std::size_t f = out.flat(s, h, w);
         const double we = out.omega_e[f];  // signed omega_e
         const auto& co = coefficients.at(s, h, w);
-        const ch07::Vector6cd& sh = rao.at(s, h, w);
+        const ch07::Vector6cd& sh = ch07::motion_of(rao, options.only, s, h, w);
         const cd z = sh(idx(Dof::heave)), th = sh(idx(Dof::pitch));
         const cd y = sh(idx(Dof::sway)), ph = sh(idx(Dof::roll)), ps = sh(idx(Dof::yaw));
         Entry& e = out.entries[f];

@@ -40,6 +40,7 @@
 #pragma once
 
 #include <array>
+#include <complex>
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -79,7 +80,26 @@ struct Options {
   bool end_terms = true;          ///< as ch05::Options::end_terms (dry transom for V > 0)
   int n_contour = 24;             ///< Gauss points of the contour integrals; must equal ch06's
   double short_wave_ratio = 0.5;  ///< flag lambda/L below this [-]
+  const ch07::CaseSelection* only = nullptr;  ///< compute only these cases (nullptr: all)
+  const struct OrbitalVelocities* orbital = nullptr;  ///< precomputed speed-independent part (nullptr: compute)
 };
+
+/// The speed-independent part of ch.9: the equivalent orbital velocities zeta_dot* = zeta_ddot*/(i omega)
+/// of ch.6's relative-motion excitation, with E(x) = e^{-i k x_b cos mu}, of every heading, wave
+/// frequency and section [theory ch06.2].  The same for every speed and every set of motions, so a
+/// caller that runs ch.9 many times (ch.11, per sea state) computes it once.
+struct OrbitalVelocities {
+  std::size_t n_headings = 0, n_frequencies = 0, n_sections = 0;
+  std::vector<std::complex<double>> vz, vy;  ///< zeta_dot*_z, zeta_dot*_y [(h n_w + w) n_s + i] [m/s per m]
+  std::vector<bool> computed;                ///< per heading (a CaseSelection computes only its own)
+  [[nodiscard]] std::size_t index(std::size_t h, std::size_t w, std::size_t i) const {
+    return (h * n_frequencies + w) * n_sections + i;
+  }
+};
+/// Orbital velocities on the wave loads' headings and frequencies (only the headings of `only`).
+OrbitalVelocities orbital_velocities(const ch02::Ship& ship, const std::vector<ch03::LewisForm>& forms,
+                                     const ch02::Conditions& conditions, const ch06::WaveLoads& loads,
+                                     const Options& options, const ch07::CaseSelection* only = nullptr);
 
 /// Components of one (speed, heading, omega) entry, per unit wave amplitude squared [N/m^2].
 struct Entry {

@@ -40,7 +40,9 @@
 #pragma once
 
 #include <cstddef>
+#include <functional>
 #include <limits>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -333,6 +335,12 @@ struct RunInputs {
   RollLinearisation roll;                                ///< irregular-sea roll linearisation
   double omega_e_floor = 0.0;                            ///< ch05 floor [rad/s] (see low_encounter_limit)
   std::vector<EventSite> sites;                          ///< green water / slamming at the points
+  /// With the roll iterated per sea state: the ch.8 loads and the ch.9 added resistance of the
+  /// re-solved motions (the run's Rao, with the selection's motions in place for its cases),
+  /// computed only for the selected cases.  Unset: the loads and R_aw of the regular-wave roll are used (loads /
+  /// added_resistance above).  Called from several threads at once: must be thread-safe.
+  std::function<ch08::StructuralLoads(const ch07::Rao&, const ch07::CaseSelection&)> loads_for;
+  std::function<ch09::AddedResistance(const ch07::Rao&, const ch07::CaseSelection&)> added_resistance_for;
   EventOptions event_options;
 };
 
@@ -376,7 +384,8 @@ std::vector<TransferFunction> point_transfer_functions(const ch07::Rao& rao, con
                                                        double omega_e_floor);
 
 /// The five loads at every cut: "loads.x=<x>.<component>" (ch08::component_names), units N/m, N m/m.
-std::vector<TransferFunction> load_transfer_functions(const ch08::StructuralLoads& loads, double omega_e_floor);
+std::vector<TransferFunction> load_transfer_functions(const ch08::StructuralLoads& loads, double omega_e_floor,
+                                                      std::optional<std::size_t> only_speed = {});
 
 /// "65.0", "32.5", "65.125": x with at least one and at most three decimals (the load response names).
 std::string cut_label(double x);

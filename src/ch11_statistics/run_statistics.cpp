@@ -181,12 +181,14 @@ std::string cut_label(double x) {
   return t;
 }
 
-std::vector<TransferFunction> load_transfer_functions(const ch08::StructuralLoads& loads, double omega_e_floor) {
+std::vector<TransferFunction> load_transfer_functions(const ch08::StructuralLoads& loads, double omega_e_floor,
+                                                      std::optional<std::size_t> only_speed) {
   std::vector<TransferFunction> out;
   if (loads.empty()) return out;
   for (std::size_t c = 0; c < loads.n_cuts(); ++c)
     for (std::size_t k = 0; k < ch08::component_names.size(); ++k)
       for (std::size_t s = 0; s < loads.n_speeds(); ++s) {
+        if (only_speed && s != *only_speed) continue;
         const bool shear = k == 0 || k == 2;
         TransferFunction tf;
         tf.response = fmt::format("loads.x={}.{}", cut_label(loads.cuts[c]), ch08::component_names[k]);
@@ -321,6 +323,8 @@ Statistics run_statistics(const RunInputs& in, const std::vector<ch10::WaveSpect
     Statistics& o = part[item];
     SpeedTfs iterated;
     std::size_t th = h;  // index of heading h in the transfer functions t below
+    std::vector<TransferFunction> iterated_loads;  // the loads of the iterated motions (loads_for)
+    ch09::AddedResistance iterated_ar;             // their added resistance (added_resistance_for)
     if (iterate) {
       RollIterationResult r = iterate_irregular_roll(in, v, h, s, seas[s], water);
       o.roll.push_back(r.roll);
@@ -330,7 +334,24 @@ Statistics run_statistics(const RunInputs& in, const std::vector<ch10::WaveSpect
       } else {
         iterated = tfs_of(r.rao);
       }
+      // ch.8 and ch.9 of the same motions: the cases of this speed with spreading weight, with
+      // the re-solved motions in place of the run's, computed for those cases only.
+      const bool want_loads = in.loads_for && !all_loads.empty();
+      const bool want_ar = in.added_resistance_for && ar != nullptr;
+      if (want_loads || want_ar) {
+        ch07::CaseSelection sel;
+        sel.speed = v;
+        const std::vector<double> w_dir =
+            ch10::spreading_weights(rao.headings_rad, rao.headings_rad[h], seas[s].spec.spreading_n);
+        for (std::size_t j = 0; j < w_dir.size(); ++j)
+          if (w_dir[j] > 0.0) sel.headings.push_back(j);
+        sel.motions = &r.rao;  // one speed, all headings: the weighted ones re-solved
+        if (want_loads) iterated_loads = load_transfer_functions(in.loads_for(rao, sel), floor, v);
+        if (want_ar) iterated_ar = in.added_resistance_for(rao, sel);
+      }
     }
+    const std::vector<TransferFunction>& loads_tfs = iterated_loads.empty() ? all_loads : iterated_loads;
+    const ch09::AddedResistance* ar_used = iterated_ar.empty() ? ar : &iterated_ar;
     const SpeedTfs& t = iterate ? iterated : fixed[v];
     // One fine-grid preparation per family of transfer functions (motions, points and relative
     // motions share the slice's axes; the loads have all headings of their speed).
@@ -343,27 +364,27 @@ Statistics run_statistics(const RunInputs& in, const std::vector<ch10::WaveSpect
             o.events.push_back(event_entry(tf, grid, site, s, in.event_options, water.g));
     }
     std::optional<SpectralGrid> loads_grid;
-    for (const auto& tf : all_loads) {
+    for (const auto& tf : loads_tfs) {
       if (tf.speed_ms != rao.speeds_ms[v]) continue;
       if (!loads_grid) loads_grid = spectral_grid(tf, h, seas[s], water);
       o.responses.push_back(entry(tf, *loads_grid, s));
     }
-    if (ar == nullptr) return;
+    if (ar_used == nullptr) return;
     // R_aw mean = 2 int (R_aw/zeta_a^2) S_zeta d omega, directions summed with the spreading weights.
     const std::vector<double> weights =
-        ch10::spreading_weights(ar->headings_rad, ar->headings_rad[h], seas[s].spec.spreading_n);
+        ch10::spreading_weights(ar_used->headings_rad, ar_used->headings_rad[h], seas[s].spec.spreading_n);
     TransferFunction ar_family;  // the axes of the added resistance (S_zeta and interpolation only)
     ar_family.speed_ms = rao.speeds_ms[v];
-    ar_family.headings_rad = ar->headings_rad;
-    ar_family.omegas = ar->omegas;
-    ar_family.amplitude.assign(ar->n_headings() * ar->n_frequencies(), 0.0);
+    ar_family.headings_rad = ar_used->headings_rad;
+    ar_family.omegas = ar_used->omegas;
+    ar_family.amplitude.assign(ar_used->n_headings() * ar_used->n_frequencies(), 0.0);
     const SpectralGrid ar_grid = spectral_grid(ar_family, h, seas[s], water);
     for (ch09::Method m : ch09::all_methods) {
       double mean = 0.0;
       for (std::size_t j = 0; j < weights.size(); ++j) {
         if (weights[j] <= 0.0) continue;
-        std::vector<double> raw(ar->n_frequencies());
-        for (std::size_t w = 0; w < raw.size(); ++w) raw[w] = ar->per_za2(m, v, j, w);
+        std::vector<double> raw(ar_used->n_frequencies());
+        for (std::size_t w = 0; w < raw.size(); ++w) raw[w] = ar_used->per_za2(m, v, j, w);
         mean += weights[j] * mean_added_resistance(raw, ar_grid);
       }
       o.added_resistance.push_back({s, rao.speeds_ms[v], rao.headings_rad[h], m, mean});

@@ -265,6 +265,79 @@ TEST_CASE("ch11: the irregular-sea roll iteration converges to the significant r
   CHECK(n.statistics.roll.empty());
 }
 
+TEST_CASE("ch11: loads and added resistance in irregular seas follow the iterated roll") {
+  // With the roll linearised per sea state, ch.11 recomputes ch.8 and ch.9 for the re-solved
+  // motions.  Check against an independent recomputation: re-solve the beam-sea motions at the
+  // converged amplitude (motions_at_roll_amplitude), put them in the run's Rao, run ch.8 / ch.9
+  // for that case only (CaseSelection) and integrate with the same spectral grid.  Same arithmetic:
+  // 1e-9 relative (the re-solve repeats the iteration's last solve exactly; the spectral integral
+  // is the same code).  And the roll matters: beam-sea torsion and the integrated-pressure R_aw
+  // differ from those of the regular-wave roll by more than 1 %.
+  const Results r = run_text(box(sea_cards + "OUTPUT loads\nCUTS 50\n"));
+  REQUIRE_FALSE(r.structural_loads.empty());
+  const std::size_t sea = 0, v = 0, h = 1;  // zero speed, beam seas (HEADINGS 180 90 45 0)
+  const ch11::IrregularRoll* it = nullptr;
+  for (const auto& e : r.statistics.roll)
+    if (e.sea_state == sea && e.speed_ms == r.rao.speeds_ms[v] && e.heading_rad == r.rao.headings_rad[h]) it = &e;
+  REQUIRE(it != nullptr);
+  ch07::MotionOptions o;
+  o.viscous = &r.viscous;
+  const ch07::Rao one = ch07::motions_at_roll_amplitude(r.ship, r.coefficients, r.wave_loads, o, v, h, it->roll_amplitude);
+  ch07::Rao motions = r.rao;
+  for (std::size_t w = 0; w < r.rao.n_frequencies(); ++w) {
+    motions.motion[r.rao.flat(v, h, w)] = one.motion[w];
+    motions.roll_amplitude[r.rao.flat(v, h, w)] = one.roll_amplitude[w];
+  }
+  ch07::CaseSelection sel;
+  sel.speed = v;
+  sel.headings = {h};
+  Diagnostics quiet;
+  // ch.9 for that case, and its mean in the sea state
+  ch09::Options o9;
+  o9.only = &sel;
+  const ch09::AddedResistance ar =
+      ch09::added_resistance(r.ship, r.lewis, r.conditions, r.coefficients, r.wave_loads, motions, o9, quiet);
+  const ch10::WaveSpectrum& spec = r.spectra[sea];
+  for (ch09::Method m : ch09::all_methods) {
+    std::vector<double> raw(ar.n_frequencies()), raw_regular(ar.n_frequencies());
+    for (std::size_t w = 0; w < raw.size(); ++w) {
+      raw[w] = ar.per_za2(m, v, h, w);
+      raw_regular[w] = r.added_resistance.per_za2(m, v, h, w);
+    }
+    const double expected = ch11::mean_added_resistance(ar.omegas, raw, spec);
+    const double regular = ch11::mean_added_resistance(ar.omegas, raw_regular, spec);
+    const ch11::AddedResistanceEntry* got = nullptr;
+    for (const auto& e : r.statistics.added_resistance)
+      if (e.sea_state == sea && e.speed_ms == r.rao.speeds_ms[v] && e.heading_rad == r.rao.headings_rad[h] &&
+          e.method == m)
+        got = &e;
+    REQUIRE(got != nullptr);
+    CAPTURE(ch09::name(m));
+    CHECK(got->mean == doctest::Approx(expected).epsilon(1e-9));
+    if (m == ch09::Method::integrated_pressure) CHECK(std::abs(expected / regular - 1.0) > 0.01);
+  }
+  // ch.8 torsion at the cut for that case, and its significant amplitude
+  ch08::Options o8;
+  o8.viscous = &r.viscous;
+  o8.cuts = {50.0};
+  o8.only = &sel;
+  const ch08::StructuralLoads loads = ch08::structural_loads(r.ship, r.conditions, r.lewis, r.coefficients, motions, o8, quiet);
+  const std::vector<ch11::TransferFunction> tfs = ch11::load_transfer_functions(loads, ch11::low_encounter_limit(r.coefficients.omega_e_floor), v);
+  const ch11::TransferFunction* torsion = nullptr;
+  for (const auto& tf : tfs)
+    if (tf.response == "loads.x=50.0.torsion") torsion = &tf;
+  REQUIRE(torsion != nullptr);
+  const double expected = ch11::response_statistics(*torsion, h, spec, deep).significant_amplitude;
+  const auto* got = find(r, sea, r.rao.speeds_ms[v], 90.0, "loads.x=50.0.torsion");
+  REQUIRE(got != nullptr);
+  CHECK(got->stats.significant_amplitude == doctest::Approx(expected).epsilon(1e-9));
+  const std::vector<ch11::TransferFunction> regular_tfs =
+      ch11::load_transfer_functions(r.structural_loads, ch11::low_encounter_limit(r.coefficients.omega_e_floor), v);
+  for (const auto& tf : regular_tfs)
+    if (tf.response == "loads.x=50.0.torsion")
+      CHECK(std::abs(expected / ch11::response_statistics(tf, h, spec, deep).significant_amplitude - 1.0) > 0.01);
+}
+
 TEST_CASE("ch11: statistics.csv, events.csv and added_resistance_irregular.csv headers are exact") {
   const Results r = run_text(box(sea_cards));
   auto first_line = [](const std::string& s) { return s.substr(0, s.find('\n')); };
