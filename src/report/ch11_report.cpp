@@ -35,7 +35,9 @@ std::string roll_part(const Results& r) {
       "\n ROLL DAMPING LINEARISED IN IRREGULAR SEAS (R815 ch.4.2 equivalent linearisation, ch.11)\n"
       " The viscous roll damping of ch.4 is evaluated at the amplitude PHI_A, iterated until PHI_A equals the\n"
       " significant roll amplitude PHI_1/3 = 2 sqrt(m0) of the motions it gives (secant steps in a bisection\n"
-      " bracket, from START = ROLL_AMPLITUDE); tolerance relative, not finer than 1e-5 rad. CONV 0: not converged.\n";
+      " bracket, from START = ROLL_AMPLITUDE); tolerance relative, not finer than 1e-5 rad. CONV 0: not converged.\n"
+      " Every response of that sea state, speed and heading (motions, points, ch.8 loads, ch.9 added resistance)\n"
+      " is computed from these motions.\n";
   const Table t({{"SPEED", "m/s", 8, 3, 'F'},
                  {"HEADING", "deg", 9, 1, 'F'},
                  {"START", "deg", 9, 3, 'F'},
