@@ -92,5 +92,11 @@ WaveLoads wave_loads(const ch02::Ship& ship, const std::vector<ch03::LewisForm>&
                      const Options& options);
 /// Per section (ch.8, sectional.cpp): X_w', Y_w', Z_w', K_w,O' [N/m, N], zeta_dot*_y, zeta_dot*_z [m/s].
 std::vector<Vector6cd> sectional_wave_loads(const ch02::Ship& ship, const std::vector<ch03::LewisForm>& forms, double depth, const ch05::EncounterCoefficients& co, double speed, double heading_rad, double omega, const Options& options);
+/// The same from the speed-independent part, which wave_loads() computes once for all speeds:
+/// exc and E(x) = e^{-i k x_b cos mu} per section, x = x_b [m] [theory ch06.3]:
+///   F_w' = F_FK' E + M' zeta_ddot* + (N' - V M'_x) zeta_dot*,  zeta_dot* = zeta_ddot*/(i omega).
+std::vector<Vector6cd> sectional_loads(const std::vector<SectionExcitation>& exc, const std::vector<std::complex<double>>& E,
+                                       const ch05::EncounterCoefficients& co, const std::vector<double>& x, double speed,
+                                       double omega);
 
 }  // namespace seastrip::ch06

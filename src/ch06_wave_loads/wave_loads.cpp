@@ -5,7 +5,6 @@
 #include <map>
 
 #include "core/parallel.hpp"
-#include "ch03_potential_2d/surge.hpp"
 #include "ch06_wave_loads/ch06_wave_loads.hpp"
 #include "core/constants.hpp"
 #include "core/dof.hpp"
@@ -127,28 +126,17 @@ WaveLoads wave_loads(const ch02::Ship& ship, const std::vector<ch03::LewisForm>&
       for (std::size_t s = 0; s < ns; ++s) {
         const double V = out.speeds_ms[s];
         const auto& co = coefficients.at(s, h, j);
+        // Sectional loads [theory ch06.3]: F_w' = F_FK' + M' zeta_ddot* + (N' - V M'_x) zeta_dot*.
+        const std::vector<Vector6cd> sec = sectional_loads(exc, E, co, x, V, omega);
+        Vector6cd F = Vector6cd::Zero();
+        std::vector<cd> vy(n), vz(n);  // zeta_dot*_y, zeta_dot*_z
         for (std::size_t i = 0; i < n; ++i) {
           m22[i] = co.sections[i].m22;
           m33[i] = co.sections[i].m33;
           m42[i] = co.sections[i].m42;
-        }
-        const std::vector<double> m22x = ch03::station_derivative(x, m22);
-        const std::vector<double> m33x = ch03::station_derivative(x, m33);
-        const std::vector<double> m42x = ch03::station_derivative(x, m42);
-        Vector6cd F = Vector6cd::Zero();
-        std::vector<cd> vy(n), vz(n);  // zeta_dot*_y, zeta_dot*_z
-        for (std::size_t i = 0; i < n; ++i) {
-          const auto& sv = co.sections[i];
-          const SectionExcitation& q = exc[i];
-          const cd ax = q.acc_x * E[i], ay = q.acc_y * E[i], az = q.acc_z * E[i];  // zeta_ddot*
-          const cd ux = ax / (I * omega);  // zeta_dot* = zeta_ddot*/(i omega) [theory ch06.2]
-          vy[i] = ay / (I * omega);
-          vz[i] = az / (I * omega);
-          // Sectional loads [theory ch06.3]: F_w' = F_FK' + M' zeta_ddot* + (N' - V M'_x) zeta_dot*.
-          const cd Xw = q.x_fk * E[i] + sv.m11 * ax + sv.n11 * ux;
-          const cd Yw = q.y_fk * E[i] + sv.m22 * ay + (sv.n22 - V * m22x[i]) * vy[i];
-          const cd Zw = q.z_fk * E[i] + sv.m33 * az + (sv.n33 - V * m33x[i]) * vz[i];
-          const cd Kow = q.k_fk_o * E[i] + sv.m42 * ay + (sv.n42 - V * m42x[i]) * vy[i];
+          const cd Xw = sec[i](0), Yw = sec[i](1), Zw = sec[i](2), Kow = sec[i](3);
+          vy[i] = sec[i](4);
+          vz[i] = sec[i](5);
           const double w = wt[i];
           F(idx(Dof::surge)) += w * Xw;
           F(idx(Dof::sway)) += w * Yw;
