@@ -915,8 +915,8 @@ constexpr std::array<KeywordSpec, 41> table{{
   {"SECTION_METHOD", "SECTION_METHOD <LEWIS|CLOSE_FIT>", "-", "LEWIS", "ch.3",
    "2-D potential coefficients of the sections (sway, heave, roll): LEWIS, the Lewis form of B_s, D_s, "
    "A_s by Ursell-Tasai multipoles; CLOSE_FIT, Frank's (1967) close-fit sources on the wet contour of the "
-   "offsets as given, irregular frequencies removed by an interior lid. Used in ch.3 and ch.5; the ch.4 "
-   "roll wave damping stays Lewis.", false, on_section_method},
+   "offsets as given, irregular frequencies removed by an interior lid. Used in ch.3, ch.5 and for the "
+   "potential (wave) roll damping and inertia of ch.4.", false, on_section_method},
 }};
 // clang-format on
 
