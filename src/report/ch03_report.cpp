@@ -38,7 +38,8 @@ std::string ch03_lewis_part(const Results& r) {
     list += fmt::format(" {}", r.ship.sections[i].number);
   }
   if (!close_fit.empty()) {
-    out += "\n 2-D coefficients (ch.3, ch.5) by Frank's close-fit method on the wet contour for stations:";
+    out += "\n 2-D coefficients (ch.3, ch.4 potential roll damping, ch.5) by Frank's close-fit method on the wet "
+           "contour for stations:";
     out += close_fit;
     out += "\n";
     if (!lewis.empty()) {
@@ -46,7 +47,6 @@ std::string ch03_lewis_part(const Results& r) {
       out += lewis;
       out += "\n";
     }
-    out += " (the ch.4 roll wave damping uses the Lewis forms)\n";
   }
   return out;
 }
