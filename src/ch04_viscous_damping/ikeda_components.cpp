@@ -98,13 +98,7 @@ double eddy_coefficient(const EddySection& s, double og) {
          ((1.0 - f1 * rb) * (1.0 - ogd - f1 * rb) + f2 * sq(h0 - f1 * rb));  // called C_R
 }
 
-double eddy_zero_speed_per_length(const Fluid& fl, const EddySection& s, double og, double omega,
-                                  double phi_a) {
-  if (s.draught <= 0.0 || s.breadth <= 0.0) return 0.0;
-  return eddy_zero_speed_from_cr(fl, s, eddy_coefficient(s, og), omega, phi_a);
-}
-
-double eddy_zero_speed_from_cr(const Fluid& fl, const EddySection& s, double c_r, double omega, double phi_a) {
+double eddy_zero_speed_per_length(const Fluid& fl, const EddySection& s, double c_r, double omega, double phi_a) {
   if (s.draught <= 0.0 || s.breadth <= 0.0) return 0.0;
   // B_E0' = (4/(3 pi)) rho d^4 omega phi_a C_R [Ikeda 1978]; a negative C_R (fine sections with G
   // low) has no physical meaning for a dissipative term and is set to 0.

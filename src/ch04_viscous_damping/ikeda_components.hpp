@@ -44,11 +44,10 @@ MaxRadius lewis_max_radius(double a1, double a3, double scale);
 double eddy_pressure_coefficient(double gamma);
 /// Ikeda's C_R of a section for roll about G at depth OG below the waterline [-].
 double eddy_coefficient(const EddySection& s, double og);
-/// B_E0' = (4/(3 pi)) rho d_s^4 omega phi_a C_R [N m s/(rad m)]; C_R < 0 is set to 0.
-double eddy_zero_speed_per_length(const Fluid& fl, const EddySection& s, double og, double omega, double phi_a);
-/// The same from a precomputed C_R = eddy_coefficient(s, og) (which depends on neither omega nor
-/// phi_a: a run computes it once per section, RollHull::eddy_cr).
-double eddy_zero_speed_from_cr(const Fluid& fl, const EddySection& s, double c_r, double omega, double phi_a);
+/// B_E0' = (4/(3 pi)) rho d_s^4 omega phi_a C_R [N m s/(rad m)], C_R = eddy_coefficient(s, og) (it
+/// depends on neither omega nor phi_a: a run computes it once per section, RollHull::eddy_cr);
+/// C_R < 0 is set to 0.
+double eddy_zero_speed_per_length(const Fluid& fl, const EddySection& s, double c_r, double omega, double phi_a);
 /// B_E/B_E0 = K^2/(1 + K^2), K = 0.04 omega L/V (1 at V = 0).
 double eddy_speed_factor(double speed, double omega, double lpp);
 

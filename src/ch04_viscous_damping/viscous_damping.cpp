@@ -213,10 +213,9 @@ RollDampingComponents ikeda_roll_damping(const RollHull& hull, double speed, dou
                friction_speed_factor(speed, omega, hull.lpp);
   // (b) eddy making, per section, integrated along the length [Ikeda 1978]
   std::vector<double> be(hull.x.size(), 0.0);
-  const bool cached = hull.eddy_cr.size() == hull.eddy.size();  // roll_hull() fills it
+  SEASTRIP_ASSERT(hull.eddy_cr.size() == hull.eddy.size(), "ikeda_roll_damping: RollHull not made by roll_hull()");
   for (std::size_t i = 0; i < hull.x.size(); ++i)
-    be[i] = cached ? eddy_zero_speed_from_cr(fl, hull.eddy[i], hull.eddy_cr[i], omega, phi_a)
-                   : eddy_zero_speed_per_length(fl, hull.eddy[i], hull.og, omega, phi_a);
+    be[i] = eddy_zero_speed_per_length(fl, hull.eddy[i], hull.eddy_cr[i], omega, phi_a);
   c.eddy = ch02::integrate_along_length(hull.x, be) * eddy_speed_factor(speed, omega, hull.lpp);
   // (c) hull lift [Ikeda, Himeno & Tanaka 1978]
   c.lift = lift_damping(fl, speed, hull.lpp, hull.breadth, hull.draught, hull.cm, hull.og);
