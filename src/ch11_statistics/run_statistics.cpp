@@ -222,19 +222,18 @@ RollIterationResult iterate_irregular_roll(const RunInputs& in, std::size_t spee
   SEASTRIP_ASSERT(irregular_roll_active(in) && in.rao != nullptr, "iterate_irregular_roll: not active");
   const ch07::Rao& rao = *in.rao;
   const RollLinearisation& lin = in.roll;
-  const std::vector<double> weights =
-      ch10::spreading_weights(rao.headings_rad, rao.headings_rad[heading], sea.spec.spreading_n);
   RollIterationResult out;
   out.rao = speed_slice(rao, speed);
   const std::size_t nw = rao.n_frequencies();
   const int i4 = idx(Dof::roll);
-  // sea, encounter frequencies and interpolation on the fine grid: the same in every iteration
+  // sea, spreading weights, encounter frequencies and interpolation on the fine grid: the same in
+  // every iteration
   const SpectralGrid grid =
       spectral_grid(empty_transfer_function(out.rao, 0, "roll", "rad/m", 0.0), heading, sea, water);
   // F(phi_a): significant roll amplitude of the motions solved with the damping linearised at phi_a.
   auto significant_roll = [&](double phi_a) {
-    for (std::size_t j = 0; j < weights.size(); ++j) {
-      if (weights[j] <= 0.0) continue;
+    for (std::size_t j = 0; j < grid.weights.size(); ++j) {
+      if (grid.weights[j] <= 0.0) continue;
       const ch07::Rao r =
           ch07::motions_at_roll_amplitude(*in.ship, *lin.coefficients, *lin.loads, lin.motion, speed, j, phi_a);
       for (std::size_t w = 0; w < nw; ++w) {
@@ -371,8 +370,6 @@ Statistics run_statistics(const RunInputs& in, const std::vector<ch10::WaveSpect
     }
     if (ar_used == nullptr) return;
     // R_aw mean = 2 int (R_aw/zeta_a^2) S_zeta d omega, directions summed with the spreading weights.
-    const std::vector<double> weights =
-        ch10::spreading_weights(ar_used->headings_rad, ar_used->headings_rad[h], seas[s].spec.spreading_n);
     TransferFunction ar_family;  // the axes of the added resistance (S_zeta and interpolation only)
     ar_family.speed_ms = rao.speeds_ms[v];
     ar_family.headings_rad = ar_used->headings_rad;
@@ -381,11 +378,11 @@ Statistics run_statistics(const RunInputs& in, const std::vector<ch10::WaveSpect
     const SpectralGrid ar_grid = spectral_grid(ar_family, h, seas[s], water);
     for (ch09::Method m : ch09::all_methods) {
       double mean = 0.0;
-      for (std::size_t j = 0; j < weights.size(); ++j) {
-        if (weights[j] <= 0.0) continue;
+      for (std::size_t j = 0; j < ar_grid.weights.size(); ++j) {
+        if (ar_grid.weights[j] <= 0.0) continue;
         std::vector<double> raw(ar_used->n_frequencies());
         for (std::size_t w = 0; w < raw.size(); ++w) raw[w] = ar_used->per_za2(m, v, j, w);
-        mean += weights[j] * mean_added_resistance(raw, ar_grid);
+        mean += ar_grid.weights[j] * mean_added_resistance(raw, ar_grid);
       }
       o.added_resistance.push_back({s, rao.speeds_ms[v], rao.headings_rad[h], m, mean});
     }

@@ -37,6 +37,12 @@ std::vector<double> fine_grid(double lo, double hi) {
   return g;
 }
 
+/// y (on the grid's family frequencies) at fine point i, exactly as lerp() would give it.
+double on_fine_point(const SpectralGrid& grid, std::span<const double> y, std::size_t i) {
+  const std::size_t c = grid.cell[i];
+  return grid.fraction[i] < 0.0 ? y[c] : y[c] + grid.fraction[i] * (y[c + 1] - y[c]);
+}
+
 void check_tf(const TransferFunction& tf) {
   if (tf.omegas.size() < 2 || tf.amplitude.size() != tf.n_headings() * tf.n_frequencies())
     throw CalcError(CalcContext{"ch.11 (statistics)"},
@@ -163,9 +169,7 @@ ResponseStatistics response_statistics(const TransferFunction& tf, const Spectra
     for (std::size_t i = 0; i < n; ++i) {
       double factor = 1.0;
       for (int d = 0; d < tf.derivative + derivative; ++d) factor *= we[i] * we[i];  // |omega_e|^(2 derivative)
-      const std::size_t c = grid.cell[i];
-      const double h2_i = grid.fraction[i] < 0.0 ? h2[c] : h2[c] + grid.fraction[i] * (h2[c + 1] - h2[c]);
-      density[i] = h2_i * factor * grid.s_zeta[i];
+      density[i] = on_fine_point(grid, h2, i) * factor * grid.s_zeta[i];
       const bool low = std::abs(we[i]) < tf.omega_e_floor;
       band[i] = low ? 1.0 : 0.0;
       kept[i] = low && tf.exclude_low_encounter ? 0.0 : 1.0;
@@ -293,11 +297,7 @@ double mean_added_resistance(std::span<const double> omegas, std::span<const dou
 double mean_added_resistance(std::span<const double> raw_per_zeta2, const SpectralGrid& grid) {
   SEASTRIP_ASSERT(raw_per_zeta2.size() == grid.tf_omegas.size(), "mean_added_resistance: not on the grid's frequencies");
   std::vector<double> r(grid.omegas.size());
-  for (std::size_t i = 0; i < r.size(); ++i) {
-    const std::size_t c = grid.cell[i];
-    r[i] = grid.fraction[i] < 0.0 ? raw_per_zeta2[c]
-                                  : raw_per_zeta2[c] + grid.fraction[i] * (raw_per_zeta2[c + 1] - raw_per_zeta2[c]);
-  }
+  for (std::size_t i = 0; i < r.size(); ++i) r[i] = on_fine_point(grid, raw_per_zeta2, i);
   return mean_added_resistance(grid.omegas, r, grid.s_zeta);
 }
 
