@@ -63,16 +63,16 @@ std::vector<ch10::SeaStateSpec> sea_states(const deck::Deck& deck) {
   return out;
 }
 
-/// ch.11: statistics of every response (motions of G with velocities and accelerations, POINTs,
-/// loads when ch.8 ran), mean added resistance, green water / slamming at the POINTs (a point above
-/// the still-water line counts green water, one below it slamming), roll linearised per sea state.
 /// The ch.8 and ch.9 inputs ch.11 needs to recompute them for the motions it re-solves.
 struct LoadInputs {
   const std::vector<ch03::LewisForm>* lewis = nullptr;
   std::optional<ch08::Options> loads;  ///< unset: no ch.8 loads in this run
-  ch09::Options added_resistance;
+  ch09::Options added_resistance;      ///< the run's, with its orbital velocities (computed once)
 };
 
+/// ch.11: statistics of every response (motions of G with velocities and accelerations, POINTs,
+/// loads when ch.8 ran), mean added resistance, green water / slamming at the POINTs (a point above
+/// the still-water line counts green water, one below it slamming), roll linearised per sea state.
 ch11::Statistics statistics_of_run(const deck::Deck& deck, const ch02::Ship& ship, const ch02::Conditions& cond,
                                    const ch05::ShipCoefficients& coefficients, const ch06::WaveLoads& wave_loads,
                                    const ch07::MotionOptions& motion, const ch07::Rao& rao,
@@ -99,17 +99,13 @@ ch11::Statistics statistics_of_run(const deck::Deck& deck, const ch02::Ship& shi
       o.only = &sel;
       return ch08::structural_loads(ship, cond, *load_inputs.lewis, coefficients, m, o, quiet);
     };
-  std::optional<ch09::OrbitalVelocities> orbital;  // ch.9's speed-independent part, once
-  if (!added_resistance.empty() && ch11::irregular_roll_active(in)) {
-    orbital = ch09::orbital_velocities(ship, *load_inputs.lewis, cond, wave_loads, load_inputs.added_resistance);
+  if (!added_resistance.empty())
     in.added_resistance_for = [&](const ch07::Rao& m, const ch07::CaseSelection& sel) {
       Diagnostics quiet;
       ch09::Options o = load_inputs.added_resistance;
       o.only = &sel;
-      o.orbital = &*orbital;
       return ch09::added_resistance(ship, *load_inputs.lewis, cond, coefficients, wave_loads, m, o, quiet);
     };
-  }
   std::vector<double> x, b;
   for (const auto& s : ship.sections) {
     x.push_back(s.x);
@@ -212,6 +208,9 @@ Results run_case(const deck::Deck& deck, Diagnostics& diag, const RunOptions& op
   clock.lap("ch.8 structural loads");
   ch09::Options ch09_options;                                                // ch.9 (deck: END_TERMS)
   ch09_options.end_terms = deck.end_terms.value;
+  // its speed-independent part, computed once (ch.11 runs ch.9 again per sea state)
+  const ch09::OrbitalVelocities orbital = ch09::orbital_velocities(ship, lewis, conditions, wave_loads, ch09_options);
+  ch09_options.orbital = &orbital;
   load_inputs.added_resistance = ch09_options;
   ch09::AddedResistance added_resistance =
       ch09::added_resistance(ship, lewis, conditions, coefficients, wave_loads, rao, ch09_options, diag);
