@@ -11,7 +11,8 @@
 // detail_wave_function (Porter series / exponential integral).  Split used for the panels:
 //     G = ln r + ln r' + S + i G_i,   S = 2[Re w_Bs(u) - ln|u|] + 2 ln K  (continuous),
 // ln r and ln r' integrated analytically over each straight panel (potential and gradient),
-// S and G_i by Gauss–Legendre per panel, 8 points near the panel, 2 or 4 far from it (wave_order).  dS/dz = 2K Re w_Bs, dS/d|y-a| = -2K Im w_Bs
+// S and G_i by Gauss–Legendre per panel, 8 points near the panel, 2 or 4 far from it
+// (wave_order).  dS/dz = 2K Re w_Bs, dS/d|y-a| = -2K Im w_Bs
 // (w_Bs' = -w_Bs + 1/u).  Body condition at the panel midpoints: pi sigma_i + sum_j sigma_j
 // dG_j/dn_i = n_k (constant strength per panel, mirror panel on the port side with sigma of the
 // same sign for heave and opposite sign for sway/roll).
@@ -32,7 +33,6 @@
 #include "ch03_potential_2d/close_fit.hpp"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <complex>
 #include <cstddef>
@@ -42,6 +42,7 @@
 #include "ch03_potential_2d/detail_wave_function.hpp"
 #include "core/constants.hpp"
 #include "core/error.hpp"
+#include "core/quadrature.hpp"
 
 namespace seastrip::ch03 {
 
@@ -49,14 +50,12 @@ namespace {
 
 using cplx = std::complex<double>;
 
-constexpr std::array<double, 8> gauss_x = {-0.9602898564975363, -0.7966664774136267,
-                                           -0.5255324099163290, -0.1834346424956498,
-                                           0.1834346424956498,  0.5255324099163290,
-                                           0.7966664774136267,  0.9602898564975363};
-constexpr std::array<double, 8> gauss_w = {0.1012285362903763, 0.2223810344533745,
-                                           0.3137066458778873, 0.3626837833783620,
-                                           0.3626837833783620, 0.3137066458778873,
-                                           0.2223810344533745, 0.1012285362903763};
+// Gauss–Legendre rules on [-1, 1] for the panel integrals of the smooth parts (core/quadrature).
+const GaussRule& gauss_rule(int order) {
+  static const GaussRule g2 = gauss_legendre(2, -1.0, 1.0), g4 = gauss_legendre(4, -1.0, 1.0),
+                         g8 = gauss_legendre(8, -1.0, 1.0);
+  return order == 2 ? g2 : order == 4 ? g4 : g8;
+}
 constexpr double xi_min = 1e-6;  // as solve_section: xi_b clamped to this
 
 struct Point {
@@ -161,32 +160,14 @@ int wave_order(double k, Point a, Point b, double len, Point x) {
   return 2;
 }
 
-struct GaussPoints {
-  const double* x;
-  const double* w;
-};
-
-GaussPoints gauss_points(int order) {
-  static constexpr std::array<double, 2> x2 = {-0.5773502691896258, 0.5773502691896258};
-  static constexpr std::array<double, 2> w2 = {1.0, 1.0};
-  static constexpr std::array<double, 4> x4 = {-0.8611363115940526, -0.3399810435848563,
-                                               0.3399810435848563, 0.8611363115940526};
-  static constexpr std::array<double, 4> w4 = {0.3478548451374538, 0.6521451548625461,
-                                               0.6521451548625461, 0.3478548451374538};
-  if (order == 2) return {x2.data(), w2.data()};
-  if (order == 4) return {x4.data(), w4.data()};
-  return {gauss_x.data(), gauss_w.data()};
-}
-
 Influence panel_influence(double k, Point a, Point b, Point x, bool self, bool adaptive) {
   const LogIntegral direct = log_panel(a, b, x, self);
   const LogIntegral image = log_panel({a.y, -a.z}, {b.y, -b.z}, x, false);
   Influence inf{cplx(direct.value + image.value), cplx(direct.dy + image.dy),
                 cplx(direct.dz + image.dz)};
   const double len = std::hypot(b.y - a.y, b.z - a.z);
-  const int order = adaptive ? wave_order(k, a, b, len, x) : 8;
-  const GaussPoints gp = gauss_points(order);
-  for (int q = 0; q < order; ++q) {
+  const GaussRule& gp = gauss_rule(adaptive ? wave_order(k, a, b, len, x) : 8);
+  for (std::size_t q = 0; q < gp.x.size(); ++q) {
     const double f = 0.5 * (1.0 + gp.x[q]);
     const double wq = 0.5 * len * gp.w[q];
     const WavePart w = wave_part(k, a.y + f * (b.y - a.y), a.z + f * (b.z - a.z), x);
@@ -201,8 +182,7 @@ Influence panel_influence(double k, Point a, Point b, Point x, bool self, bool a
 // point i (body midpoints, then lid midpoints): the same for both symmetry classes, which only
 // combine them with a different sign, so they are computed once per frequency.
 struct InfluenceTable {
-  int n = 0;
-  std::vector<Influence> direct, mirror;  // [i * n + j]
+  std::vector<Influence> direct, mirror;  // [i * n + j], n = body + lid panels
 };
 
 // Dense complex LU with partial pivoting; solves a x = rhs for each rhs column in place.
@@ -277,7 +257,6 @@ InfluenceTable influence_table(const std::vector<Panel>& body, const std::vector
     return j < nb ? body[static_cast<std::size_t>(j)] : lid[static_cast<std::size_t>(j - nb)];
   };
   InfluenceTable t;
-  t.n = n;
   t.direct.resize(static_cast<std::size_t>(n * n));
   t.mirror.resize(static_cast<std::size_t>(n * n));
   for (int i = 0; i < n; ++i) {
@@ -343,11 +322,12 @@ std::vector<ModeSolution> solve_class(const std::vector<Panel>& body, const std:
     for (int j = 0; j < n; ++j) {
       const Panel& pj = source_panel(j);
       cplx h = 0.0;
-      for (std::size_t q = 0; q < gauss_x.size(); ++q) {
-        const double f = 0.5 * (1.0 + gauss_x[q]);
+      const GaussRule& g8 = gauss_rule(8);
+      for (std::size_t q = 0; q < g8.x.size(); ++q) {
+        const double f = 0.5 * (1.0 + g8.x[q]);
         const double ya = pj.p1.y + f * (pj.p2.y - pj.p1.y);
         const double zb = pj.p1.z + f * (pj.p2.z - pj.p1.z);
-        const double e = 0.5 * pj.length * gauss_w[q] * std::exp(k * zb);
+        const double e = 0.5 * pj.length * g8.w[q] * std::exp(k * zb);
         // panel + mirror: e^{-iKa} +- e^{iKa}
         h += symmetric ? cplx(2.0 * e * std::cos(k * ya), 0.0) : cplx(0.0, -2.0 * e * std::sin(k * ya));
       }
