@@ -86,31 +86,11 @@ ResponseStatistics statistics_from_moments(const ResponseMoments& m) {
   return r;
 }
 
-ResponseSpectrum response_spectrum(const TransferFunction& tf, std::size_t heading, const ch10::WaveSpectrum& sea,
-                                   const Water& water, int derivative) {
-  check_tf(tf);
-  SEASTRIP_ASSERT(heading < tf.n_headings(), "response_spectrum: heading index out of range");
-  const std::size_t nw = tf.n_frequencies();
-  std::vector<double> h2(nw);
-  for (std::size_t w = 0; w < nw; ++w) h2[w] = tf.at(heading, w) * tf.at(heading, w);
-  ResponseSpectrum r;
-  r.omegas = fine_grid(tf.omegas.front(), tf.omegas.back());
-  r.omega_e.resize(r.omegas.size());
-  r.density.resize(r.omegas.size());
-  const double mu = tf.headings_rad[heading];
-  for (std::size_t i = 0; i < r.omegas.size(); ++i) {
-    const double om = r.omegas[i];
-    const double we = encounter_frequency(om, tf.speed_ms, mu, water);
-    double factor = 1.0;
-    for (int d = 0; d < tf.derivative + derivative; ++d) factor *= we * we;  // |omega_e|^(2 derivative)
-    r.omega_e[i] = we;
-    r.density[i] = lerp(tf.omegas, h2, om) * factor * sea.at(om);
-  }
-  return r;
-}
+namespace {
 
-SpectralGrid spectral_grid(const TransferFunction& family, std::size_t heading, const ch10::WaveSpectrum& sea,
-                           const Water& water) {
+/// spectral_grid() with the spreading exponent given (0: long-crested, the main heading alone).
+SpectralGrid make_grid(const TransferFunction& family, std::size_t heading, const ch10::WaveSpectrum& sea,
+                       const Water& water, double spreading_n) {
   check_tf(family);
   SEASTRIP_ASSERT(heading < family.n_headings(), "spectral_grid: heading index out of range");
   SpectralGrid g;
@@ -141,7 +121,7 @@ SpectralGrid spectral_grid(const TransferFunction& family, std::size_t heading, 
     }
   }
   g.energy_fraction = sea.moments.m0 > 0.0 ? trapezoid(g.omegas, g.s_zeta) / sea.moments.m0 : 0.0;
-  g.weights = ch10::spreading_weights(family.headings_rad, family.headings_rad[heading], sea.spec.spreading_n);
+  g.weights = ch10::spreading_weights(family.headings_rad, family.headings_rad[heading], spreading_n);
   g.omega_e.resize(g.weights.size());
   for (std::size_t j = 0; j < g.weights.size(); ++j) {
     if (g.weights[j] <= 0.0) continue;
@@ -150,6 +130,37 @@ SpectralGrid spectral_grid(const TransferFunction& family, std::size_t heading, 
       g.omega_e[j][i] = encounter_frequency(g.omegas[i], family.speed_ms, family.headings_rad[j], water);
   }
   return g;
+}
+
+/// S_r(omega) = |H|^2 |omega_e|^(2 derivative) S_zeta of direction j of the grid at every fine point.
+void response_density(const TransferFunction& tf, const SpectralGrid& grid, std::size_t j, int derivative,
+                      std::vector<double>& h2, std::vector<double>& density) {
+  for (std::size_t w = 0; w < tf.n_frequencies(); ++w) h2[w] = tf.at(j, w) * tf.at(j, w);
+  const std::vector<double>& we = grid.omega_e[j];
+  for (std::size_t i = 0; i < grid.omegas.size(); ++i) {
+    double factor = 1.0;
+    for (int d = 0; d < tf.derivative + derivative; ++d) factor *= we[i] * we[i];  // |omega_e|^(2 derivative)
+    density[i] = on_fine_point(grid, h2, i) * factor * grid.s_zeta[i];
+  }
+}
+
+}  // namespace
+
+SpectralGrid spectral_grid(const TransferFunction& family, std::size_t heading, const ch10::WaveSpectrum& sea,
+                           const Water& water) {
+  return make_grid(family, heading, sea, water, sea.spec.spreading_n);
+}
+
+ResponseSpectrum response_spectrum(const TransferFunction& tf, std::size_t heading, const ch10::WaveSpectrum& sea,
+                                   const Water& water, int derivative) {
+  const SpectralGrid grid = make_grid(tf, heading, sea, water, 0.0);  // long-crested: this heading only
+  ResponseSpectrum r;
+  r.omegas = grid.omegas;
+  r.omega_e = grid.omega_e[heading];
+  std::vector<double> h2(tf.n_frequencies());
+  r.density.resize(grid.omegas.size());
+  response_density(tf, grid, heading, derivative, h2, r.density);
+  return r;
 }
 
 ResponseStatistics response_statistics(const TransferFunction& tf, const SpectralGrid& grid, int derivative) {
@@ -164,12 +175,9 @@ ResponseStatistics response_statistics(const TransferFunction& tf, const Spectra
   for (std::size_t j = 0; j < grid.weights.size(); ++j) {
     if (grid.weights[j] <= 0.0) continue;
     // Long-crested: spreading_weights puts weight 1 on the main heading itself.
-    for (std::size_t w = 0; w < nw; ++w) h2[w] = tf.at(j, w) * tf.at(j, w);
+    response_density(tf, grid, j, derivative, h2, density);
     const std::vector<double>& we = grid.omega_e[j];
     for (std::size_t i = 0; i < n; ++i) {
-      double factor = 1.0;
-      for (int d = 0; d < tf.derivative + derivative; ++d) factor *= we[i] * we[i];  // |omega_e|^(2 derivative)
-      density[i] = on_fine_point(grid, h2, i) * factor * grid.s_zeta[i];
       const bool low = std::abs(we[i]) < tf.omega_e_floor;
       band[i] = low ? 1.0 : 0.0;
       kept[i] = low && tf.exclude_low_encounter ? 0.0 : 1.0;
