@@ -120,6 +120,9 @@ struct RollHull {
   std::vector<EddySection> eddy;   ///< per section (degenerate: draught 0)
   std::vector<double> eddy_cr;     ///< Ikeda's C_R per section (eddy_coefficient at og), computed once
   std::vector<double> bilge_radius;  ///< R_b per section [m] (see bilge_radius_from_offsets)
+  std::vector<double> bilge_radius_area;  ///< Ikeda's R_b(sigma) per section, for comparison [m] (bilge_radius_from_area)
+  double friction_radius = 0.0;    ///< Kato's friction radius r_f (friction_radius at og) [m]
+  double lift_slope = 0.0;         ///< k_N of the lift damping (lift_slope of L, B, T, C_M) [-]
   std::vector<ch03::LewisForm> lewis;  ///< for the wave part
   std::vector<ch02::Section> sections;  ///< the ship's sections (close-fit contours of the wave part)
   ch03::SectionMethod section_method = ch03::SectionMethod::lewis;  ///< 2-D method of the wave part

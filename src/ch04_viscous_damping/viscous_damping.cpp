@@ -130,6 +130,7 @@ RollHull roll_hull(const ch02::Ship& ship, const std::vector<ch03::LewisForm>& l
     const ch03::LewisForm& f = lewis[i];
     const double rb = bilge_radius_from_offsets(s);
     h.bilge_radius.push_back(rb);
+    h.bilge_radius_area.push_back(bilge_radius_from_area(s.draught, s.h0, s.area_coefficient));
     if (!f.is_degenerate() && s.draught > 0.0 && s.breadth > 0.0) {
       // The Lewis form's own B_s, D_s, sigma_s (after ch.3's clipping and guards), so that a1, a3,
       // M and sigma describe one contour in Ikeda's C_R.
@@ -147,6 +148,8 @@ RollHull roll_hull(const ch02::Ship& ship, const std::vector<ch03::LewisForm>& l
     h.eddy_cr.push_back(e.draught > 0.0 && e.breadth > 0.0 ? eddy_coefficient(e, h.og) : 0.0);
   h.wetted_surface = ch02::integrate_along_length(h.x, g2);  // S_f = int 2 girth dx
   h.z_wetted_centroid = h.wetted_surface > 0.0 ? ch02::integrate_along_length(h.x, gz) / h.wetted_surface : 0.0;
+  h.friction_radius = friction_radius(h.cb, h.wetted_surface, h.lpp, h.og);
+  h.lift_slope = lift_slope(h.lpp, h.breadth, h.draught, h.cm);
   if (std::abs(h.og) > 0.5 * ship.draught)
     diag.warning(fmt::format("ch.4: G is {:.2f} m from the waterline (|OG|/T = {:.2f} > 0.5); Ikeda's roll "
                              "damping formulas were fitted for |OG|/d < 0.5",

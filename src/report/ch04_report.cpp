@@ -54,11 +54,10 @@ std::string ch04_part(const Results& r) {
   line(out, "OG, G below the still-water line", h.og, "m");
   line(out, "Wetted surface S_f (section girths)", h.wetted_surface, "m^2");
   line(out, "Height of its centroid z_R above base", h.z_wetted_centroid, "m");
-  line(out, "Kato's friction radius r_f",
-       ch04::friction_radius(h.cb, h.wetted_surface, h.lpp, h.og), "m");
+  line(out, "Kato's friction radius r_f", h.friction_radius, "m");
   line(out, "Kinematic viscosity nu", h.fluid.nu, "m^2/s");
   line(out, "Midship coefficient C_M", h.cm, "-");
-  line(out, "Lift slope k_N (kappa from C_M)", ch04::lift_slope(h.lpp, h.breadth, h.draught, h.cm), "-");
+  line(out, "Lift slope k_N (kappa from C_M)", h.lift_slope, "-");
   for (std::size_t k = 0; k < h.bilge_keels.size(); ++k) {
     const auto& bk = h.bilge_keels[k];
     out += fmt::format("   Bilge keel pair {}: length {:.3f} m, breadth {:.3f} m, x = {:.3f} .. {:.3f} m\n", k + 1,
@@ -77,10 +76,7 @@ std::string ch04_part(const Results& r) {
   out += tb.header();
   for (std::size_t i = 0; i < r.ship.n_sections(); ++i) {
     const auto& s = r.ship.sections[i];
-    const auto& e = h.eddy[i];
-    const double cr = e.draught > 0.0 ? ch04::eddy_coefficient(e, h.og) : 0.0;
-    out += tb.row({s.number, s.x, s.area_coefficient, h.bilge_radius[i],
-                   ch04::bilge_radius_from_area(s.draught, s.h0, s.area_coefficient), cr});
+    out += tb.row({s.number, s.x, s.area_coefficient, h.bilge_radius[i], h.bilge_radius_area[i], h.eddy_cr[i]});
   }
 
   if (v.table.empty()) return out + "\n   (no roll damping table)\n";
