@@ -96,7 +96,8 @@ ch11::Statistics statistics_of_run(const deck::Deck& deck, const ch02::Ship& shi
                                    const ch07::MotionOptions& motion, const ch07::Rao& rao,
                                    const ch07::PointMotions& pm, const ch08::StructuralLoads& loads,
                                    const ch09::AddedResistance& added_resistance,
-                                   const std::vector<ch10::WaveSpectrum>& spectra, const LoadInputs& load_inputs) {
+                                   const std::vector<ch10::WaveSpectrum>& spectra, const LoadInputs& load_inputs,
+                                   const ch11::PointSwellUp& swell_up) {
   if (spectra.empty()) return {};
   const ch11::Water water{ship.g, cond.water_depth};
   ch11::RunInputs in;
@@ -151,21 +152,17 @@ ch11::Statistics statistics_of_run(const deck::Deck& deck, const ch02::Ship& shi
       d.loads = ch06::wave_loads(ship, *load_inputs.lewis, c, d.coefficients, o6);
       return d;
     };
-  std::vector<double> x, b;
-  for (const auto& s : ship.sections) {
-    x.push_back(s.x);
-    b.push_back(s.breadth);
-  }
   ch11::EventOptions& o = in.event_options;
   o.swell = {deck.swell_up.value[0], deck.swell_up.value[1]};
   o.breadth = ship.breadth;
-  o.entrance_length = ch11::entrance_length(x, b, ship.lpp);
+  o.entrance_length = swell_up.entrance_length;
   o.critical_velocity = ch11::ochi_critical_velocity(ship.lpp, ship.g, deck.slam_threshold.value);
   o.slam_speed_term = deck.slam_speed_term.value;
-  for (const auto& p : pm.points) {
+  for (std::size_t i = 0; i < pm.points.size(); ++i) {
+    const auto& p = pm.points[i];
     const bool above = p.z > ship.draught;
     in.sites.push_back({p.name, p.x, above ? p.z - ship.draught : ship.draught - p.z, above,
-                        above && p.x >= ship.lpp - o.entrance_length});
+                        above && swell_up.in_entrance[i]});
   }
   return ch11::run_statistics(in, spectra, water);
 }
@@ -256,6 +253,8 @@ Results run_case(const deck::Deck& deck, Diagnostics& diag, const RunOptions& op
   std::vector<ch07::PointOfInterest> points;                                // ch.7.2-7.3 (deck: POINT)
   for (const auto& p : deck.points) points.push_back({p.name, p.x, p.y, p.z});
   ch07::PointMotions point_motions = ch07::point_motions(ship, rao, points);
+  ch11::PointSwellUp swell_up =                                              // ch.11.5 swell-up at the points
+      ch11::point_swell_up(ship, conditions.speeds.speeds_ms, points, {deck.swell_up.value[0], deck.swell_up.value[1]});
   clock.lap("ch.7 motions");
   LoadInputs load_inputs;  // for ch.11, which recomputes ch.8 and ch.9 for the motions it re-solves
   load_inputs.lewis = &lewis;
@@ -283,7 +282,7 @@ Results run_case(const deck::Deck& deck, Diagnostics& diag, const RunOptions& op
   clock.lap("ch.10 wave spectra");
   ch11::Statistics statistics =                                              // ch.11
       statistics_of_run(deck, ship, conditions, coefficients, wave_loads, ch07_options, rao, point_motions,
-                        structural_loads, added_resistance, spectra, load_inputs);
+                        structural_loads, added_resistance, spectra, load_inputs, swell_up);
   {  // the frequency grid check of ch.11 (issue 17)
     std::size_t n = 0;
     const ch11::StatisticsEntry* worst = nullptr;
@@ -303,7 +302,7 @@ Results run_case(const deck::Deck& deck, Diagnostics& diag, const RunOptions& op
   return Results{std::move(ship),         std::move(conditions), std::move(lewis),
                  std::move(sections_2d),  std::move(viscous), std::move(coefficients), std::move(wave_loads),
                  std::move(rao),          std::move(point_motions), std::move(added_resistance),
-                 std::move(spectra),      std::move(statistics), std::move(structural_loads)};
+                 std::move(spectra),      std::move(statistics), std::move(structural_loads), std::move(swell_up)};
 }
 
 }  // namespace seastrip

@@ -34,6 +34,7 @@ struct Results {
   std::vector<ch10::WaveSpectrum> spectra;   // ch.10 (one per SPECTRUM card)
   ch11::Statistics statistics;               // ch.11 (empty without SPECTRUM cards)
   ch08::StructuralLoads structural_loads;    // ch.8 (empty unless OUTPUT loads or a ch.8 card)
+  ch11::PointSwellUp swell_up;               // ch.11.5 swell-up at the POINTs (printed in relative_motions.csv)
 };
 
 /// Run the whole chain for a checked deck. Warnings go to diag; numerical failures throw CalcError.

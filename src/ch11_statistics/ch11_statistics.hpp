@@ -41,6 +41,7 @@
 //  * An effective freeboard <= 0 gives probability 1 (deck wet in the mean).
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <functional>
 #include <limits>
@@ -57,11 +58,52 @@
 #include "ch09_added_resistance/ch09_added_resistance.hpp"
 #include "ch10_wave_spectra/ch10_wave_spectra.hpp"
 #include "core/dof.hpp"
+#include "core/error.hpp"
 
 namespace seastrip::ch11 {
 
+/// What a response of a run is (issue 19 item 5): its kind and the mode of G, the point (and axis)
+/// or the cut (and load component) it belongs to. The report finds the statistics by this key
+/// (Statistics::at), never by the response's name or by comparing speeds and headings as doubles.
+struct ResponseKey {
+  enum class Kind {
+    other,               ///< a transfer function given by hand (ch11::statistics of plain data)
+    motion,              ///< displacement of G in mode `dof` [m, rad]
+    velocity,            ///< its velocity
+    acceleration,        ///< its acceleration
+    point_displacement,  ///< x_P, y_P, z_P of point `point` (`axis` 0, 1, 2) [m]
+    point_acceleration,  ///< felt acceleration in x, y, kinematic in z, of point `point` [m/s^2]
+    relative_motion,     ///< vertical relative motion s_P of point `point` [m]
+    relative_velocity,   ///< its velocity (EventOptions::slam_speed_term) [m/s]
+    load,                ///< load `component` at cut `cut` (ch.8) [N, N m]
+  };
+  Kind kind = Kind::other;
+  Dof dof = Dof::surge;         ///< motion, velocity, acceleration
+  std::size_t point = 0;        ///< point kinds: index into the run's POINTs
+  int axis = 0;                 ///< point_displacement, point_acceleration: 0 x, 1 y, 2 z
+  std::size_t cut = 0;          ///< load: index into ch08::StructuralLoads::cuts
+  ch08::Component component = ch08::Component::vertical_shear;  ///< load
+
+  /// Mode d of G; derivative 0, 1, 2: its displacement, velocity, acceleration.
+  static ResponseKey of_motion(Dof d, int derivative = 0);
+  static ResponseKey of_point(Kind point_kind, std::size_t point, int axis = 0);
+  static ResponseKey of_load(std::size_t cut, ch08::Component component);
+  bool operator==(const ResponseKey&) const = default;
+};
+/// "heave", "roll_velocity", "point 2 y_acceleration", "point 1 relative_motion", "cut 3 torsion":
+/// for messages.
+std::string describe(const ResponseKey& key);
+
+/// A lookup of a statistic that the run did not compute (Statistics::at): an internal error, never
+/// a printed 0.
+class MissingStatistic : public Error {
+ public:
+  explicit MissingStatistic(const std::string& what) : Error(what, ExitCode::internal) {}
+};
+
 /// |H| of one response at one speed, per heading, on the wave-frequency grid (plain data).
 struct TransferFunction {
+  ResponseKey key;                   ///< what it is (the adapters below set it; by hand: Kind::other)
   std::string response;              ///< name, e.g. "heave", "relative motion at FP"
   std::string unit;                  ///< amplitude per unit wave amplitude, e.g. "m/m", "rad/m"
   double speed_ms = 0.0;             ///< ship speed V [m/s]
@@ -231,6 +273,19 @@ double static_swell_up(const SwellUp& swell, double breadth, double entrance_len
 /// waterline breadth reaches 98 % of the largest; x increasing, breadths per station.
 double entrance_length(std::span<const double> x, std::span<const double> breadth, double lpp);
 
+/// The swell-up at the points of interest [R815 ch.11.5; Tasaki 1963], for a run's speeds: the
+/// length of entrance, which points lie in it (x >= L_pp - L_E), and per point the dynamic factor
+/// and per point and speed the static rise. What relative_motions.csv prints (the writer only
+/// formats it) and what the green-water events of run_statistics apply at a point above the water.
+struct PointSwellUp {
+  double entrance_length = 0.0;                  ///< L_E (entrance_length of the stations) [m]
+  std::vector<bool> in_entrance;                 ///< per point: x >= L_pp - L_E
+  std::vector<double> dynamic_factor;            ///< per point: C_dynamic in the entrance, else 1 [-]
+  std::vector<std::vector<double>> static_rise;  ///< [point][speed]: static_swell_up in the entrance, else 0 [m]
+};
+PointSwellUp point_swell_up(const ch02::Ship& ship, std::span<const double> speeds_ms,
+                            const std::vector<ch07::PointOfInterest>& points, const SwellUp& swell);
+
 /// Green water when the relative motion (moments of s, without swell-up) exceeds the effective
 /// freeboard f_e = freeboard - static_swell; the dynamic factor scales m0 and m2 by C_dynamic^2.
 EventStatistics green_water(const ResponseMoments& relative_motion, double freeboard, double static_swell,
@@ -264,6 +319,9 @@ struct StatisticsEntry {
   std::size_t sea_state = 0;  ///< index into the run's spectra
   double speed_ms = 0.0;      ///< [m/s]
   double heading_rad = 0.0;   ///< main wave direction [rad]
+  std::size_t speed = 0;      ///< index of speed_ms on the run's speed axis
+  std::size_t heading = 0;    ///< index of heading_rad on the run's heading axis
+  ResponseKey key;            ///< TransferFunction::key
   std::string response;       ///< TransferFunction::response
   std::string unit;           ///< TransferFunction::unit with "/m" removed (amplitude unit)
   ResponseStatistics stats;
@@ -273,6 +331,8 @@ struct EventEntry {
   std::size_t sea_state = 0;
   double speed_ms = 0.0;
   double heading_rad = 0.0;
+  std::size_t speed = 0;    ///< index of speed_ms on the run's speed axis (run_statistics)
+  std::size_t heading = 0;  ///< index of heading_rad on the run's heading axis (run_statistics)
   std::string point;  ///< name of the point or station
   std::string event;  ///< "green_water" or "slamming"
   double level = 0.0; ///< effective freeboard or local draught [m]
@@ -301,8 +361,9 @@ struct IrregularRoll {
   bool converged = false;
 };
 
-/// The transfer functions of the six motions of G whose response spectra give the printed moments
-/// of one sea state, speed and main heading (for the plots): per direction with weight, on its grid.
+/// The response spectra of the six motions of G whose moments are printed, for one sea state, speed
+/// and main heading (report/plots.cpp draws `density` and computes nothing): the transfer functions
+/// per direction with weight, on its grid, and their densities (plotted_spectrum).
 struct SpectrumRecord {
   std::size_t sea_state = 0;
   double speed_ms = 0.0;
@@ -310,6 +371,9 @@ struct SpectrumRecord {
   std::vector<double> weights;              ///< per direction
   std::vector<TransferFunction> motions;    ///< [direction * 6 + dof], one heading each
   std::vector<std::vector<double>> nodes;   ///< per direction: the frequencies of its fine grid (long_crested_grid)
+  std::size_t speed = 0;                    ///< index of speed_ms on the run's speed axis
+  std::size_t heading = 0;                  ///< index of heading_rad on the run's heading axis
+  std::array<ResponseSpectrum, 6> density;  ///< per dof (all_dofs order): plotted_spectrum(*this, dof, sea, water)
 };
 
 struct Statistics {
@@ -318,6 +382,13 @@ struct Statistics {
   std::vector<EventEntry> events;
   std::vector<AddedResistanceEntry> added_resistance;  ///< sea state x speed x heading x method
   std::vector<IrregularRoll> roll;  ///< sea state x speed x heading; empty: no irregular-sea linearisation
+
+  /// The statistics of response `key` in sea state `sea` at speed index `speed` and main heading
+  /// index `heading`. Throws MissingStatistic, naming what is missing, when the run has none.
+  [[nodiscard]] const StatisticsEntry& at(std::size_t sea, std::size_t speed, std::size_t heading,
+                                          const ResponseKey& key) const;
+  /// Has the run statistics at (sea, speed)? (a block of the report)
+  [[nodiscard]] bool has(std::size_t sea, std::size_t speed) const;
 };
 
 /// Statistics of every transfer function in every sea state and heading.

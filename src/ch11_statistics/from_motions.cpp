@@ -14,6 +14,7 @@ std::vector<TransferFunction> motion_transfer_functions(const ch07::Rao& rao) {
   for (Dof d : all_dofs)
     for (std::size_t s = 0; s < rao.n_speeds(); ++s) {
       TransferFunction tf = empty_transfer_function(rao, s, std::string(name(d)), is_rotation(d) ? "rad/m" : "m/m");
+      tf.key = ResponseKey::of_motion(d, 0);
       for (std::size_t h = 0; h < rao.n_headings(); ++h)
         for (std::size_t w = 0; w < rao.n_frequencies(); ++w)
           tf.amplitude[h * rao.n_frequencies() + w] = std::abs(rao.at(s, h, w)(idx(d)));
@@ -28,6 +29,7 @@ std::vector<TransferFunction> relative_motion_transfer_functions(const ch07::Rao
   for (std::size_t p = 0; p < points.points.size(); ++p)
     for (std::size_t s = 0; s < rao.n_speeds(); ++s) {
       TransferFunction tf = empty_transfer_function(rao, s, points.points[p].name, "m/m");
+      tf.key = ResponseKey::of_point(ResponseKey::Kind::relative_motion, p);
       for (std::size_t h = 0; h < rao.n_headings(); ++h)
         for (std::size_t w = 0; w < rao.n_frequencies(); ++w)
           tf.amplitude[h * rao.n_frequencies() + w] = std::abs(points.response[p][rao.flat(s, h, w)].relative_motion);

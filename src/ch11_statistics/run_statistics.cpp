@@ -67,6 +67,7 @@ StatisticsEntry entry(const TransferFunction& tf, const SpectralGrid& grid, std:
   e.sea_state = sea_index;
   e.speed_ms = tf.speed_ms;
   e.heading_rad = tf.headings_rad[grid.heading];
+  e.key = tf.key;
   e.response = tf.response;
   e.unit = tf.unit;
   if (e.unit.size() > 2 && e.unit.ends_with("/m")) e.unit.resize(e.unit.size() - 2);
@@ -115,6 +116,7 @@ std::vector<TransferFunction> kinematic_transfer_functions(const ch07::Rao& rao,
       const std::string n(name(d));
       const std::string u = is_rotation(d) ? "rad" : "m";
       TransferFunction tf = empty_transfer_function(rao, s, n, u + "/m", omega_e_floor);
+      tf.key = ResponseKey::of_motion(d, 0);
       fill(tf, rao, s, [&](std::size_t f) { return rao.motion[f](idx(d)); });
       // No restoring (surge, sway; yaw without course keeping): the floored solve near omega_e = 0 is
       // not a physical linear response (ch07::Rao::physical).
@@ -123,10 +125,12 @@ std::vector<TransferFunction> kinematic_transfer_functions(const ch07::Rao& rao,
       // Velocity and acceleration: the same |H| with |omega_e| and omega_e^2 applied on the fine
       // grid (so that m0 of the velocity is m2 of the displacement exactly). The acceleration keeps
       // the band: omega_e^2 |H| stays bounded (the wave force over the mass).
+      tf.key = ResponseKey::of_motion(d, 1);
       tf.response = n + "_velocity";
       tf.unit = u + "/s/m";
       tf.derivative = 1;
       out.push_back(tf);
+      tf.key = ResponseKey::of_motion(d, 2);
       tf.response = n + "_acceleration";
       tf.unit = u + "/s^2/m";
       tf.derivative = 2;
@@ -146,26 +150,31 @@ std::vector<TransferFunction> point_transfer_functions(const ch07::Rao& rao, con
     for (std::size_t s = 0; s < rao.n_speeds(); ++s) {
       for (int a = 0; a < 3; ++a) {
         TransferFunction tf = empty_transfer_function(rao, s, pn + "." + axes[a], "m/m", omega_e_floor);
+        tf.key = ResponseKey::of_point(ResponseKey::Kind::point_displacement, p, a);
         fill(tf, rao, s, [&](std::size_t f) { return resp[f].displacement(a); });
         tf.exclude_low_encounter = a < 2;  // x_P, y_P contain surge, sway, yaw
         out.push_back(std::move(tf));
       }
       for (int a = 0; a < 2; ++a) {  // felt: with the gravity component of the tilted axes (ch07.2)
         TransferFunction tf = empty_transfer_function(rao, s, pn + "." + axes[a] + "_acceleration", "m/s^2/m", omega_e_floor);
+        tf.key = ResponseKey::of_point(ResponseKey::Kind::point_acceleration, p, a);
         fill(tf, rao, s, [&](std::size_t f) { return resp[f].felt_acceleration(a); });
         out.push_back(std::move(tf));
       }
       TransferFunction az = empty_transfer_function(rao, s, pn + ".z_acceleration", "m/s^2/m", omega_e_floor);
+      az.key = ResponseKey::of_point(ResponseKey::Kind::point_acceleration, p, 2);
       fill(az, rao, s, [&](std::size_t f) { return resp[f].displacement(2); });
       az.derivative = 2;  // -omega_e^2 z_P (no gravity term in z to first order)
       out.push_back(std::move(az));
       TransferFunction rel = empty_transfer_function(rao, s, pn + ".relative_motion", "m/m", omega_e_floor);
+      rel.key = ResponseKey::of_point(ResponseKey::Kind::relative_motion, p);
       fill(rel, rao, s, [&](std::size_t f) { return resp[f].relative_motion; });
       out.push_back(rel);
       // Relative vertical velocity [theory ch11.6; manual ch.11 "Slamming"]: SUBSTANTIAL is the rate
       // of s_P = zeta - z + x_b theta - y_b phi following the water that passes the hull at -V,
       // D/Dt = d/dt - V d/dx_b, i.e. i omega_e s_P - V theta (Journee & Adegeest 2003); LOCAL is
       // i omega_e s_P (Ochi 1964). With the signed omega_e (same convention as "_velocity").
+      rel.key = ResponseKey::of_point(ResponseKey::Kind::relative_velocity, p);
       rel.response = pn + ".relative_velocity";
       rel.unit = "m/s/m";
       const double V = rao.speeds_ms[s];
@@ -198,6 +207,7 @@ std::vector<TransferFunction> load_transfer_functions(const ch08::StructuralLoad
         if (only_speed && s != *only_speed) continue;
         const bool shear = k == 0 || k == 2;
         TransferFunction tf;
+        tf.key = ResponseKey::of_load(c, static_cast<ch08::Component>(k));
         tf.response = fmt::format("loads.x={}.{}", cut_label(loads.cuts[c]), ch08::component_names[k]);
         tf.unit = shear ? "N/m" : "N m/m";
         tf.speed_ms = loads.speeds_ms[s];
@@ -591,6 +601,9 @@ Statistics run_statistics(const RunInputs& in, const std::vector<ch10::WaveSpect
         e.sea_state = s;
         e.speed_ms = rao.speeds_ms[v];
         e.heading_rad = rao.headings_rad[h];
+        e.speed = v;
+        e.heading = h;
+        e.key = t0.motion[r].key;
         e.response = t0.motion[r].response;
         e.unit = t0.motion[r].unit;
         if (e.unit.size() > 2 && e.unit.ends_with("/m")) e.unit.resize(e.unit.size() - 2);
@@ -604,23 +617,35 @@ Statistics run_statistics(const RunInputs& in, const std::vector<ch10::WaveSpect
             std::optional<ResponseStatistics> vel;
             for (std::size_t m = 0; m < t0.motion.size(); ++m)
               if (t0.motion[m].response == site.name + ".relative_velocity") vel = stats_of(false, m);
-            o.events.push_back(event_entry(stats_of(true, r), t0.relative[r], rao.headings_rad[h], site, s,
-                                           in.event_options, water.g, vel ? &*vel : nullptr));
+            EventEntry ev = event_entry(stats_of(true, r), t0.relative[r], rao.headings_rad[h], site, s,
+                                        in.event_options, water.g, vel ? &*vel : nullptr);
+            ev.speed = v;
+            ev.heading = h;
+            o.events.push_back(std::move(ev));
           }
       // The response spectra of the six motions of G, as integrated (report/plots.cpp).
-      SpectrumRecord rec{s, rao.speeds_ms[v], rao.headings_rad[h], {}, {}, {}};
+      SpectrumRecord rec;
+      rec.sea_state = s;
+      rec.speed_ms = rao.speeds_ms[v];
+      rec.heading_rad = rao.headings_rad[h];
       for (const Direction& d : dirs) {
         rec.weights.push_back(d.weight);
         for (std::size_t m = 0; m < d.base.motion.size() && m < 18; m += 3) rec.motions.push_back(d.base.motion[m]);
         rec.nodes.push_back(d.check.motion.front().omegas);
       }
+      rec.speed = v;
+      rec.heading = h;
+      for (Dof d : all_dofs) rec.density[static_cast<std::size_t>(idx(d))] = plotted_spectrum(rec, d, seas[s], water);
       o.spectra.push_back(std::move(rec));
     }
     std::optional<SpectralGrid> loads_grid;
     for (const auto& tf : loads_tfs) {
       if (tf.speed_ms != rao.speeds_ms[v]) continue;
       if (!loads_grid) loads_grid = spectral_grid(tf, loads_th, seas[s], water);
-      o.responses.push_back(entry(tf, *loads_grid, s));
+      StatisticsEntry e = entry(tf, *loads_grid, s);
+      e.speed = v;
+      e.heading = h;
+      o.responses.push_back(std::move(e));
     }
     if (ar_used == nullptr) return;
     // R_aw mean = 2 int (R_aw/zeta_a^2) S_zeta d omega, directions summed with the spreading weights.

@@ -403,6 +403,83 @@ double entrance_length(std::span<const double> x, std::span<const double> breadt
   return 0.0;
 }
 
+ResponseKey ResponseKey::of_motion(Dof d, int derivative) {
+  ResponseKey k;
+  k.kind = derivative == 0 ? Kind::motion : derivative == 1 ? Kind::velocity : Kind::acceleration;
+  k.dof = d;
+  return k;
+}
+
+ResponseKey ResponseKey::of_point(Kind point_kind, std::size_t point, int axis) {
+  ResponseKey k;
+  k.kind = point_kind;
+  k.point = point;
+  k.axis = point_kind == Kind::point_displacement || point_kind == Kind::point_acceleration ? axis : 0;
+  return k;
+}
+
+ResponseKey ResponseKey::of_load(std::size_t cut, ch08::Component component) {
+  ResponseKey k;
+  k.kind = Kind::load;
+  k.cut = cut;
+  k.component = component;
+  return k;
+}
+
+std::string describe(const ResponseKey& key) {
+  using K = ResponseKey::Kind;
+  static constexpr const char* axes[3] = {"x", "y", "z"};
+  const char* axis = axes[std::clamp(key.axis, 0, 2)];
+  switch (key.kind) {
+    case K::other: return "a transfer function given by hand";
+    case K::motion: return std::string(name(key.dof));
+    case K::velocity: return std::string(name(key.dof)) + "_velocity";
+    case K::acceleration: return std::string(name(key.dof)) + "_acceleration";
+    case K::point_displacement: return fmt::format("point {} {}", key.point + 1, axis);
+    case K::point_acceleration: return fmt::format("point {} {}_acceleration", key.point + 1, axis);
+    case K::relative_motion: return fmt::format("point {} relative_motion", key.point + 1);
+    case K::relative_velocity: return fmt::format("point {} relative_velocity", key.point + 1);
+    case K::load:
+      return fmt::format("cut {} {}", key.cut + 1, ch08::component_names[static_cast<std::size_t>(key.component)]);
+  }
+  return "?";
+}
+
+const StatisticsEntry& Statistics::at(std::size_t sea, std::size_t speed, std::size_t heading,
+                                      const ResponseKey& key) const {
+  for (const auto& e : responses)
+    if (e.sea_state == sea && e.speed == speed && e.heading == heading && e.key == key) return e;
+  throw MissingStatistic(fmt::format("ch.11: no statistics of {} in sea state {} at speed {} and heading {} (indices "
+                                     "from 1): the run did not compute them",
+                                     describe(key), sea + 1, speed + 1, heading + 1));
+}
+
+bool Statistics::has(std::size_t sea, std::size_t speed) const {
+  return std::any_of(responses.begin(), responses.end(),
+                     [&](const StatisticsEntry& e) { return e.sea_state == sea && e.speed == speed; });
+}
+
+PointSwellUp point_swell_up(const ch02::Ship& ship, std::span<const double> speeds_ms,
+                            const std::vector<ch07::PointOfInterest>& points, const SwellUp& swell) {
+  std::vector<double> x, b;
+  for (const auto& sec : ship.sections) {
+    x.push_back(sec.x);
+    b.push_back(sec.breadth);
+  }
+  PointSwellUp out;
+  out.entrance_length = entrance_length(x, b, ship.lpp);
+  for (const auto& p : points) {
+    const bool in = p.x >= ship.lpp - out.entrance_length;
+    out.in_entrance.push_back(in);
+    out.dynamic_factor.push_back(in ? swell.dynamic_factor : 1.0);
+    std::vector<double> rise;
+    for (double v : speeds_ms)
+      rise.push_back(in ? static_swell_up(swell, ship.breadth, out.entrance_length, v, ship.g) : 0.0);
+    out.static_rise.push_back(std::move(rise));
+  }
+  return out;
+}
+
 EventStatistics green_water(const ResponseMoments& s, double freeboard, double static_swell, double dynamic_factor) {
   const double c2 = dynamic_factor * dynamic_factor;  // m0_s* = C_sw^2 m0_s [theory ch11.5]
   const double f_e = freeboard - static_swell;        // effective freeboard
@@ -469,6 +546,8 @@ Statistics statistics(const std::vector<TransferFunction>& responses, const std:
         e.sea_state = s;
         e.speed_ms = tf.speed_ms;
         e.heading_rad = tf.headings_rad[h];
+        e.heading = h;  // e.speed stays 0: one speed per transfer function, no speed axis here
+        e.key = tf.key;
         e.response = tf.response;
         e.unit = tf.unit;
         if (e.unit.size() > 2 && e.unit.ends_with("/m")) e.unit.resize(e.unit.size() - 2);

@@ -201,28 +201,22 @@ std::string points_csv(const Results& r) {
   return out;
 }
 
-std::string relative_motions_csv(const Results& r, const std::array<double, 2>& swell) {
+std::string relative_motions_csv(const Results& r) {
   // Vertical relative motion s_P = zeta(x_P, y_P) - z_P (water rising relative to the point = +),
   // amplitude [m/m] and phase [deg] relative to the wave at G; relative velocity amplitude |omega_e| s_a [1/s].
-  // With swell-up (Tasaki 1963, as in ch.11, SWELL_UP card) at points in the entrance x >= L_pp - L_E:
-  // amplitude_swell_up = C_dynamic s_a [m/m] and static_swell_up = C_static (B/L_E) V^2/g [m] (a mean rise
-  // of the water at the bow, independent of the wave amplitude); elsewhere amplitude_swell_up = s_a, 0.
+  // With swell-up (Tasaki 1963, as in ch.11, SWELL_UP card; ch11::PointSwellUp of the run) at points in the
+  // entrance x >= L_pp - L_E: amplitude_swell_up = C_dynamic s_a [m/m] and static_swell_up = C_static (B/L_E)
+  // V^2/g [m] (a mean rise of the water at the bow, independent of the wave amplitude); elsewhere
+  // amplitude_swell_up = s_a, 0.
   std::string out =
       "point,speed_ms,heading_deg,omega,omega_e,amplitude,phase_deg,velocity_amplitude,amplitude_swell_up,"
       "static_swell_up\n";
   const auto& rao = r.rao;
-  std::vector<double> xs, bs;
-  for (const auto& sec : r.ship.sections) {
-    xs.push_back(sec.x);
-    bs.push_back(sec.breadth);
-  }
-  const double l_e = ch11::entrance_length(xs, bs, r.ship.lpp);
-  const ch11::SwellUp sw{swell[0], swell[1]};
+  const ch11::PointSwellUp& sw = r.swell_up;
   for (std::size_t i = 0; i < r.point_motions.points.size(); ++i) {
-    const bool in_entrance = r.point_motions.points[i].x >= r.ship.lpp - l_e;
     for (std::size_t s = 0; s < rao.n_speeds(); ++s) {
-      const double stat = in_entrance ? ch11::static_swell_up(sw, r.ship.breadth, l_e, rao.speeds_ms[s], r.ship.g) : 0.0;
-      const double dyn = in_entrance ? swell[1] : 1.0;
+      const double stat = sw.static_rise.at(i).at(s);
+      const double dyn = sw.dynamic_factor.at(i);
       for (std::size_t h = 0; h < rao.n_headings(); ++h)
         for (std::size_t w = 0; w < rao.n_frequencies(); ++w) {
           const std::size_t f = rao.flat(s, h, w);

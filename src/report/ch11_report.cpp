@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include "core/constants.hpp"
+#include "core/dof.hpp"
 #include "report/report.hpp"
 #include "report/table.hpp"
 
@@ -13,22 +14,7 @@ namespace {
 const std::string double_rule = std::string(100, '=') + "\n";
 using ch11::grid_warning_level;
 
-bool is_rotation_unit(const std::string& unit) { return unit == "rad"; }
-
-/// Entries of one sea state and speed, in table order.
-std::vector<const ch11::StatisticsEntry*> block(const Results& r, std::size_t sea, double speed) {
-  std::vector<const ch11::StatisticsEntry*> v;
-  for (const auto& e : r.statistics.responses)
-    if (e.sea_state == sea && e.speed_ms == speed) v.push_back(&e);
-  return v;
-}
-
-const ch11::StatisticsEntry* find(const std::vector<const ch11::StatisticsEntry*>& b, const char* response,
-                                  double heading) {
-  for (const auto* e : b)
-    if (e->response == response && e->heading_rad == heading) return e;
-  return nullptr;
-}
+using Key = ch11::ResponseKey;
 /// The roll linearisation of each sea state, speed and heading.
 std::string roll_part(const Results& r) {
   if (r.statistics.roll.empty()) return {};
@@ -76,25 +62,25 @@ std::string grid_part(const Results& r) {
                  {"WORST", "%", 9, 4, 'F'},
                  {"RESPONSE", "", 28, 0, 'S'}});
   const auto& speeds = r.conditions.speeds;
+  const auto& headings = r.conditions.headings.headings_rad;
   for (std::size_t s = 0; s < r.spectra.size(); ++s)
     for (std::size_t v = 0; v < speeds.size(); ++v) {
-      const auto b = block(r, s, speeds.speeds_ms[v]);
-      if (b.empty()) continue;
+      if (!r.statistics.has(s, v)) continue;
       out += fmt::format("\n SEA STATE {}   SPEED {:.3f} m/s (Fn {:.4f})\n\n", r.spectra[s].spec.name,
                          speeds.speeds_ms[v], speeds.froude[v]);
       out += t.header();
-      for (double mu : r.conditions.headings.headings_rad) {
+      for (std::size_t h = 0; h < headings.size(); ++h) {
         double c[3]{}, worst = 0.0;
         std::string which;
-        static constexpr const char* modes[3] = {"heave", "roll", "pitch"};
+        static constexpr Dof modes[3] = {Dof::heave, Dof::roll, Dof::pitch};
         for (int m = 0; m < 3; ++m)
-          if (const auto* e = find(b, modes[m], mu); e != nullptr) c[m] = 100.0 * std::max(0.0, e->stats.grid_change);
-        for (const auto* e : b)
-          if (e->heading_rad == mu && e->stats.grid_change * 100.0 > worst) {
-            worst = 100.0 * e->stats.grid_change;
-            which = e->response;
+          c[m] = 100.0 * std::max(0.0, r.statistics.at(s, v, h, Key::of_motion(modes[m])).stats.grid_change);
+        for (const auto& e : r.statistics.responses)
+          if (e.sea_state == s && e.speed == v && e.heading == h && e.stats.grid_change * 100.0 > worst) {
+            worst = 100.0 * e.stats.grid_change;
+            which = e.response;
           }
-        out += t.row({rad_to_deg(mu), c[0], c[1], c[2], worst, which});
+        out += t.row({rad_to_deg(headings[h]), c[0], c[1], c[2], worst, which});
       }
     }
   return out;
@@ -103,14 +89,12 @@ std::string grid_part(const Results& r) {
 /// Motions of G with a noticeable share of m0 in the low-encounter band.
 std::string band_part(const Results& r) {
   static constexpr double threshold = 1e-2;
-  static constexpr const char* modes[6] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
   std::vector<const ch11::StatisticsEntry*> rows, omitted;
   for (const auto& e : r.statistics.responses) {
-    for (const char* m : modes)
-      if (e.response == m && e.stats.low_encounter_fraction > threshold) rows.push_back(&e);
+    if (e.key.kind == Key::Kind::motion && e.stats.low_encounter_fraction > threshold) rows.push_back(&e);
     // The wave energy in the band: the same for every response of a sea state, speed and heading;
     // sway never has restoring, so its entry always leaves the band out.
-    if (e.response == "sway" && e.stats.low_encounter_excluded && e.stats.band_wave_fraction > 0.0)
+    if (e.key == Key::of_motion(Dof::sway) && e.stats.low_encounter_excluded && e.stats.band_wave_fraction > 0.0)
       omitted.push_back(&e);
   }
   if (rows.empty() && omitted.empty()) return {};
@@ -181,24 +165,24 @@ std::string points_part(const Results& r) {
                  {"AZ", "m/s2", 8, 3, 'F'},
                  {"S", "m", 8, 3, 'F'},
                  {"VS", "m/s", 8, 3, 'F'}});
-  static constexpr const char* suffix[8] = {".x", ".y", ".z", ".x_acceleration", ".y_acceleration",
-                                            ".z_acceleration", ".relative_motion", ".relative_velocity"};
+  using K = Key::Kind;
   const auto& speeds = r.conditions.speeds;
+  const auto& headings = r.conditions.headings.headings_rad;
   for (std::size_t s = 0; s < r.spectra.size(); ++s)
     for (std::size_t v = 0; v < speeds.size(); ++v) {
-      const auto b = block(r, s, speeds.speeds_ms[v]);
-      if (b.empty()) continue;
+      if (!r.statistics.has(s, v)) continue;
       out += fmt::format("\n SEA STATE {}   SPEED {}\n\n", r.spectra[s].spec.name, speed_text(speeds, v));
       out += t.header();
-      for (const auto& p : pts)
-        for (double mu : r.conditions.headings.headings_rad) {
+      for (std::size_t p = 0; p < pts.size(); ++p)
+        for (std::size_t h = 0; h < headings.size(); ++h) {
+          const Key keys[8] = {Key::of_point(K::point_displacement, p, 0), Key::of_point(K::point_displacement, p, 1),
+                               Key::of_point(K::point_displacement, p, 2), Key::of_point(K::point_acceleration, p, 0),
+                               Key::of_point(K::point_acceleration, p, 1), Key::of_point(K::point_acceleration, p, 2),
+                               Key::of_point(K::relative_motion, p),       Key::of_point(K::relative_velocity, p)};
           double sig[8]{};
-          for (int k = 0; k < 8; ++k) {
-            const std::string name = p.name + suffix[k];
-            const auto* e = find(b, name.c_str(), mu);
-            if (e != nullptr) sig[k] = e->stats.significant_amplitude;
-          }
-          out += t.row({p.name, rad_to_deg(mu), sig[0], sig[1], sig[2], sig[3], sig[4], sig[5], sig[6], sig[7]});
+          for (int k = 0; k < 8; ++k) sig[k] = r.statistics.at(s, v, h, keys[k]).stats.significant_amplitude;
+          out += t.row({pts[p].name, rad_to_deg(headings[h]), sig[0], sig[1], sig[2], sig[3], sig[4], sig[5], sig[6],
+                        sig[7]});
         }
     }
   return out;
@@ -248,7 +232,6 @@ std::string ch11_part(const Results& r) {
           ? ""
           : " Roll damping linearised per sea state at the significant roll amplitude (table below): all motions\n"
             " and the point responses use the motions of that linearisation.\n");
-  static constexpr const char* modes[6] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
   const Table t({{"HEADING", "deg", 8, 1, 'F'},
                  {"SURGE", "m", 9, 3, 'F'},
                  {"SWAY", "m", 9, 3, 'F'},
@@ -261,24 +244,25 @@ std::string ch11_part(const Results& r) {
                  {"T2 ROLL", "s", 10, 3, 'T'},
                  {"E_FRAC", "-", 8, 4, 'F'}});
   const auto& speeds = r.conditions.speeds;
+  const auto& headings = r.conditions.headings.headings_rad;
   for (std::size_t s = 0; s < r.spectra.size(); ++s) {
     const auto& w = r.spectra[s];
     for (std::size_t v = 0; v < speeds.size(); ++v) {
-      const auto b = block(r, s, speeds.speeds_ms[v]);
-      if (b.empty()) continue;
+      if (!r.statistics.has(s, v)) continue;
       out += fmt::format("\n SEA STATE {} (H1/3 = {:.3f} m, T1 = {:.3f} s)   SPEED {}\n\n",
                          w.spec.name, w.h13, w.t1, speed_text(speeds, v));
       out += t.header();
-      for (double mu : r.conditions.headings.headings_rad) {
+      for (std::size_t h = 0; h < headings.size(); ++h) {
         double sig[6]{}, t2[6]{}, frac = 0.0;
-        for (int m = 0; m < 6; ++m) {
-          const auto* e = find(b, modes[m], mu);
-          if (e == nullptr) continue;
-          sig[m] = e->stats.significant_amplitude * (is_rotation_unit(e->unit) ? 180.0 / pi : 1.0);
-          t2[m] = e->stats.t2;
-          frac = e->stats.energy_fraction;
+        for (Dof d : all_dofs) {
+          const auto& e = r.statistics.at(s, v, h, Key::of_motion(d));
+          const auto m = static_cast<std::size_t>(idx(d));
+          sig[m] = e.stats.significant_amplitude * (is_rotation(d) ? 180.0 / pi : 1.0);
+          t2[m] = e.stats.t2;
+          frac = e.stats.energy_fraction;
         }
-        out += t.row({rad_to_deg(mu), sig[0], sig[1], sig[2], sig[3], sig[4], sig[5], t2[2], t2[4], t2[3], frac});
+        out += t.row({rad_to_deg(headings[h]), sig[0], sig[1], sig[2], sig[3], sig[4], sig[5], t2[2], t2[4], t2[3],
+                      frac});
       }
     }
   }
@@ -303,7 +287,7 @@ std::string ch11_part(const Results& r) {
     for (std::size_t v = 0; v < speeds.size(); ++v) {
       bool first = true;
       for (const auto& ev : r.statistics.events) {
-        if (ev.sea_state != s || ev.speed_ms != speeds.speeds_ms[v]) continue;
+        if (ev.sea_state != s || ev.speed != v) continue;
         if (first) {
           out += fmt::format("\n SEA STATE {}   SPEED {}\n\n", r.spectra[s].spec.name, speed_text(speeds, v));
           out += e.header();

@@ -281,14 +281,10 @@ void spectrum_figures(const Results& r, std::vector<Figure>& out) {
     out.push_back(std::move(f));
   }
   if (rao.omegas.size() < 2) return;
-  // The spectra whose moments ch.11 prints (issue 17): ch11::plotted_spectrum on the program's own
-  // grid, with the motions of the roll linearised per sea state.
-  const ch11::Water water{r.ship.g, r.conditions.water_depth};
+  // The spectra whose moments ch.11 prints (issue 17), as ch.11 returns them (SpectrumRecord::density:
+  // its own frequency grid, the motions of the roll linearised per sea state).
   for (const ch11::SpectrumRecord& rec : r.statistics.spectra) {
-    const std::size_t i = rec.sea_state;
-    std::size_t s = 0, h = 0;
-    while (s + 1 < rao.n_speeds() && rao.speeds_ms[s] != rec.speed_ms) ++s;
-    while (h + 1 < rao.n_headings() && rao.headings_rad[h] != rec.heading_rad) ++h;
+    const std::size_t i = rec.sea_state, s = rec.speed, h = rec.heading;
         const auto& sp = r.spectra[i];
         std::string data = fmt::format(
             "# response spectra S_r(omega) = |H(omega)|^2 S_zeta(omega) per WAVE frequency, sea state {}, {}, {}\n"
@@ -298,8 +294,7 @@ void spectrum_figures(const Results& r, std::vector<Figure>& out) {
             "# omega[rad/s] S_zeta surge sway heave roll pitch yaw\n",
             sp.spec.name, speed_label(rao.speeds_ms[s], rao.froude[s]), heading_label(rao.headings_rad[h]),
             rao.band_limit);
-        std::vector<ch11::ResponseSpectrum> dens;
-        for (Dof d : all_dofs) dens.push_back(ch11::plotted_spectrum(rec, d, sp, water));
+        const auto& dens = rec.density;
         const std::size_t n = dens.front().omegas.size();
         for (std::size_t k = 0; k < n; ++k) {  // every node of the grid
           const double om = dens.front().omegas[k];

@@ -10,8 +10,9 @@
 //   loads_v<s>                   vertical bending moment and shear amplitude vs x at each heading's peak
 //                                frequency (when the ch.8 loads were computed)
 //   added_resistance_v<s>        sigma_aw vs lambda/L, both methods, one curve per heading and method
-// Plots compute nothing new except |H|^2 S_zeta on a plotting grid (|H| linear between the run's
-// frequencies) and the choice of the peak frequency.
+// Plots compute nothing: they draw the chapters' results (the response spectra as ch.11 returns them,
+// ch11::SpectrumRecord::density, the densities its moments integrate) and choose only the peak
+// frequency of the loads figure.
 #pragma once
 
 #include <filesystem>

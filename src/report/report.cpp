@@ -128,7 +128,7 @@ std::vector<OutputFile> render_outputs(const Results& results, const deck::Deck&
   files.push_back({"rao.csv", rao_csv(results)});
   if (!results.point_motions.points.empty()) {
     files.push_back({"points.csv", points_csv(results)});
-    files.push_back({"relative_motions.csv", relative_motions_csv(results, deck.swell_up.value)});
+    files.push_back({"relative_motions.csv", relative_motions_csv(results)});
   }
   if (!results.structural_loads.empty()) {  // ch.8
     files.push_back({"loads.csv", loads_csv(results)});

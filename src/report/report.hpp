@@ -66,9 +66,9 @@ std::string coefficients_csv(const Results& r);
 std::string wave_loads_csv(const Results& r);
 std::string rao_csv(const Results& r);
 std::string points_csv(const Results& r);
-/// Relative motion at the points; `swell` = SWELL_UP (C_static, C_dynamic): at points in the entrance
-/// (x >= L_pp - L_E) the dynamic swell-up multiplies the amplitude and the static one is given [R815 ch.11].
-std::string relative_motions_csv(const Results& r, const std::array<double, 2>& swell = {0.0, 1.0});
+/// Relative motion at the points, with the swell-up of Results::swell_up (SWELL_UP: at points in the
+/// entrance x >= L_pp - L_E the dynamic factor multiplies the amplitude and the static rise is given) [R815 ch.11.5].
+std::string relative_motions_csv(const Results& r);
 /// Phase [deg] in (-180, 180] of a complex amplitude; 0 when |v| <= 1e-12 amplitude_scale.
 double phase_deg(std::complex<double> v, double amplitude_scale);
 /// |v|, or 0 when it is at round-off level (<= 1e-12 amplitude_scale): noise is never printed,

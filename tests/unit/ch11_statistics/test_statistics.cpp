@@ -14,6 +14,7 @@
 #include "ch10_wave_spectra/ch10_wave_spectra.hpp"
 #include "ch11_statistics/ch11_statistics.hpp"
 #include "core/constants.hpp"
+#include "core/dof.hpp"
 
 using namespace seastrip;
 
@@ -267,4 +268,41 @@ TEST_CASE("ch11: the run table has one entry per sea state, response and heading
   CHECK(st.responses[2].response == "double");
   CHECK(st.responses[2].stats.significant_amplitude ==
         doctest::Approx(2.0 * st.responses[0].stats.significant_amplitude).epsilon(1e-12));
+}
+
+TEST_CASE("ch11: statistics are found by typed key and indices; a missing one throws, naming it (issue 19 item 5)") {
+  // guards issue 19 item 5: the report found a response by its name and by == on the speed and
+  // heading in [m/s] and [rad], and printed 0 without a word when the lookup missed.
+  ch11::Statistics st;
+  ch11::StatisticsEntry e;
+  e.sea_state = 0;
+  e.speed = 1;
+  e.heading = 2;
+  e.key = ch11::ResponseKey::of_point(ch11::ResponseKey::Kind::point_acceleration, 0, 1);
+  e.stats.significant_amplitude = 0.25;
+  st.responses.push_back(e);
+  e.key = ch11::ResponseKey::of_motion(Dof::heave);
+  e.stats.significant_amplitude = 1.5;
+  st.responses.push_back(e);
+  CHECK(st.at(0, 1, 2, ch11::ResponseKey::of_motion(Dof::heave)).stats.significant_amplitude == 1.5);
+  CHECK(st.at(0, 1, 2, ch11::ResponseKey::of_point(ch11::ResponseKey::Kind::point_acceleration, 0, 1))
+            .stats.significant_amplitude == 0.25);
+  CHECK(st.has(0, 1));
+  CHECK(!st.has(0, 0));
+  auto message = [&](std::size_t sea, std::size_t v, std::size_t h, const ch11::ResponseKey& k) -> std::string {
+    try {
+      (void)st.at(sea, v, h, k);
+    } catch (const ch11::MissingStatistic& x) {
+      return x.what();
+    }
+    return "no exception";
+  };
+  // another axis of the same point, another DOF, its velocity, another heading: all missing
+  CHECK(message(0, 1, 2, ch11::ResponseKey::of_point(ch11::ResponseKey::Kind::point_acceleration, 0, 2))
+            .find("point 1 z_acceleration in sea state 1 at speed 2 and heading 3") != std::string::npos);
+  CHECK(message(0, 1, 2, ch11::ResponseKey::of_motion(Dof::pitch)).find("no statistics of pitch") != std::string::npos);
+  CHECK(message(0, 1, 2, ch11::ResponseKey::of_motion(Dof::heave, 1)).find("heave_velocity") != std::string::npos);
+  CHECK(message(0, 1, 0, ch11::ResponseKey::of_motion(Dof::heave)).find("heading 1") != std::string::npos);
+  CHECK(message(0, 1, 2, ch11::ResponseKey::of_load(3, ch08::Component::torsion)).find("cut 4 torsion") !=
+        std::string::npos);
 }

@@ -12,7 +12,10 @@
 #include <vector>
 #include <unistd.h>
 
+#include <fmt/format.h>
+
 #include "core/constants.hpp"
+#include "core/dof.hpp"
 #include "core/error.hpp"
 #include "deck/parse.hpp"
 #include "pipeline.hpp"
@@ -476,4 +479,102 @@ TEST_CASE("plots: zero responses not drawn, colour-blind-safe colours, readable 
     ++rows;
   }
   CHECK(rows == 5);
+}
+
+TEST_CASE("plots: the response spectra drawn are ch.11's, whose trapezoid is the printed m0 (issue 19 item 6)") {
+  // guards issue 19 item 6: report/plots.cpp built its own response spectra (and, before issue 17,
+  // other ones than ch.11 integrated); now ch.11 returns them (SpectrumRecord::density) and the plot
+  // data are those numbers, formatted ("{:.8g}": 1e-7 relative), found by the speed and heading
+  // indices of the record (not by comparing doubles). Long-crested sea: the trapezoid of the density on
+  // its nodes is m0 of the same statistics entry to rounding (1e-12 relative).
+  deck::Deck d;
+  const Results r = run(barge_text("SPEEDS MS 0 2\n", "SPECTRUM north_sea JONSWAP 3 9\n"), d);
+  report::ReportOptions opt;
+  opt.deck_name = "barge";
+  const auto files = report::render_plots(r, opt);
+  REQUIRE(r.statistics.spectra.size() == 2 * 3);  // 1 sea state x 2 speeds x 3 headings
+  for (const auto& rec : r.statistics.spectra) {
+    const std::string stem = fmt::format("response_spectra_sea{}_v{}_h{}", rec.sea_state + 1, rec.speed + 1, rec.heading + 1);
+    INFO(stem);
+    CHECK(rec.speed_ms == r.conditions.speeds.speeds_ms[rec.speed]);
+    CHECK(rec.heading_rad == r.conditions.headings.headings_rad[rec.heading]);
+    std::istringstream in(content(files, stem + ".dat"));
+    std::string line;
+    std::size_t k = 0;
+    while (std::getline(in, line)) {
+      if (line.empty() || line[0] == '#') continue;
+      std::istringstream row(line);
+      double om = 0.0, s_zeta = 0.0;
+      row >> om >> s_zeta;
+      REQUIRE(k < rec.density[0].omegas.size());
+      CHECK(om == doctest::Approx(rec.density[0].omegas[k]).epsilon(1e-7));
+      for (Dof dof : all_dofs) {
+        double v = 0.0;
+        row >> v;
+        const double c = is_rotation(dof) ? rad_to_deg(1.0) * rad_to_deg(1.0) : 1.0;
+        CHECK(v == doctest::Approx(c * rec.density[static_cast<std::size_t>(idx(dof))].density[k]).epsilon(1e-7));
+      }
+      ++k;
+    }
+    CHECK(k == rec.density[0].omegas.size());
+    for (Dof dof : {Dof::heave, Dof::pitch}) {
+      const auto& sp = rec.density[static_cast<std::size_t>(idx(dof))];
+      double m0 = 0.0;
+      for (std::size_t i = 1; i < sp.omegas.size(); ++i)
+        m0 += 0.5 * (sp.density[i] + sp.density[i - 1]) * (sp.omegas[i] - sp.omegas[i - 1]);
+      const auto& e = r.statistics.at(rec.sea_state, rec.speed, rec.heading, ch11::ResponseKey::of_motion(dof));
+      CHECK(m0 == doctest::Approx(e.stats.moments.m0).epsilon(1e-12));
+    }
+  }
+}
+
+TEST_CASE("report: relative_motions.csv prints ch.11's swell-up, the one its green-water statistics use (issue 19 item 6)") {
+  // guards issue 19 item 6: the writer worked out the length of entrance and Tasaki's swell-up itself
+  // (and the pipeline again for ch.11). A barge whose last station (x = 100 m) is half as broad: the
+  // length of entrance L_E = 100 - 90 = 10 m (98 % of the largest breadth, B = 20 m, is reached at
+  // x = 90 m). At the point in it the static swell-up is C_static (B/L_E) V^2/g [Tasaki 1963], by hand
+  // here; the midship point gets none, and its amplitude is not multiplied by C_dynamic.
+  std::string text = barge_text("SPEEDS MS 0 2\n",
+                                "SPECTRUM north_sea JONSWAP 3 9\nSWELL_UP 0.375 1.25\nPOINT bow 95 0 7\nPOINT mid 50 0 7\n");
+  const std::string last = "STATION 100 0 0 10 0 10 5 10 8\n";
+  REQUIRE(text.find(last) != std::string::npos);
+  text.replace(text.find(last), last.size(), "STATION 100 0 0 5 0 5 5 5 8\n");
+  deck::Deck d;
+  const Results r = run(text, d);
+  const ch11::PointSwellUp& sw = r.swell_up;
+  CHECK(sw.entrance_length == doctest::Approx(10.0));
+  REQUIRE(sw.in_entrance.size() == 2);
+  CHECK(sw.in_entrance[0]);
+  CHECK(!sw.in_entrance[1]);
+  const double by_hand = 0.375 * (20.0 / 10.0) * 2.0 * 2.0 / r.ship.g;  // [m] at V = 2 m/s
+  CHECK(sw.static_rise[0][1] == doctest::Approx(by_hand).epsilon(1e-12));
+  CHECK(sw.static_rise[0][0] == 0.0);  // V = 0
+  CHECK(sw.static_rise[1][1] == 0.0);  // outside the entrance
+  CHECK(sw.dynamic_factor[0] == 1.25);
+  CHECK(sw.dynamic_factor[1] == 1.0);
+  // what the csv prints, row by row (point, speed, ..., amplitude, ..., amplitude_swell_up, static_swell_up)
+  std::istringstream in(report::relative_motions_csv(r));
+  std::string line;
+  std::getline(in, line);  // header
+  int rows = 0;
+  while (std::getline(in, line)) {
+    std::vector<std::string> f;
+    std::stringstream ss(line);
+    for (std::string c; std::getline(ss, c, ',');) f.push_back(c);
+    REQUIRE(f.size() == 10);
+    const std::size_t p = f[0] == "bow" ? 0 : 1, s = std::stod(f[1]) > 0.0 ? 1 : 0;
+    // csv_number prints 10 significant digits
+    CHECK(std::stod(f[9]) == doctest::Approx(sw.static_rise[p][s]).epsilon(1e-9));
+    CHECK(std::stod(f[8]) == doctest::Approx(sw.dynamic_factor[p] * std::stod(f[5])).epsilon(1e-9));
+    ++rows;
+  }
+  CHECK(rows == 2 * 2 * 3 * 5);
+  // the green-water events at the bow: freeboard 2 m less the same static swell-up
+  bool seen = false;
+  for (const auto& ev : r.statistics.events)
+    if (ev.point == "bow" && ev.speed == 1) {
+      CHECK(ev.level == doctest::Approx(2.0 - by_hand).epsilon(1e-12));
+      seen = true;
+    }
+  CHECK(seen);
 }
