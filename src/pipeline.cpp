@@ -253,6 +253,7 @@ Results run_case(const deck::Deck& deck, Diagnostics& diag, const RunOptions& op
   std::vector<ch07::PointOfInterest> points;                                // ch.7.2-7.3 (deck: POINT)
   for (const auto& p : deck.points) points.push_back({p.name, p.x, p.y, p.z});
   ch07::PointMotions point_motions = ch07::point_motions(ship, rao, points);
+  ch07::MotionSummary motion_summary = ch07::summarise(rao, coefficients, ship.lpp);
   ch11::PointSwellUp swell_up =                                              // ch.11.5 swell-up at the points
       ch11::point_swell_up(ship, conditions.speeds.speeds_ms, points, {deck.swell_up.value[0], deck.swell_up.value[1]});
   clock.lap("ch.7 motions");
@@ -301,7 +302,7 @@ Results run_case(const deck::Deck& deck, Diagnostics& diag, const RunOptions& op
   clock.lap("ch.11 statistics");
   return Results{std::move(ship),         std::move(conditions), std::move(lewis),
                  std::move(sections_2d),  std::move(viscous), std::move(coefficients), std::move(wave_loads),
-                 std::move(rao),          std::move(point_motions), std::move(added_resistance),
+                 std::move(rao),          std::move(point_motions), std::move(motion_summary), std::move(added_resistance),
                  std::move(spectra),      std::move(statistics), std::move(structural_loads), std::move(swell_up)};
 }
 

@@ -30,6 +30,7 @@ struct Results {
   ch06::WaveLoads wave_loads;                // ch.6
   ch07::Rao rao;                             // ch.7.1
   ch07::PointMotions point_motions;          // ch.7.2-7.3
+  ch07::MotionSummary motion_summary;        // ch.7.1 peaks and natural periods (the report's summary)
   ch09::AddedResistance added_resistance;    // ch.9 (added resistance)
   std::vector<ch10::WaveSpectrum> spectra;   // ch.10 (one per SPECTRUM card)
   ch11::Statistics statistics;               // ch.11 (empty without SPECTRUM cards)

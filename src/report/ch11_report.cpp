@@ -107,7 +107,7 @@ std::string band_part(const Results& r) {
       " autopilot, propeller), so the band is LEFT OUT of the moments and response spectra of surge, sway{}, their\n"
       " velocities and x, y at the points (accelerations keep it: omega_e^2 |H| stays bounded). Heave, roll and\n"
       " pitch keep it{}.\n",
-      ch07::low_encounter_limit(r.coefficients.omega_e_floor), r.coefficients.omega_e_floor,
+      r.rao.band_limit, r.coefficients.omega_e_floor,
       ch07::low_encounter_period, ch07::low_encounter_period, ck ? "" : ", yaw",
       ck ? ", and so does yaw (held by COURSE_KEEPING)" : "");
   if (!omitted.empty()) {
@@ -227,7 +227,7 @@ std::string ch11_part(const Results& r) {
       "{}"
       " Velocities and accelerations of G and the structural loads at the cuts: statistics.csv only.\n",
       ch11::n_fine, r.rao.course_keeping.active() ? "Surge and sway" : "Surge, sway and yaw",
-      ch07::low_encounter_limit(r.coefficients.omega_e_floor),
+      r.rao.band_limit,
       r.statistics.roll.empty()
           ? ""
           : " Roll damping linearised per sea state at the significant roll amplitude (table below): all motions\n"

@@ -45,7 +45,7 @@ void write_atomically(const std::filesystem::path& dir, const std::vector<Output
 std::string banner(const Results& r, const deck::Deck& deck, const ReportOptions& options);
 /// Conventions and the run's options that change what the numbers mean (low-encounter band, course keeping).
 std::string conventions_block(const Results& r);
-/// The summary (ch.7 peaks and natural periods, computed by ch07::summarise), first after the contents.
+/// The summary (ch.7 peaks and natural periods, Results::motion_summary of ch07::summarise), first after the contents.
 std::string summary_part(const Results& r);
 std::string echo_part(const deck::Deck& deck);
 std::string ch02_part(const Results& r);

@@ -1,6 +1,6 @@
 // report/summary_report.cpp — the summary at the head of the report (issue 18 item 8): per speed the
 // natural periods of heave, pitch and roll, and per heading the peak of each transfer function.
-// The numbers are ch07::summarise's; this file only formats them.
+// The numbers are ch07::summarise's (Results::motion_summary); this file only formats them.
 #include <fmt/format.h>
 
 #include "ch07_motions/ch07_motions.hpp"
@@ -19,7 +19,7 @@ std::string period_text(const ch07::NaturalPeriod& p) {
 }  // namespace
 
 std::string summary_part(const Results& r) {
-  const ch07::MotionSummary sm = ch07::summarise(r.rao, r.coefficients, r.ship.lpp);
+  const ch07::MotionSummary& sm = r.motion_summary;
   std::string out = "\n SUMMARY OF THE TRANSFER FUNCTIONS (report 815, ch.7; details in part 7)\n";
   out += " Peak: the largest amplitude over the run's wave frequencies, per unit wave amplitude; ROLL, PITCH,\n"
          " YAW per wave slope k zeta_a [rad/rad] as in part 7. 'end' = at the first or last frequency (the\n"
