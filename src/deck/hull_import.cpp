@@ -1,4 +1,4 @@
-// deck/hull_import.cpp — XYZ point tables and PDStrip-style section files -> StationCard values.
+// deck/hull_import.cpp — XYZ point tables and PDStrip section offset files -> StationCard values.
 #include "deck/hull_import.hpp"
 
 #include <algorithm>
@@ -153,117 +153,314 @@ std::vector<StationCard> read_xyz(Reader& r) {
   return stations;
 }
 
-bool parse_flag(const std::string& s, bool& v) {
-  std::string u;
-  for (char ch : s) u += static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
-  if (u == "T" || u == "TRUE" || u == ".TRUE." || u == "Y" || u == "YES" || u == "1") {
-    v = true;
-    return true;
+/// Fortran list-directed input as PDStrip's reader sees it (READ(9,*)): values separated by blanks,
+/// tabs or commas, "r*c" for r copies of c; each READ statement starts at a new record (line) and
+/// reads as many lines as it needs, and what is left of its last line is skipped.
+struct ListDirected {
+  explicit ListDirected(Reader& reader) : r(reader) {}
+  Reader& r;
+  std::size_t line = 0;  ///< current record
+  std::size_t tok = 0;   ///< next token on it
+  std::size_t repeat_left = 0;  ///< copies still to hand out of an "r*c" token
+  HullToken repeated;
+  const HullToken* last = nullptr;  ///< the last token handed out
+  bool left_over_warned = false;
+
+  /// The next value of the current statement, or nullptr at the end of the file.
+  const HullToken* next() {
+    if (repeat_left > 0) {
+      --repeat_left;
+      return last = &repeated;
+    }
+    while (line < r.lines.tokens.size() && tok >= r.lines.tokens[line].size()) {
+      ++line;
+      tok = 0;
+    }
+    if (line >= r.lines.tokens.size()) return nullptr;
+    const HullToken& t = r.lines.tokens[line][tok++];
+    const auto star = t.text.find('*');
+    if (star != std::string::npos && star > 0 &&
+        std::all_of(t.text.begin(), t.text.begin() + static_cast<std::ptrdiff_t>(star),
+                    [](char ch) { return std::isdigit(static_cast<unsigned char>(ch)) != 0; })) {
+      const std::size_t n = std::stoul(t.text.substr(0, std::min<std::size_t>(star, 9)));
+      if (n >= 1 && star + 1 < t.text.size()) {  // "r*c"; "r*" (null values) is left to the number check
+        repeated = t;
+        repeated.text = t.text.substr(star + 1);
+        repeat_left = n - 1;
+        return last = &repeated;
+      }
+    }
+    return last = &t;
   }
-  if (u == "F" || u == "FALSE" || u == ".FALSE." || u == "N" || u == "NO" || u == "0") {
-    v = false;
-    return true;
+  /// End of a READ statement: the rest of its last line is skipped (as Fortran does); a warning
+  /// names the first value skipped, once per file.
+  void end_statement() {
+    if (repeat_left > 0 || (line < r.lines.tokens.size() && tok > 0 && tok < r.lines.tokens[line].size())) {
+      if (!left_over_warned) {
+        const HullToken& t = repeat_left > 0 ? repeated : r.lines.tokens[line][tok];
+        r.diag.warning(t.loc,
+                       fmt::format("\"{}\" and the rest of this line are skipped: PDStrip's reader starts every "
+                                   "record (the first line, each section's header, its y and z lists) on a new "
+                                   "line", t.text),
+                       r.lines.text[t.line], static_cast<int>(std::max<std::size_t>(1, t.text.size())));
+        left_over_warned = true;
+      }
+    }
+    repeat_left = 0;
+    if (line < r.lines.tokens.size() && tok > 0) {
+      ++line;
+      tok = 0;
+    }
   }
-  return false;
+};
+
+/// A Fortran REAL: also with a D exponent (1.5D0).
+bool fortran_real(const HullToken& t, double& v) {
+  std::string s = t.text;
+  for (char& ch : s)
+    if (ch == 'd' || ch == 'D') ch = 'e';
+  return parse_number(s, v) && std::isfinite(v);
 }
 
-std::vector<StationCard> read_pdstrip(Reader& r, HullZ z_direction) {
-  // the value tokens of the whole file in order
-  std::vector<const HullToken*> toks;
-  for (const auto& line : r.lines.tokens)
-    for (const auto& t : line) toks.push_back(&t);
-  if (toks.size() < 2) {
-    r.diag.error(SourceLoc{r.file, toks.empty() ? 0 : 1, 0},
-                 std::string("a PDSTRIP file starts with the number of sections and the symmetry flag"));
+/// A Fortran LOGICAL as list-directed input takes it: an optional '.', then T or F, then anything.
+bool fortran_logical(const std::string& s, bool& v) {
+  std::size_t i = s.empty() || s[0] != '.' ? 0 : 1;
+  if (i >= s.size()) return false;
+  const char ch = static_cast<char>(std::toupper(static_cast<unsigned char>(s[i])));
+  if (ch != 'T' && ch != 'F') return false;
+  v = ch == 'T';
+  return true;
+}
+
+/// Distance from point (y, z) to the polyline pts [m].
+double distance_to_polyline(double y, double z, const std::vector<RawPoint>& pts) {
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
+    const double ay = pts[i].y, az = pts[i].z, by = pts[i + 1].y, bz = pts[i + 1].z;
+    const double dy = by - ay, dz = bz - az, len2 = dy * dy + dz * dz;
+    const double t = len2 > 0.0 ? std::clamp(((y - ay) * dy + (z - az) * dz) / len2, 0.0, 1.0) : 0.0;
+    best = std::min(best, std::hypot(y - (ay + t * dy), z - (az + t * dz)));
+  }
+  if (pts.size() == 1) best = std::hypot(y - pts[0].y, z - pts[0].z);
+  return best;
+}
+
+/// PDStrip's section offset file (PDStrip manual, "Input data contained in the section offset
+/// file"; pdstrip.f90, the reading of unit 9), read as PDStrip reads it:
+///   record 1:            nse sym tg       number of sections, symmetry flag (T/F), reference draught
+///   then per section:    x nof ngap [gap(1..ngap)]
+///                        y(1..nof)        all y values of the section
+///                        z(1..nof)        then all z values (this record follows the y values directly)
+/// in PDStrip's input axes: x forward, y to port, z upward, origin K anywhere (PDStrip recommends the
+/// keel at the midship section). sym = T: half sections from the centre line (y(1) = 0) up to the
+/// waterline on port; sym = F: full sections from the waterline on starboard round the keel to the
+/// waterline on port. seastrip's hulls are symmetric: of a full section the port half is taken
+/// (from its centre-line crossing) and a warning names a section whose halves differ.
+/// x_deck = x + x_shift (default: the aftmost section at the AP); z_deck = z - z_min (the deepest
+/// point on the base line).
+std::vector<StationCard> read_pdstrip(Reader& r, const HullImportOptions& options) {
+  ListDirected in(r);
+  auto at_end = [&](const std::string& what) {
+    const int l = static_cast<int>(r.lines.text.size());
+    r.diag.error(SourceLoc{r.file, in.last != nullptr ? in.last->loc.line : l, 0},
+                 fmt::format("the PDSTRIP file ends where {} was expected", what));
+  };
+  auto integer = [&](const HullToken& t, const char* what, double lo, double hi, double& v) {
+    if (!fortran_real(t, v) || v != std::floor(v) || t.text.find_first_of(".eEdD") != std::string::npos) {
+      r.error(t, fmt::format("{} must be a whole number; found \"{}\"", what, t.text));
+      return false;
+    }
+    if (v < lo || v > hi) {
+      r.error(t, fmt::format("{} must be {} to {}; found {}", what, lo, hi, t.text));
+      return false;
+    }
+    return true;
+  };
+  // record 1: nse sym tg
+  const HullToken* t_nse = in.next();
+  const HullToken* t_sym = t_nse != nullptr ? in.next() : nullptr;
+  const HullToken* t_tg = t_sym != nullptr ? in.next() : nullptr;
+  if (t_tg == nullptr) {
+    at_end("the first record \"nse sym tg\" (number of sections, symmetry flag T|F, reference draught [m])");
     return {};
   }
-  const HullToken& first = *toks[0];
-  if (r.lines.tokens[first.line].size() != 2) {
-    const auto& l = r.lines.tokens[first.line];
-    r.error(l.size() > 2 ? l[2] : l.back(),
-            fmt::format("the first line holds 2 values (number of sections, symmetry flag T|F); got {}", l.size()));
+  double nse_v = 0.0, tg = 0.0;
+  bool sym = true;
+  if (!integer(*t_nse, "the number of sections nse", 1, 100000, nse_v)) return {};
+  if (!fortran_logical(t_sym->text, sym)) {
+    r.error(*t_sym, fmt::format("the symmetry flag sym must be a Fortran logical, T or F (.TRUE. or .FALSE.); "
+                                "found \"{}\"", t_sym->text));
     return {};
   }
-  double n_sections_v = 0.0;
-  if (!r.number(first, "number of sections", n_sections_v)) return {};
-  if (n_sections_v < 1.0 || n_sections_v != std::floor(n_sections_v) || n_sections_v > 100000.0) {
-    r.error(first, fmt::format("the number of sections must be a whole number >= 1; found {}", first.text));
+  if (!fortran_real(*t_tg, tg)) {
+    r.error(*t_tg, fmt::format("the reference draught tg must be a number [m]; found \"{}\" (the first record "
+                               "is \"nse sym tg\")", t_tg->text));
     return {};
   }
-  bool symmetric = true;
-  if (!parse_flag(toks[1]->text, symmetric)) {
-    r.error(*toks[1], fmt::format("the symmetry flag must be T or F (also Y/N, 1/0); found \"{}\"", toks[1]->text));
+  if (!(tg > 0.0)) {
+    r.error(*t_tg, fmt::format("the reference draught tg must be > 0 m; found {} (the first record is "
+                               "\"nse sym tg\")", t_tg->text));
     return {};
   }
-  (void)symmetric;  // both: |y| is taken (seastrip hulls are symmetric); kept for the file's layout
-  const auto n_sections = static_cast<std::size_t>(n_sections_v);
-  std::size_t k = 2;
+  in.end_statement();
+  const auto n_sections = static_cast<std::size_t>(nse_v);
   std::vector<StationCard> stations;
   std::vector<std::vector<RawPoint>> raw;
-  bool ok = true;
   for (std::size_t s = 0; s < n_sections; ++s) {
-    if (k + 1 >= toks.size()) {
-      r.diag.error(SourceLoc{r.file, static_cast<int>(r.lines.text.size()), 0},
-                   fmt::format("the file ends after {} of {} sections (each section: x, number of points n, "
-                               "then n pairs y z)", s, n_sections));
+    const std::string which = fmt::format("section {} of {}", s + 1, n_sections);
+    // x nof ngap gap(1..ngap)
+    const HullToken* tx = in.next();
+    const HullToken* tn = tx != nullptr ? in.next() : nullptr;
+    const HullToken* tgap = tn != nullptr ? in.next() : nullptr;
+    if (tgap == nullptr) {
+      at_end(fmt::format("the header \"x nof ngap\" of {}", which));
       return {};
     }
-    const HullToken& tx = *toks[k];
-    const HullToken& tn = *toks[k + 1];
     StationCard st;
-    st.loc = SourceLoc{tx.loc.file, tx.loc.line, tx.loc.column};
-    double n_v = 0.0;
-    if (!r.number(tx, "section position x", st.x) || !r.number(tn, "number of points", n_v)) return {};
-    if (n_v < 1.0 || n_v != std::floor(n_v) || n_v > 100000.0) {
-      r.error(tn, fmt::format("section {} (x = {}): the number of points must be a whole number >= 1; found {}", s + 1, tx.text, tn.text));
+    st.loc = tx->loc;
+    double nof_v = 0.0, ngap_v = 0.0;
+    if (!fortran_real(*tx, st.x)) {
+      r.error(*tx, fmt::format("{}: the section position x must be a number [m]; found \"{}\"", which, tx->text));
       return {};
     }
-    const auto n = static_cast<std::size_t>(n_v);
-    k += 2;
-    std::vector<RawPoint> pts;
-    for (std::size_t i = 0; i < n; ++i) {
-      if (k + 1 >= toks.size()) {
-        const HullToken& last = *toks.back();
-        r.error(last, fmt::format("section {} (x = {}) announces {} points but the file ends after {}", s + 1, tx.text, n, i));
+    if (!integer(*tn, fmt::format("{}: the number of offset points nof", which).c_str(), 2, 100000, nof_v) ||
+        !integer(*tgap, fmt::format("{}: the number of gaps ngap", which).c_str(), 0, 100000, ngap_v))
+      return {};
+    for (std::size_t g = 0; g < static_cast<std::size_t>(ngap_v); ++g)
+      if (in.next() == nullptr) {
+        at_end(fmt::format("gap {} of {}", g + 1, which));
         return {};
       }
-      RawPoint p;
+    if (ngap_v > 0) {
+      r.error(*tgap, fmt::format("{} (x = {}): ngap = {}: sections of several separate parts (gaps in the contour) "
+                                 "are not supported by strip theory with one contour per section",
+                                 which, tx->text, tgap->text));
+      return {};
+    }
+    in.end_statement();
+    // y(1..nof), z(1..nof)
+    const auto nof = static_cast<std::size_t>(nof_v);
+    std::vector<RawPoint> pts(nof);
+    bool ok = true;
+    for (std::size_t i = 0; i < 2 * nof; ++i) {
+      const HullToken* t = in.next();
+      if (t == nullptr) {
+        at_end(fmt::format("{}({}) of {} (x = {}; nof = {}: {} y values, then {} z values)", i < nof ? "y" : "z",
+                           i % nof + 1, which, tx->text, nof, nof, nof));
+        return {};
+      }
+      double v = 0.0;
+      if (!fortran_real(*t, v)) {
+        r.error(*t, fmt::format("{} (x = {}): {}({}) must be a number [m]; found \"{}\"", which, tx->text,
+                                i < nof ? "y" : "z", i % nof + 1, t->text));
+        ok = false;
+        continue;
+      }
+      RawPoint& p = pts[i % nof];
       p.x = st.x;
-      p.loc = toks[k]->loc;
-      const bool oky = r.number(*toks[k], "half-breadth y", p.y);
-      const bool okz = r.number(*toks[k + 1], "height z", p.z);
-      ok = ok && oky && okz;
-      pts.push_back(p);
-      k += 2;
+      if (i < nof) {
+        p.y = v;
+        p.loc = t->loc;
+      } else {
+        p.z = v;
+      }
+    }
+    in.end_statement();
+    if (!ok) return {};
+    if (sym) {
+      if (pts.front().y != 0.0) {
+        r.error(*tx, fmt::format("{} (x = {}): sym = T (half sections): the first point must lie on the centre "
+                                 "line, y(1) = 0; found y(1) = {}", which, tx->text, pts.front().y));
+        return {};
+      }
+      for (const auto& p : pts)
+        if (p.y < 0.0) {
+          r.diag.error(p.loc, fmt::format("{} (x = {}): sym = T (half sections on port): y must be >= 0; found {}",
+                                          which, tx->text, p.y));
+          return {};
+        }
+    } else {
+      // full section, starboard (y < 0) to port (y > 0): the port half from the centre-line crossing
+      std::size_t last_starboard = nof;
+      for (std::size_t i = 0; i < nof; ++i)
+        if (pts[i].y < 0.0) last_starboard = i;
+      if (last_starboard == nof || last_starboard + 1 == nof || pts.front().y >= 0.0 || pts.back().y <= 0.0) {
+        r.error(*tx, fmt::format("{} (x = {}): sym = F (full sections): the points run from the waterline on "
+                                 "starboard (y < 0) round the keel to the waterline on port (y > 0); found y(1) = "
+                                 "{}, y({}) = {}", which, tx->text, pts.front().y, nof, pts.back().y));
+        return {};
+      }
+      std::vector<RawPoint> port(pts.begin() + static_cast<std::ptrdiff_t>(last_starboard + 1), pts.end());
+      const RawPoint& a = pts[last_starboard];
+      const RawPoint& b = port.front();
+      if (b.y > 0.0) {  // no point on the centre line: the crossing, interpolated
+        RawPoint c = b;
+        c.y = 0.0;
+        c.z = a.z + (b.z - a.z) * (0.0 - a.y) / (b.y - a.y);
+        port.insert(port.begin(), c);
+      }
+      std::vector<RawPoint> starboard(pts.begin(), pts.begin() + static_cast<std::ptrdiff_t>(last_starboard + 1));
+      double half_breadth = 0.0, worst = 0.0;
+      for (const auto& p : port) half_breadth = std::max(half_breadth, p.y);
+      for (const auto& p : starboard) worst = std::max(worst, distance_to_polyline(-p.y, p.z, port));
+      // 0.5 % of the half-breadth, at least 1 mm: differences of drawing accuracy pass silently
+      if (worst > std::max(1e-3, 5e-3 * half_breadth))
+        r.diag.warning(tx->loc, fmt::format("{} (x = {}): the starboard half differs from the port half by up to "
+                                            "{:.3g} m; seastrip's hulls are symmetric: the port half is used",
+                                            which, tx->text, worst),
+                       r.lines.text[tx->line], static_cast<int>(tx->text.size()));
+      pts = std::move(port);
     }
     stations.push_back(std::move(st));
     raw.push_back(std::move(pts));
   }
-  if (k < toks.size()) {
-    r.error(*toks[k], fmt::format("unexpected \"{}\" after the last of {} sections (a wrong number of points?)", toks[k]->text, n_sections));
-    return {};
+  if (const HullToken* extra = in.next(); extra != nullptr)
+    r.diag.warning(extra->loc,
+                   fmt::format("\"{}\" and what follows the last of the {} sections is not read (PDStrip does not "
+                               "read it either; is nse right?)", extra->text, n_sections),
+                   r.lines.text[extra->line], static_cast<int>(extra->text.size()));
+  // x: the deck's x is forward of the AP; PDStrip's origin is anywhere along the ship
+  double x_shift = 0.0;
+  if (options.x_shift) {
+    x_shift = *options.x_shift;
+  } else {
+    double x_aft = stations.front().x;
+    for (const auto& st : stations) x_aft = std::min(x_aft, st.x);
+    x_shift = -x_aft;
   }
-  if (!ok) return {};
-  if (z_direction == HullZ::down) {
-    double z_max = -std::numeric_limits<double>::infinity();
-    for (const auto& pts : raw)
-      for (const auto& p : pts) z_max = std::max(z_max, p.z);
-    for (auto& pts : raw)
-      for (auto& p : pts) p.z = z_max - p.z;
+  // z: PDStrip's z is upward from K, which it recommends at the keel; the deepest point of the file is
+  // put on the base line (for K at the keel of an even-keel hull: z unchanged)
+  double z_min = std::numeric_limits<double>::infinity();
+  for (const auto& pts : raw)
+    for (const auto& p : pts) z_min = std::min(z_min, p.z);
+  for (auto& pts : raw)
+    for (auto& p : pts) p.z -= z_min;
+  for (std::size_t s = 0; s < stations.size(); ++s) {
+    stations[s].x += x_shift;
+    // the file's order is the contour's order (keel to waterline); only repeated points are dropped
+    std::vector<OffsetPoint> out;
+    for (const auto& p : raw[s]) {
+      if (!out.empty() && std::abs(out.back().y - p.y) <= 1e-9 * (1.0 + std::abs(p.y)) &&
+          std::abs(out.back().z - p.z) <= 1e-9 * (1.0 + std::abs(p.z)))
+        continue;
+      out.push_back(OffsetPoint{p.y, p.z, p.loc});
+    }
+    stations[s].points = std::move(out);
   }
-  for (std::size_t s = 0; s < stations.size(); ++s) stations[s].points = keel_upward(std::move(raw[s]));
   return stations;
 }
 
 }  // namespace
 
 std::vector<StationCard> import_hull(const std::string& file, const std::string& text, HullFormat format,
-                                     HullZ z_direction, Diagnostics& diag) {
+                                     const HullImportOptions& options, Diagnostics& diag) {
   const Lines lines = split(file, text);
   Reader r{file, lines, diag};
   if (format == HullFormat::xyz) {
     auto st = read_xyz(r);
-    if (z_direction == HullZ::down) {
+    if (options.x_shift)
+      for (auto& s : st) s.x += *options.x_shift;
+    if (options.z == HullZ::down) {
       double z_max = -std::numeric_limits<double>::infinity();
       for (const auto& s : st)
         for (const auto& p : s.points) z_max = std::max(z_max, p.z);
@@ -275,7 +472,7 @@ std::vector<StationCard> import_hull(const std::string& file, const std::string&
     }
     return st;
   }
-  return read_pdstrip(r, z_direction);
+  return read_pdstrip(r, options);
 }
 
 }  // namespace seastrip::deck

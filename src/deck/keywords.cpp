@@ -748,10 +748,10 @@ void on_torsion_axis(const Card& card, ParseContext& c) {
 // ---- end ch.8 cards ----
 // ---- HULL_FILE (hull import, deck/hull_import.hpp) ----
 void on_hull_file(const Card& card, ParseContext& c) {
-  if (card.values.size() < 2 || card.values.size() > 3) {
+  if (card.values.size() < 2 || card.values.size() > 5) {
     c.diag.error(card.keyword.loc,
                  fmt::format("HULL_FILE expects a format (XYZ or PDSTRIP), a file name and optionally Z_UP or "
-                             "Z_DOWN; got {} value{}",
+                             "Z_DOWN and X_SHIFT <dx>; got {} value{}",
                              card.values.size(), card.values.size() == 1 ? "" : "s"),
                  c.cards.text_of(card.keyword), width(card.keyword));
     return;
@@ -761,14 +761,25 @@ void on_hull_file(const Card& card, ParseContext& c) {
     error_at(c, card.values[0], fmt::format("HULL_FILE: format must be XYZ or PDSTRIP; found \"{}\"", card.values[0].text));
     return;
   }
-  HullZ z = HullZ::up;
-  if (card.values.size() == 3) {
-    const std::string zs = lower(card.values[2].text);
-    if (zs == "z_down") {
-      z = HullZ::down;
-    } else if (zs != "z_up") {
-      error_at(c, card.values[2], fmt::format("HULL_FILE: third value must be Z_UP or Z_DOWN; found \"{}\"",
-                                              card.values[2].text));
+  HullImportOptions options;
+  for (std::size_t i = 2; i < card.values.size(); ++i) {
+    const std::string w = lower(card.values[i].text);
+    if (w == "x_shift") {  // x_deck = x_file + dx (issue 18 item 1)
+      double dx = 0.0;
+      if (i + 1 >= card.values.size()) {
+        error_at(c, card.values[i], "HULL_FILE: X_SHIFT expects a length dx [m] (x forward of the AP = x in the file + dx)");
+        return;
+      }
+      if (!number(c, card, card.values[++i], "X_SHIFT dx [m]", dx)) return;
+      options.x_shift = dx;
+    } else if (w == "z_down" && f == "pdstrip") {
+      error_at(c, card.values[i], "HULL_FILE: Z_DOWN does not apply to PDSTRIP: PDStrip's input axes have z upward");
+      return;
+    } else if (w == "z_down") {
+      options.z = HullZ::down;
+    } else if (w != "z_up") {
+      error_at(c, card.values[i], fmt::format("HULL_FILE: expected Z_UP, Z_DOWN or X_SHIFT <dx>; found \"{}\"",
+                                              card.values[i].text));
       return;
     }
   }
@@ -789,7 +800,7 @@ void on_hull_file(const Card& card, ParseContext& c) {
   }
   std::ostringstream text;
   text << in.rdbuf();
-  auto stations = import_hull(p.string(), text.str(), f == "xyz" ? HullFormat::xyz : HullFormat::pdstrip, z, c.diag);
+  auto stations = import_hull(p.string(), text.str(), f == "xyz" ? HullFormat::xyz : HullFormat::pdstrip, options, c.diag);
   for (auto& st : stations) c.deck.stations.push_back(std::move(st));
 }
 // ---- end HULL_FILE ----
@@ -853,14 +864,18 @@ constexpr std::array<KeywordSpec, 43> table{{
    "Hydrostatics (2) are always printed and every CSV file is always written. loads also switches the ch.8 "
    "calculation on (shear forces, bending and torsional moments; loads.csv, still_water_loads.csv).",
    false, on_output},
-  {"HULL_FILE", "HULL_FILE <XYZ|PDSTRIP> <file> [Z_UP|Z_DOWN]", "m", "none (STATION cards)", "ch.2",
+  {"HULL_FILE", "HULL_FILE <XYZ|PDSTRIP> <file> [Z_UP|Z_DOWN] [X_SHIFT <dx>]", "m", "none (STATION cards)", "ch.2",
    "The hull offsets from a file instead of STATION cards (relative to the deck's folder). XYZ: one point "
    "\"x y z\" per line (x forward of the AP, y half-breadth on the port side or on both sides: |y| is taken, "
-   "z above the base line), points of equal x form a station. PDSTRIP: a first line \"<n_sections> <T|F>\" "
-   "(number of sections, symmetry flag), then per section \"<x> <n>\" and n pairs \"y z\". Z_UP (default): z "
-   "above the base line; Z_DOWN: z positive downward, the deepest point of the file is put on the base line. "
-   "Points are sorted from the keel upward, stations by x; errors point at the hull file's line and column. "
-   "Not together with STATION cards.", false, on_hull_file},
+   "z above the base line), points of equal x form a station; Z_UP (default): z above the base line; Z_DOWN: "
+   "z positive downward, the deepest point of the file is put on the base line. PDSTRIP: PDStrip's section "
+   "offset file as PDStrip reads it: \"nse sym tg\" (sections, T|F, reference draught), then per section "
+   "\"x nof ngap\", its nof y values, then its nof z values (values may span lines); PDStrip's axes: x "
+   "forward, y to port, z upward (the deepest point is put on the base line); sym T: half sections from y = 0 "
+   "to the waterline on port; sym F: full sections from the starboard to the port waterline (the port half is "
+   "used); no gaps. X_SHIFT dx: x forward of the AP = x in the file + dx (default: XYZ 0; PDSTRIP the aftmost "
+   "section at the AP; a file with its origin at midships: dx = L_pp/2). Errors point at the hull file's line "
+   "and column. Not together with STATION cards.", false, on_hull_file},
   {"INCLUDE", "INCLUDE <file>", "-", "-", "all",
    "Read the cards of another file here (relative to the including file).", true, nullptr},
   // ch.4 onwards.

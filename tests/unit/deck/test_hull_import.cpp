@@ -1,4 +1,4 @@
-// Tests of HULL_FILE (deck/hull_import.cpp): XYZ and PDSTRIP hulls give the native deck's
+// Tests of HULL_FILE (deck/hull_import.cpp): XYZ and PDStrip hulls give the native deck's
 // hydrostatics; bad hull files give errors located in the hull file.
 #include <doctest/doctest.h>
 
@@ -69,41 +69,127 @@ TEST_CASE("hull import: the XYZ table of decks/barge_xyz gives the native barge'
   check_same_hydrostatics(ch02::build_ship(d, diag).hydrostatics, native_barge());
 }
 
-TEST_CASE("hull import: a PDSTRIP file (Z_DOWN, from the waterline) gives the native barge's hydrostatics") {
-  std::string pd = "21 T   # sections, symmetric\n";
+// The PDSTRIP tests write files the way PDStrip's documentation describes its section offset file:
+// "nse sym tg", then per section "x nof ngap", the nof y values, the nof z values; PDStrip's input axes
+// (x forward, y to port, z upward) with the origin K at the keel of the midship section, as PDStrip
+// recommends. Only the submerged part is given (PDStrip's sections end at the waterline), which is all
+// the hydrostatics at the draught see. Guards issue 18 item 1 (the old reader wanted "x n" and n pairs
+// "y z": it refused these files).
+TEST_CASE("hull import: a PDStrip offset file with half sections (sym = T) gives the native barge's hydrostatics") {
+  std::string pd = "21 T 5.0\n";  // 21 sections, symmetric half sections, reference draught 5 m
   for (int i = 0; i <= 20; ++i) {
-    pd += std::to_string(5 * i) + " 4\n";
-    pd += "0 5  10 5\n10 0  10 -3\n";  // z down from the waterline: keel at 5, deck at -3
+    pd += std::to_string(5 * i - 50) + ".0   3 0\n";  // x from K at midships, 3 points, no gaps
+    pd += "0.0 10.0\n 10.0\n";                         // y values (this record spans two lines)
+    pd += "2*0.0 5.0\n";                                // z values: keel, bilge, waterline ("2*" = twice)
   }
-  const fs::path p = scratch("barge_pdstrip.txt");
+  const fs::path p = scratch("barge_pdstrip_half.txt");
   write(p, pd);
   Diagnostics diag;
   const auto d = deck::read_deck_from_text(scratch("pd.dat").string(),
-                                           barge_head() + "HULL_FILE PDSTRIP " + p.string() + " Z_DOWN\n", diag);
+                                           barge_head() + "HULL_FILE PDSTRIP " + p.string() + "\n", diag);
   INFO(diag.render());
   REQUIRE(diag.n_errors() == 0);
+  CHECK(diag.n_warnings() == 0);
   REQUIRE(d.stations.size() == 21);
-  CHECK(d.stations[0].points.front().z == 0.0);
-  CHECK(d.stations[0].points.back().z == 8.0);
+  // default x mapping: the aftmost section at the AP
+  CHECK(d.stations.front().x == 0.0);
+  CHECK(d.stations.back().x == 100.0);
+  REQUIRE(d.stations[0].points.size() == 3);
+  CHECK(d.stations[0].points[0].y == 0.0);
+  CHECK(d.stations[0].points[1].y == 10.0);
+  CHECK(d.stations[0].points[1].z == 0.0);
+  CHECK(d.stations[0].points[2].z == 5.0);
+  CHECK(d.stations[0].loc.line == 2);
+  check_same_hydrostatics(ch02::build_ship(d, diag).hydrostatics, native_barge());
+}
+
+TEST_CASE("hull import: a PDStrip offset file with full sections (sym = F) and X_SHIFT gives the native barge") {
+  // full sections from the waterline on starboard (y < 0) round the keel to the waterline on port;
+  // no point on the centre line (the crossing is interpolated); logical written as .FALSE.
+  std::string pd = "21 .FALSE. 5.0\n";
+  for (int i = 0; i <= 20; ++i) {
+    pd += std::to_string(5 * i - 50) + " 4 0\n";
+    pd += "-10 -10 10 10\n5 0 0 5\n";
+  }
+  const fs::path p = scratch("barge_pdstrip_full.txt");
+  write(p, pd);
+  Diagnostics diag;
+  const auto d = deck::read_deck_from_text(
+      scratch("pdf.dat").string(), barge_head() + "HULL_FILE PDSTRIP " + p.string() + " X_SHIFT 50\n", diag);
+  INFO(diag.render());
+  REQUIRE(diag.n_errors() == 0);
+  CHECK(diag.n_warnings() == 0);
+  REQUIRE(d.stations.size() == 21);
+  CHECK(d.stations.front().x == 0.0);
+  CHECK(d.stations[10].x == 50.0);
+  REQUIRE(d.stations[10].points.size() == 3);  // (0, 0) interpolated, (10, 0), (10, 5)
+  CHECK(d.stations[10].points[0].y == 0.0);
+  CHECK(d.stations[10].points[0].z == 0.0);
+  CHECK(d.stations[10].points[2].y == 10.0);
   check_same_hydrostatics(ch02::build_ship(d, diag).hydrostatics, native_barge());
 
-  // the same file with z up: keel at the base line
-  std::string up = "21 1\n";
-  for (int i = 0; i <= 20; ++i) up += std::to_string(5 * i) + " 4 0 0 10 0 10 5 10 8\n";
-  const fs::path q = scratch("barge_pdstrip_up.txt");
-  write(q, up);
+  // the y-list / z-list layout is not pairs: a section whose halves differ is named in a warning
+  // (port half used): starboard half-breadth 9 m against 10 m on port
   Diagnostics diag2;
-  const auto d2 = deck::read_deck_from_text(scratch("pd2.dat").string(),
-                                            barge_head() + "HULL_FILE PDSTRIP " + q.string() + "\n", diag2);
+  deck::import_hull("asym.pd", "1 F 5\n0 4 0\n-9 -9 10 10\n5 0 0 5\n", deck::HullFormat::pdstrip, {}, diag2);
   REQUIRE(diag2.n_errors() == 0);
-  check_same_hydrostatics(ch02::build_ship(d2, diag2).hydrostatics, native_barge());
+  REQUIRE(diag2.n_warnings() == 1);
+  CHECK(diag2.all()[0].where.line == 2);
+  CHECK(diag2.all()[0].message.find("differs from the port half by up to 1 m") != std::string::npos);
+}
+
+TEST_CASE("hull import: the invented pairs layout and bad PDStrip files are refused with located errors") {
+  {
+    // the layout the old reader took ("n_sections sym", then "x n" and pairs): the first record
+    // "nse sym tg" reads the next line's x = 0 as tg, which PDStrip refuses too
+    Diagnostics diag;
+    deck::import_hull("old.pd", "2 T\n0 3\n0 0  10 0  10 5\n100 3\n0 0  10 0  10 5\n", deck::HullFormat::pdstrip,
+                      {}, diag);
+    REQUIRE(diag.n_errors() == 1);
+    CHECK(diag.all()[0].where.line == 2);
+    CHECK(diag.all()[0].where.column == 1);
+    CHECK(diag.all()[0].message.find("the reference draught tg must be > 0 m") != std::string::npos);
+  }
+  {
+    Diagnostics diag;  // a z list cut short
+    deck::import_hull("short.pd", "2 T 5\n0 3 0\n0 10 10\n0 0 5\n10 3 0\n0 10 10\n0 0\n",
+                      deck::HullFormat::pdstrip, {}, diag);
+    REQUIRE(diag.n_errors() == 1);
+    CHECK(diag.all()[0].where.line == 7);
+    CHECK(diag.all()[0].message.find("ends where z(3) of section 2 of 2") != std::string::npos);
+  }
+  {
+    Diagnostics diag;
+    deck::import_hull("bad.pd", "2 maybe 5\n", deck::HullFormat::pdstrip, {}, diag);
+    REQUIRE(diag.n_errors() == 1);
+    CHECK(diag.all()[0].where.line == 1);
+    CHECK(diag.all()[0].where.column == 3);
+    CHECK(diag.all()[0].message.find("Fortran logical") != std::string::npos);
+  }
+  {
+    Diagnostics diag;  // sym = T needs y(1) = 0; gaps are refused
+    deck::import_hull("y1.pd", "1 T 5\n0 3 0\n1 10 10\n0 0 5\n", deck::HullFormat::pdstrip, {}, diag);
+    REQUIRE(diag.n_errors() == 1);
+    CHECK(diag.all()[0].message.find("y(1) = 0") != std::string::npos);
+    Diagnostics diag2;
+    deck::import_hull("gap.pd", "1 T 5\n0 4 1 2\n0 1 2 3\n0 0 1 1\n", deck::HullFormat::pdstrip, {}, diag2);
+    REQUIRE(diag2.n_errors() == 1);
+    CHECK(diag2.all()[0].where.line == 2);
+    CHECK(diag2.all()[0].message.find("ngap = 1") != std::string::npos);
+  }
+  {
+    Diagnostics diag;  // Z_DOWN contradicts PDStrip's axes
+    deck::read_deck_from_text("t.dat", barge_head() + "HULL_FILE PDSTRIP a.pd Z_DOWN\n", diag);
+    REQUIRE(diag.n_errors() >= 1);
+    CHECK(diag.all()[0].message.find("Z_DOWN does not apply to PDSTRIP") != std::string::npos);
+  }
 }
 
 TEST_CASE("hull import: bad hull files give errors at the hull file's line and column") {
   {
     Diagnostics diag;
     const auto st = deck::import_hull("bad.xyz", "# x y z\n0 0 0\n0 10 5.0x\n0 10 8 9\n", deck::HullFormat::xyz,
-                                      deck::HullZ::up, diag);
+                                      {}, diag);
     REQUIRE(diag.n_errors() == 2);
     const auto& e0 = diag.all()[0];
     CHECK(e0.where.file == "bad.xyz");
@@ -113,21 +199,6 @@ TEST_CASE("hull import: bad hull files give errors at the hull file's line and c
     CHECK(diag.all()[1].where.line == 4);
     CHECK(diag.all()[1].where.column == 8);
     CHECK(diag.render().find("bad.xyz:3:6: error:") != std::string::npos);
-  }
-  {
-    Diagnostics diag;
-    deck::import_hull("bad.pd", "2 T\n0 3\n0 0 1 0 1 1\n10 3\n0 0 1 0\n", deck::HullFormat::pdstrip,
-                      deck::HullZ::up, diag);
-    REQUIRE(diag.n_errors() == 1);
-    CHECK(diag.all()[0].where.line == 5);
-    CHECK(diag.all()[0].message.find("announces 3 points") != std::string::npos);
-  }
-  {
-    Diagnostics diag;
-    deck::import_hull("bad.pd", "2 maybe\n", deck::HullFormat::pdstrip, deck::HullZ::up, diag);
-    REQUIRE(diag.n_errors() == 1);
-    CHECK(diag.all()[0].where.line == 1);
-    CHECK(diag.all()[0].where.column == 3);
   }
   {
     // a hull-file station below the waterline is caught by the deck checks, located in the file
