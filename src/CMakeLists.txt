@@ -17,5 +17,14 @@ if(SEASTRIP_SANITIZE)
   target_link_libraries(seastrip_core PUBLIC seastrip_warnings)
 endif()
 
+# CLI11 (header-only; Debian libcli11-dev) parses the command lines of main.cpp and cli/ (issue 18 item 6).
+find_package(CLI11 CONFIG QUIET)
+if(NOT TARGET CLI11::CLI11)
+  find_path(SEASTRIP_CLI11_INCLUDE_DIR CLI/CLI.hpp REQUIRED)
+  add_library(CLI11::CLI11 INTERFACE IMPORTED)
+  target_include_directories(CLI11::CLI11 INTERFACE ${SEASTRIP_CLI11_INCLUDE_DIR})
+endif()
+target_link_libraries(seastrip_core PRIVATE CLI11::CLI11)
+
 add_executable(seastrip main.cpp)
-target_link_libraries(seastrip PRIVATE seastrip_core seastrip_warnings)
+target_link_libraries(seastrip PRIVATE seastrip_core seastrip_warnings CLI11::CLI11)

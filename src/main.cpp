@@ -3,6 +3,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <map>
+#include <sstream>
 #include <unistd.h>
 #include <exception>
 #include <filesystem>
@@ -10,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
 #include "cli/section_tool.hpp"
@@ -28,33 +31,15 @@ namespace {
 using namespace seastrip;
 namespace fs = std::filesystem;
 
-const char* usage_text =
-    "usage: seastrip DECK... [--out DIR] [--check] [--reproducible] [--quiet] [--plots] [--export wamit]\n"
-    "       seastrip batch LIST [--out DIR] [options]      (LIST: one deck path per line)\n"
-    "       seastrip template [FILE]                       (a commented starter deck)\n"
-    "       seastrip section --breadth B --draught T --area-coefficient S --omega LIST [options]\n"
-    "       seastrip --deck-reference | --version | --help\n"
-    "\n"
+// The command line is parsed by CLI11 (issue 18 item 6): `--opt value`, `--opt=value`, short options
+// (-o, -q, -j), generated help for the program and every subcommand (`seastrip batch --help`).
+const char* description_text =
     "Ship motions in waves by ordinary strip theory, after J.M.J. Journee's SEAWAY (report 815, 1988).\n"
-    "\n"
-    "  DECK...           card deck(s) to run (see manual/deck_reference.md); several decks run one after\n"
-    "                    the other, each into its own folder, with a summary of failures\n"
-    "  --out DIR         output folder (default: a folder named after the deck, in the current directory);\n"
-    "                    with several decks, DIR/<deck name> for each\n"
-    "  --check           read and check the deck only; compute nothing, write nothing\n"
-    "  --reproducible    omit version and date from the report banner (for golden outputs)\n"
-    "  --quiet           print errors only\n"
-    "  --threads N       worker threads (default: all cores); results are identical for any N\n"
-    "  --timing          print the wall time of each chapter on stderr\n"
-    "  --plots           also write figures (gnuplot data + scripts, PNG and SVG when gnuplot is on PATH)\n"
-    "                    into DIR/plots/\n"
-    "  --export wamit    also write the zero-speed results as WAMIT files <deck>.1 .3 .4 .hst (ULEN = 1 m)\n"
-    "                    and rao_export.csv (see manual/outputs_and_exports.md)\n"
-    "  section ...       2-D coefficients of one Lewis section as CSV (seastrip section --help)\n"
-    "  --deck-reference  print the deck keyword reference (Markdown)\n"
-    "\n"
+    "Runs one or more card decks (see manual/deck_reference.md), each into its own output folder.";
+
+const char* footer_text =
     "Exit codes: 0 success, 2 bad command line, 3 file cannot be read or written, 4 errors in the deck,\n"
-    "5 numerical failure; for several decks, the largest code of any deck.\n";
+    "5 numerical failure; for several decks, the largest code of any deck.";
 
 struct Args {
   std::vector<std::string> decks;
@@ -68,50 +53,85 @@ struct Args {
   bool timing = false;        ///< --timing
 };
 
-Args parse_args(const std::vector<std::string>& a, bool require_deck = true) {
+/// The words of the command line as CLI11 gets them, and what it found.
+struct CommandLine {
   Args args;
+  std::string threads_text;  ///< --threads, checked after parsing (its own message)
+  std::string list;          ///< batch LIST
+  std::string template_file; ///< template [FILE]
+  bool force = false;        ///< template --force
+  bool deck_reference = false;
+  bool version = false;
+};
+
+/// The options of a run, the same for `seastrip DECK...` and `seastrip batch LIST`.
+void add_run_options(CLI::App& app, CommandLine& cl, bool several) {
+  Args& a = cl.args;
+  app.add_option("-o,--out", a.out,
+                 several ? "output folders DIR/<deck name> (default: <deck name>, here); two decks of one name "
+                           "are refused"
+                         : "output folder (default: <deck name>, here); several decks: DIR/<deck name>")
+      ->type_name("DIR");
+  app.add_flag("--check", a.check, "read and check the deck only; compute nothing, write nothing");
+  app.add_flag("--reproducible", a.reproducible, "omit version and date from the report banner (golden outputs)");
+  app.add_flag("-q,--quiet", a.quiet, "print errors only");
+  app.add_option("-j,--threads", cl.threads_text, "worker threads (default: all cores); the same results for any N")
+      ->type_name("N");
+  app.add_flag("--timing", a.timing, "print the wall time of each chapter on stderr");
+  app.add_flag("--plots", a.plots, "also write figures into DIR/plots/ (gnuplot data and scripts; PNG, SVG)");
+  app.add_option("--export", a.export_format,
+                 "also write the zero-speed results as WAMIT files (<deck>.1 .3 .4 .hst .frc .pot .mmx) and "
+                 "rao_export.csv")
+      ->type_name("wamit");
+}
+
+/// Checks CLI11 leaves to us, with the messages (and exit code 2) the program always gave: an option's
+/// value may not look like an option ("--out --quiet" is a forgotten folder name, not a folder called
+/// --quiet: guards issue 27 item 5; a folder whose name begins with '-' is given as ./-name).
+void check_option_values(const std::vector<std::string>& a) {
   for (std::size_t i = 0; i < a.size(); ++i) {
     const std::string& w = a[i];
+    if (w == "--") break;
+    const bool has_next = i + 1 < a.size();
+    const bool next_is_option = has_next && a[i + 1].size() > 1 && a[i + 1][0] == '-';
     if (w == "--out" || w == "-o") {
-      if (i + 1 >= a.size()) throw UsageError("--out expects a folder name");
-      // "--out --quiet" is a forgotten folder name, not a folder called --quiet (guards issue 27
-      // item 5); a folder whose name begins with '-' is given as ./-name.
-      if (a[i + 1].size() > 1 && a[i + 1][0] == '-')
+      if (!has_next) throw UsageError("--out expects a folder name");
+      if (next_is_option)
         throw UsageError(fmt::format("--out expects a folder name; got the option \"{}\" (for a folder of that "
                                      "name write ./{})", a[i + 1], a[i + 1]));
-      args.out = a[++i];
-    } else if (w == "--check") {
-      args.check = true;
-    } else if (w == "--reproducible") {
-      args.reproducible = true;
-    } else if (w == "--quiet" || w == "-q") {
-      args.quiet = true;
-    } else if (w == "--timing") {
-      args.timing = true;
     } else if (w == "--threads" || w == "-j") {
-      if (i + 1 >= a.size()) throw UsageError("--threads expects a number of threads (1 or more)");
-      const std::string& v = a[++i];
-      char* end = nullptr;
-      const long n = std::strtol(v.c_str(), &end, 10);
-      if (end == v.c_str() || *end != '\0' || n < 1 || n > 256)
-        throw UsageError(fmt::format("--threads expects a number of threads from 1 to 256; got \"{}\"", v));
-      args.threads = static_cast<int>(n);
-    } else if (w == "--plots") {
-      args.plots = true;
+      if (!has_next) throw UsageError("--threads expects a number of threads (1 or more)");
+      if (next_is_option)
+        throw UsageError(fmt::format("--threads expects a number of threads from 1 to 256; got \"{}\"", a[i + 1]));
     } else if (w == "--export") {
-      if (i + 1 >= a.size() || a[i + 1] != "wamit")
-        throw UsageError(fmt::format("--export expects a format: wamit{}", i + 1 < a.size() ? "; got \"" + a[i + 1] + "\"" : ""));
-      args.export_format = a[++i];
-    } else if (!w.empty() && w[0] == '-') {
-      throw UsageError(fmt::format("unknown option \"{}\" (see seastrip --help)", w));
-    } else {
-      args.decks.push_back(w);
+      if (!has_next || next_is_option)
+        throw UsageError(fmt::format("--export expects a format: wamit{}", has_next ? "; got \"" + a[i + 1] + "\"" : ""));
     }
   }
-  if (require_deck && args.decks.empty()) throw UsageError("no deck given (see seastrip --help)");
-  if (!require_deck && !args.decks.empty())
-    throw UsageError(fmt::format("batch takes its decks from the list; unexpected \"{}\"", args.decks.front()));
-  return args;
+}
+
+/// After parsing: the values CLI11 took as text.
+void check_values(CommandLine& cl) {
+  if (!cl.threads_text.empty()) {
+    const std::string& v = cl.threads_text;
+    char* end = nullptr;
+    const long n = std::strtol(v.c_str(), &end, 10);
+    if (end == v.c_str() || *end != '\0' || n < 1 || n > 256)
+      throw UsageError(fmt::format("--threads expects a number of threads from 1 to 256; got \"{}\"", v));
+    cl.args.threads = static_cast<int>(n);
+  }
+  if (!cl.args.export_format.empty() && cl.args.export_format != "wamit")
+    throw UsageError(fmt::format("--export expects a format: wamit; got \"{}\"", cl.args.export_format));
+}
+
+/// Words CLI11 did not take (allow_extras): an unknown option or a surplus word.
+void check_extras(const CLI::App& app, const std::string& surplus_message) {
+  for (const std::string& w : app.remaining()) {
+    if (w.size() > 1 && w[0] == '-')
+      throw UsageError(fmt::format("unknown option \"{}\" (see {} --help)", w,
+                                   app.get_parent() != nullptr ? "seastrip " + app.get_name() : "seastrip"));
+    throw UsageError(fmt::format(fmt::runtime(surplus_message), w));
+  }
 }
 
 void print_summary(const Diagnostics& diag, const char* what) {
@@ -258,41 +278,112 @@ int run_many(const std::vector<std::string>& decks, const Args& args) {
   return worst;
 }
 
+/// Refuse a batch whose decks would write into the same output folder (the second would overwrite
+/// the first: guards issue 18 item 5). Folder names are compared as written (case-sensitive).
+void check_unique_folders(const std::vector<std::string>& decks, const Args& args) {
+  std::map<std::string, std::string> seen;  // folder -> first deck
+  for (const std::string& d : decks) {
+    const std::string stem = fs::path(d).stem().string();
+    const fs::path dir = args.out.empty() ? fs::path(stem) : fs::path(args.out) / stem;
+    const auto [it, fresh] = seen.emplace(dir.lexically_normal().string(), d);
+    if (!fresh)
+      throw UsageError(fmt::format("the decks {} and {} would both write into the output folder {}; nothing was "
+                                   "run (rename one of them, or run them separately with --out)",
+                                   it->second, d, dir.string()));
+  }
+}
+
 int run(const std::vector<std::string>& a) {
-  if (!a.empty() && a[0] == "section") {
+  if (!a.empty() && a[0] == "section") {  // its own command line (cli/section_tool.cpp)
     return cli::run_section_tool(std::vector<std::string>(a.begin() + 1, a.end()), std::cout, std::cerr);
   }
-  if (!a.empty() && (a[0] == "--help" || a[0] == "-h")) {
-    std::fputs(usage_text, stdout);
+  CommandLine cl;
+  CLI::App app(description_text, "seastrip");
+  app.allow_extras();
+  app.option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
+  app.get_formatter()->column_width(26);
+  app.get_formatter()->label("Usage", "usage");
+  app.add_option("DECK", cl.args.decks, "card deck(s); several run one after the other, with a summary")
+      ->type_name("");
+  app.footer(std::string("Subcommands answer --help (seastrip batch --help).\n") + footer_text);
+  add_run_options(app, cl, false);
+  app.add_flag("--deck-reference", cl.deck_reference, "print the deck keyword reference (Markdown)");
+  app.add_flag("--version", cl.version, "print the version");
+  app.require_subcommand(0, 1);
+
+  CLI::App* batch = app.add_subcommand("batch", "run the decks listed in LIST, each into its own folder");
+  batch->footer(footer_text);
+  batch->allow_extras();
+  batch->add_option("LIST", cl.list, "one deck path a line ('#' comments), relative to the list's folder")
+      ->type_name("");
+  add_run_options(*batch, cl, true);
+
+  CLI::App* tmpl = app.add_subcommand("template", "a commented starter deck, to FILE or stdout");
+  tmpl->footer(footer_text);
+  tmpl->allow_extras();
+  tmpl->add_option("FILE", cl.template_file, "the file to write; an existing file only with --force")
+      ->type_name("");
+  tmpl->add_flag("-f,--force", cl.force, "overwrite an existing FILE");
+
+  // listed in the help only: `seastrip section ...` is dispatched above, with its own options
+  app.add_subcommand("section", "2-D coefficients of one section as CSV (seastrip section --help)")
+      ->prefix_command();
+
+  check_option_values(a);
+  std::vector<std::string> words(a.rbegin(), a.rend());  // CLI11 takes them in reverse order
+  try {
+    app.parse(words);
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == 0) {  // --help: the help of the program or of its subcommand, on stdout
+      std::ostringstream out, err;
+      app.exit(e, out, err);
+      std::fputs(out.str().c_str(), stdout);
+      return 0;
+    }
+    throw UsageError(fmt::format("{} (see seastrip --help)", e.what()));
+  }
+  check_values(cl);
+
+  if (cl.deck_reference || cl.version) {
+    if (!cl.args.decks.empty() || batch->parsed() || tmpl->parsed())
+      throw UsageError(fmt::format("{} takes no decks", cl.version ? "--version" : "--deck-reference"));
+    if (cl.version)
+      std::printf("seastrip %s\n", SEASTRIP_VERSION);
+    else
+      std::fputs(deck::deck_reference_markdown().c_str(), stdout);
     return 0;
   }
-  if (!a.empty() && a[0] == "--version") {
-    std::printf("seastrip %s\n", SEASTRIP_VERSION);
-    return 0;
-  }
-  if (!a.empty() && a[0] == "--deck-reference") {
-    std::fputs(deck::deck_reference_markdown().c_str(), stdout);
-    return 0;
-  }
-  if (!a.empty() && a[0] == "template") {
-    if (a.size() > 2) throw UsageError("template takes at most one file name");
+  if (tmpl->parsed()) {
+    check_extras(*tmpl, "template takes at most one file name; unexpected \"{}\"");
     const std::string text = cli::starter_deck();
-    if (a.size() == 1) {
+    if (cl.template_file.empty()) {
       std::fputs(text.c_str(), stdout);
       return 0;
     }
-    const fs::path p = a[1];
+    const fs::path p = cl.template_file;
+    // an existing file is kept unless --force (guards issue 18 item 5)
+    if (!cl.force && fs::exists(p))
+      throw IoError(fmt::format("{} exists; seastrip template does not overwrite it (use --force)", p.string()));
     report::write_atomically(p.has_parent_path() ? p.parent_path() : fs::path("."), {{p.filename().string(), text}});
     std::printf("seastrip: starter deck written to %s\n", p.string().c_str());
     return 0;
   }
-  if (!a.empty() && a[0] == "batch") {
-    if (a.size() < 2) throw UsageError("batch expects a file listing one deck per line");
-    const Args args = parse_args(std::vector<std::string>(a.begin() + 2, a.end()), false);
-    return run_many(read_list(a[1]), args);
+  if (batch->parsed()) {
+    check_extras(*batch, "batch takes its decks from the list; unexpected \"{}\"");
+    if (!cl.args.decks.empty())
+      throw UsageError(fmt::format("batch takes its decks from the list; unexpected \"{}\"", cl.args.decks.front()));
+    if (cl.list.empty()) throw UsageError("batch expects a file listing one deck per line");
+    const auto decks = read_list(cl.list);
+    check_unique_folders(decks, cl.args);
+    return run_many(decks, cl.args);
   }
-  const Args args = parse_args(a);
-  if (args.decks.size() > 1) return run_many(args.decks, args);
+  check_extras(app, "unexpected \"{}\"");
+  const Args& args = cl.args;
+  if (args.decks.empty()) throw UsageError("no deck given (see seastrip --help)");
+  if (args.decks.size() > 1) {
+    check_unique_folders(args.decks, args);
+    return run_many(args.decks, args);
+  }
   const std::string& path = args.decks.front();
   const fs::path out_dir = args.out.empty() ? fs::path(fs::path(path).stem()) : fs::path(args.out);
   return run_deck(path, out_dir, args);

@@ -14,6 +14,7 @@
 #include <utility>
 #include <vector>
 
+#include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
 #include "ch03_potential_2d/close_fit.hpp"
@@ -27,38 +28,18 @@ namespace seastrip::cli {
 
 namespace {
 
-constexpr const char* usage_text =
-    "usage: seastrip section --breadth B --draught T --area-coefficient S --omega LIST\n"
-    "                        [--rho R] [--g G] [--multipoles N] [--method lewis|close-fit]\n"
-    "       seastrip section --offsets FILE --omega LIST [--method lewis|close-fit]\n"
-    "                        [--segments N] [--rho R] [--g G]\n"
-    "\n"
+constexpr const char* description_text =
     "2-D potential added mass and damping of one Lewis section, deep water, zero speed\n"
-    "(Ursell-Tasai multipole method, report 815 ch.3.2-3.4). CSV on stdout:\n"
+    "(Ursell-Tasai multipole method, report 815 ch.3.2-3.4), or of a section given by offsets\n"
+    "(Lewis form of its B, T and area, or Frank's close-fit method). CSV on stdout:\n"
     "  omega,xi,mode,added_mass,damping,wave_amplitude_ratio\n"
     "one row per frequency and mode, modes in the order sway,heave,roll,sway_roll,roll_sway.\n"
     "SI per unit length; roll and the couplings about the waterline point O, ship axes\n"
     "(y port, z up). For the couplings sway_roll (M42', N42') and roll_sway (M24', N24') the\n"
     "wave_amplitude_ratio column is empty. xi = omega^2 B/(2 g).\n"
-    "\n"
-    "  --breadth B            waterline breadth [m], > 0\n"
-    "  --draught T            draught [m], > 0\n"
-    "  --area-coefficient S   sectional area / (B T) [-], > 0\n"
-    "  --omega LIST           frequencies [rad/s], >= 0: comma-separated values, or FROM:TO:STEP\n"
-    "                         (TO included when within half a step)\n"
-    "  --rho R                water density [kg/m^3], default 1025\n"
-    "  --g G                  acceleration of gravity [m/s^2], default 9.81\n"
-    "  --multipoles N         number of multipoles (default: chosen from xi, adaptive)\n"
-    "  --offsets FILE         the section as offsets instead of B, T, S: one point a line,\n"
-    "                         half-breadth y and height z above the keel [m] (comma or blank\n"
-    "                         separated, '#' comments), from the keel on the centre line\n"
-    "                         (y = 0) to the waterline (the last point; its z is the draught)\n"
-    "  --method M             lewis (default): Lewis form of B, T and area, multipole method;\n"
-    "                         close-fit: Frank's source method on the offsets (without\n"
-    "                         --offsets: on the exact Lewis contour, 64 segments), irregular\n"
-    "                         frequencies removed by an interior lid\n"
-    "  --segments N           close-fit: re-sample to N equal panels (default: as given)\n"
-    "  --help                 this text\n";
+    "Give either --breadth, --draught and --area-coefficient, or --offsets.";
+
+constexpr const char* footer_text = "Exit codes: 0 success, 2 bad command line, 5 numerical failure.";
 
 struct BadArgument {
   std::string message;
@@ -173,58 +154,85 @@ int run_section_tool(const std::vector<std::string>& args, std::ostream& out, st
   bool close_fit = false;
   std::vector<ch03::ContourPoint> offsets;
   try {
-    bool have_omega = false;
-    for (std::size_t i = 0; i < args.size(); ++i) {
-      const std::string& a = args[i];
-      if (a == "--help" || a == "-h") {
-        out << usage_text;
+    // CLI11 (issue 18 item 6) takes the words; the values are checked here, with their units
+    CLI::App app(description_text, "seastrip section");
+    app.footer(footer_text);
+    app.allow_extras();
+    app.option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
+    app.get_formatter()->label("Usage", "usage");
+    app.get_formatter()->column_width(26);
+    std::string s_breadth, s_draught, s_sigma, s_rho, s_g, s_omega, s_multipoles, s_offsets, s_method, s_segments;
+    app.add_option("--breadth", s_breadth, "waterline breadth [m], > 0")->type_name("B");
+    app.add_option("--draught", s_draught, "draught [m], > 0")->type_name("T");
+    app.add_option("--area-coefficient", s_sigma, "sectional area / (B T) [-], > 0")->type_name("S");
+    app.add_option("--omega", s_omega,
+                   "frequencies [rad/s], >= 0: comma-separated values, or FROM:TO:STEP (TO included when within "
+                   "half a step)")
+        ->type_name("LIST");
+    app.add_option("--rho", s_rho, "water density [kg/m^3], default 1025")->type_name("R");
+    app.add_option("--g", s_g, "acceleration of gravity [m/s^2], default 9.81")->type_name("G");
+    app.add_option("--multipoles", s_multipoles, "number of multipoles (default: chosen from xi, adaptive)")
+        ->type_name("N");
+    app.add_option("--offsets", s_offsets,
+                   "the section as offsets instead of B, T, S: one point a line, half-breadth y and height z above "
+                   "the keel [m] (comma or blank separated, '#' comments), from the keel on the centre line (y = 0) "
+                   "to the waterline (the last point; its z is the draught)")
+        ->type_name("FILE");
+    app.add_option("--method", s_method,
+                   "lewis (default): Lewis form of B, T and area, multipole method; close-fit: Frank's source "
+                   "method on the offsets (without --offsets: on the exact Lewis contour, 64 segments), irregular "
+                   "frequencies removed by an interior lid")
+        ->type_name("M");
+    app.add_option("--segments", s_segments, "close-fit: re-sample to N equal panels (default: as given)")
+        ->type_name("N");
+    std::vector<std::string> words(args.rbegin(), args.rend());  // CLI11 takes them in reverse order
+    for (std::size_t i = 0; i + 1 < args.size(); ++i)  // a value may not look like an option
+      if (args[i].size() > 2 && args[i].compare(0, 2, "--") == 0 && args[i] != "--help" &&
+          args[i].find('=') == std::string::npos && args[i + 1].size() > 2 && args[i + 1].compare(0, 2, "--") == 0)
+        throw BadArgument{fmt::format("{}: expected a value, found the option '{}'", args[i], args[i + 1])};
+    try {
+      app.parse(words);
+    } catch (const CLI::ParseError& e) {
+      if (e.get_exit_code() == 0) {
+        out << app.help();
         return 0;
       }
-      auto value = [&]() -> const std::string& {
-        if (i + 1 >= args.size()) throw BadArgument{fmt::format("{}: expected a value, found nothing", a)};
-        return args[++i];
-      };
-      if (a == "--breadth") {
-        breadth = parse_positive(a, value(), "a waterline breadth in m > 0");
-      } else if (a == "--draught") {
-        draught = parse_positive(a, value(), "a draught in m > 0");
-      } else if (a == "--area-coefficient") {
-        sigma = parse_positive(a, value(), "an area coefficient A/(B T) > 0 [-]");
-      } else if (a == "--rho") {
-        rho = parse_positive(a, value(), "a water density in kg/m^3 > 0");
-      } else if (a == "--g") {
-        g = parse_positive(a, value(), "an acceleration of gravity in m/s^2 > 0");
-      } else if (a == "--omega") {
-        omegas = parse_omega_list(value());
-        have_omega = true;
-      } else if (a == "--multipoles") {
-        const std::string& v = value();
-        const double n = parse_number(a, v, "an integer number of multipoles 1 .. 64");
-        if (n != std::floor(n) || n < 1 || n > 64) {
-          throw BadArgument{fmt::format("{}: expected an integer number of multipoles 1 .. 64, found '{}'", a, v)};
-        }
-        options.n_multipoles = static_cast<int>(n);
-      } else if (a == "--offsets") {
-        offsets = read_offsets(value());
-      } else if (a == "--method") {
-        const std::string& v = value();
-        if (v == "lewis") {
-          close_fit = false;
-        } else if (v == "close-fit") {
-          close_fit = true;
-        } else {
-          throw BadArgument{fmt::format("{}: expected lewis or close-fit, found '{}'", a, v)};
-        }
-      } else if (a == "--segments") {
-        const std::string& v = value();
-        const double n = parse_number(a, v, "an integer number of segments 2 .. 1000");
-        if (n != std::floor(n) || n < 2 || n > 1000) {
-          throw BadArgument{fmt::format("{}: expected an integer number of segments 2 .. 1000, found '{}'", a, v)};
-        }
-        close_fit_options.n_segments = static_cast<int>(n);
-      } else {
-        throw BadArgument{fmt::format("unknown option '{}' (see seastrip section --help)", a)};
+      throw BadArgument{fmt::format("{} (see seastrip section --help)", e.what())};
+    }
+    for (const std::string& w : app.remaining())
+      throw BadArgument{fmt::format("unknown option '{}' (see seastrip section --help)", w)};
+    if (!s_breadth.empty()) breadth = parse_positive("--breadth", s_breadth, "a waterline breadth in m > 0");
+    if (!s_draught.empty()) draught = parse_positive("--draught", s_draught, "a draught in m > 0");
+    if (!s_sigma.empty()) sigma = parse_positive("--area-coefficient", s_sigma, "an area coefficient A/(B T) > 0 [-]");
+    if (!s_rho.empty()) rho = parse_positive("--rho", s_rho, "a water density in kg/m^3 > 0");
+    if (!s_g.empty()) g = parse_positive("--g", s_g, "an acceleration of gravity in m/s^2 > 0");
+    const bool have_omega = app.count("--omega") > 0;
+    if (have_omega) omegas = parse_omega_list(s_omega);
+    if (app.count("--multipoles") > 0) {
+      const double n = parse_number("--multipoles", s_multipoles, "an integer number of multipoles 1 .. 64");
+      if (n != std::floor(n) || n < 1 || n > 64) {
+        throw BadArgument{fmt::format("--multipoles: expected an integer number of multipoles 1 .. 64, found '{}'",
+                                      s_multipoles)};
       }
+      options.n_multipoles = static_cast<int>(n);
+    }
+    if (app.count("--offsets") > 0) offsets = read_offsets(s_offsets);
+    if (app.count("--method") > 0) {
+      if (s_method == "lewis") {
+        close_fit = false;
+      } else if (s_method == "close-fit") {
+        close_fit = true;
+      } else {
+        throw BadArgument{fmt::format("--method: expected lewis or close-fit, found '{}'", s_method)};
+      }
+    }
+    if (app.count("--segments") > 0) {
+      const double n = parse_number("--segments", s_segments, "an integer number of segments 2 .. 1000");
+      if (n != std::floor(n) || n < 2 || n > 1000) {
+        throw BadArgument{fmt::format("--segments: expected an integer number of segments 2 .. 1000, found '{}'",
+                                      s_segments)};
+      }
+      close_fit_options.n_segments = static_cast<int>(n);
     }
     if (!offsets.empty()) {
       if (breadth >= 0.0 || draught >= 0.0 || sigma >= 0.0) {
