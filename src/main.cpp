@@ -185,7 +185,7 @@ int compute_and_write(const std::string& path, const fs::path& out_dir, const Ar
     for (auto& p : report::prepare_output_dir(out_dir / "plots")) made.push_back(std::move(p));
     report::write_atomically(out_dir / "plots", plots);
     if (report::gnuplot_available()) {
-      const auto run = report::run_gnuplot(out_dir / "plots", plots);
+      const auto run = report::run_gnuplot(out_dir / "plots", plots, run_options.threads);
       if (run.failed > 0)
         std::fprintf(stderr, "seastrip: note: gnuplot failed on %d of %d figures; see %s\n", run.failed, run.scripts,
                      (out_dir / "plots" / "gnuplot.log").string().c_str());

@@ -2,11 +2,15 @@
 #include "report/plots.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <iterator>
+#include <fstream>
 #include <limits>
+#include <set>
+#include <sstream>
 #include <fcntl.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -14,6 +18,7 @@
 
 #include <fmt/format.h>
 
+#include "ch02_ship/ch02_ship.hpp"
 #include "ch11_statistics/ch11_statistics.hpp"
 #include "core/constants.hpp"
 #include "core/dof.hpp"
@@ -54,6 +59,7 @@ struct Curve {
   std::string style = "linespoints";
   int dash = 1;         ///< gnuplot dashtype
   std::string expr;     ///< non-empty: gnuplot "using" y expression instead of `column`
+  int x_column = 0;     ///< > 0: this curve's own x column (e.g. omega_e, which depends on the heading)
 };
 
 struct Panel {
@@ -104,7 +110,7 @@ std::string script(const Figure& f) {
       const std::string dash = c.style.find("lines") != std::string::npos ? fmt::format(" dashtype {}", c.dash) : "";
       const std::string y = c.expr.empty() ? std::to_string(c.column) : "(" + c.expr + ")";
       s += fmt::format("{}'{}.dat' using {}:{} with {}{} linecolor rgb '{}' title {}", i == 0 ? "" : ", \\\n       ",
-                       f.name, p.x_column, y, c.style, dash, palette[(f.paired ? i / 2 : i) % std::size(palette)],
+                       f.name, c.x_column > 0 ? c.x_column : p.x_column, y, c.style, dash, palette[(f.paired ? i / 2 : i) % std::size(palette)],
                        quoted(c.title));
     }
     s += "\n";
@@ -121,6 +127,26 @@ std::string speed_label(const SpeedGrid& g, std::size_t s) {
   if (g.given_unit == "kn" && s < g.as_given.size()) out += fmt::format(" = {:g} kn", g.as_given[s]);
   return out + fmt::format(" (Fn = {:.3f})", g.froude.at(s));
 }
+
+/// A file name's part: letters, digits, '.', '-' and '_' kept, anything else '_'.
+std::string file_safe(const std::string& text) {
+  std::string out;
+  for (char ch : text)
+    out += (std::isalnum(static_cast<unsigned char>(ch)) != 0 || ch == '.' || ch == '-' || ch == '_') ? ch : '_';
+  return out.empty() ? std::string("_") : out;
+}
+
+/// The speed in a file name, in the deck's unit (issue 18 item 12): V10kn, V5.144ms, Fn0.2.
+std::string speed_tag(const SpeedGrid& g, std::size_t s) {
+  if (s < g.as_given.size()) {
+    if (g.given_unit == "kn") return fmt::format("V{:g}kn", g.as_given[s]);
+    if (g.given_unit == "Fn") return fmt::format("Fn{:g}", g.as_given[s]);
+  }
+  return fmt::format("V{:g}ms", s < g.speeds_ms.size() ? g.speeds_ms[s] : 0.0);
+}
+
+/// The heading in a file name: mu180 [deg].
+std::string heading_tag(double mu_rad) { return fmt::format("mu{:g}", std::round(rad_to_deg(mu_rad) * 1e3) / 1e3); }
 
 // ---- RAO ------------------------------------------------------------------------------------
 
@@ -142,6 +168,11 @@ void rao_figures(const Results& r, std::vector<Figure>& out) {
       bool any_band = false;
       for (std::size_t h = 0; h < rao.n_headings(); ++h)
         data += fmt::format(" physical({})", num(rad_to_deg(rao.headings_rad[h])));
+      // the encounter frequency omega_e = omega - k V cos(mu) (R815 ch.2.2), the frequency the ship
+      // responds at: a third x axis (issue 18 item 12)
+      const double speed = rao.speeds_ms[s];
+      for (std::size_t h = 0; h < rao.n_headings(); ++h)
+        data += fmt::format(" omega_e({})[rad/s]", num(rad_to_deg(rao.headings_rad[h])));
       data += "\n";
       for (std::size_t w = 0; w < rao.n_frequencies(); ++w) {
         const double k = rao.wave_numbers[w];
@@ -161,11 +192,13 @@ void rao_figures(const Results& r, std::vector<Figure>& out) {
           any_band = any_band || !phys;
           col(data, phys ? 1.0 : 0.0);
         }
+        for (std::size_t h = 0; h < rao.n_headings(); ++h)
+          col(data, ch02::encounter_frequency(rao.omegas[w], k, speed, rao.headings_rad[h]));
         data += "\n";
       }
       if (!any) continue;  // restrained, or zero by symmetry at every heading
       Figure f;
-      f.name = fmt::format("rao_v{}_{}", s + 1, name(d));
+      f.name = fmt::format("rao_{}_{}", name(d), speed_tag(r.conditions.speeds, s));
       f.title = fmt::format("{} RAO, {}", name(d), speed_label(r.conditions.speeds, s));
       f.data = std::move(data);
       Panel amp{"omega [rad/s]", rot ? fmt::format("{} amplitude [deg/m]", name(d)) : fmt::format("{} amplitude [m/m]", name(d)), 1, {}, false};
@@ -190,7 +223,18 @@ void rao_figures(const Results& r, std::vector<Figure>& out) {
       lam.xlabel = "lambda / L [-]";
       lam.x_column = 2;
       lam.log_x = true;
-      f.panels = {amp, lam, pha};
+      f.panels = {amp, lam};
+      if (speed > 0.0) {  // at zero speed omega_e = omega: nothing new
+        // the curves of the first panel, in its order (so in its colours), each on its heading's omega_e
+        Panel enc = amp;
+        enc.xlabel = "encounter frequency omega_e = omega - k V cos(mu) [rad/s]";
+        std::size_t i = 0;
+        for (std::size_t h = 0; h < nh; ++h)
+          if (nonzero[h]) enc.curves[i++].x_column = static_cast<int>(3 + 3 * nh + h);
+        for (std::size_t h = 0; h < nh && any_band; ++h) enc.curves[i++].x_column = static_cast<int>(3 + 3 * nh + h);
+        f.panels.push_back(enc);
+      }
+      f.panels.push_back(pha);
       out.push_back(std::move(f));
     }
 }
@@ -228,7 +272,7 @@ void coefficient_figures(const Results& r, std::vector<Figure>& out) {
                           num(c.roll.added_mass / rab2), num(c.roll.damping / (rab2 * om)));
     }
     Figure f;
-    f.name = fmt::format("coefficients_2d_station{}", sec.number);
+    f.name = fmt::format("coefficients_2d_station{}_x{:g}m", sec.number, std::round(sec.x * 1e3) / 1e3);
     f.title = fmt::format("2-D coefficients, station {} (x = {} m)", sec.number, num(sec.x));
     f.data = std::move(data);
     Panel a{"xi = omega^2 B_s / (2 g) [-]", "added mass [-]", 1, {}, false};
@@ -312,7 +356,8 @@ void spectrum_figures(const Results& r, std::vector<Figure>& out) {
           data += "\n";
         }
         Figure f;
-        f.name = fmt::format("response_spectra_sea{}_v{}_h{}", i + 1, s + 1, h + 1);
+        f.name = fmt::format("response_spectra_{}_{}_{}", file_safe(sp.spec.name), speed_tag(r.conditions.speeds, s),
+                             heading_tag(rao.headings_rad[h]));
         f.title = fmt::format("response spectra, sea state {}, {}, {}", sp.spec.name,
                               speed_label(rao.speeds_ms[s], rao.froude[s]), heading_label(rao.headings_rad[h]));
         f.data = std::move(data);
@@ -362,7 +407,7 @@ void load_figures(const Results& r, std::vector<Figure>& out) {
       data += "\n";
     }
     Figure f;
-    f.name = fmt::format("loads_v{}", s + 1);
+    f.name = fmt::format("loads_{}", speed_tag(r.conditions.speeds, s));
     f.title = fmt::format("vertical loads along the length at the peak frequency, V = {} m/s", num(L.speeds_ms[s]));
     f.data = std::move(data);
     Panel m{"x forward of the AP [m]", "vertical bending moment [MN m/m]", 1, {}, false};
@@ -406,7 +451,7 @@ void added_resistance_figures(const Results& r, std::vector<Figure>& out) {
       data += "\n";
     }
     Figure f;
-    f.name = fmt::format("added_resistance_v{}", s + 1);
+    f.name = fmt::format("added_resistance_{}", speed_tag(r.conditions.speeds, s));
     f.title = fmt::format("added resistance, {}", speed_label(r.conditions.speeds, s));
     f.data = std::move(data);
     Panel p{"lambda / L [-]", "sigma_aw = R_aw / (rho g zeta_a^2 B^2 / L) [-]", 1, {}, false};
@@ -432,6 +477,15 @@ std::vector<OutputFile> render_plots(const Results& results, const ReportOptions
   spectrum_figures(results, figs);
   load_figures(results, figs);
   added_resistance_figures(results, figs);
+  // names say what a figure shows; should two still coincide (two sea states of one name), the
+  // later ones get _2, _3, ...
+  std::set<std::string> used;
+  for (auto& f : figs) {
+    std::string unique = f.name;
+    for (int n = 2; used.count(unique) > 0; ++n) unique = fmt::format("{}_{}", f.name, n);
+    f.name = unique;
+    used.insert(unique);
+  }
   std::vector<OutputFile> files;
   std::string index = fmt::format("# figures of {}; render all with: gnuplot *.gp (needs gnuplot 5)\n",
                                   options.deck_name.empty() ? std::string("the run") : options.deck_name);
@@ -446,50 +500,92 @@ std::vector<OutputFile> render_plots(const Results& results, const ReportOptions
 
 bool gnuplot_available() { return std::system("command -v gnuplot >/dev/null 2>&1") == 0; }
 
-GnuplotRun run_gnuplot(const fs::path& plots_dir, const std::vector<OutputFile>& files) {
+namespace {
+
+/// Start `gnuplot <script>` in `plots_dir`, its messages into <script>.log there; -1 if fork fails.
+pid_t start_gnuplot(const fs::path& plots_dir, const std::string& script_name) {
+  const pid_t pid = ::fork();
+  if (pid != 0) return pid;
+  // child: only async-signal-safe calls until exec
+  if (::chdir(plots_dir.c_str()) != 0) ::_exit(127);
+  const std::string log_name = script_name + ".log";
+  const int fd = ::open(log_name.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  if (fd >= 0) {
+    ::dup2(fd, 1);
+    ::dup2(fd, 2);
+    ::close(fd);
+  }
+  const int nul = ::open("/dev/null", O_RDONLY);
+  if (nul >= 0) {
+    ::dup2(nul, 0);
+    ::close(nul);
+  }
+  char arg0[] = "gnuplot";
+  std::vector<char> arg1(script_name.begin(), script_name.end());
+  arg1.push_back('\0');
+  char* argv[] = {arg0, arg1.data(), nullptr};
+  ::execvp("gnuplot", argv);
+  ::_exit(127);
+}
+
+}  // namespace
+
+GnuplotRun run_gnuplot(const fs::path& plots_dir, const std::vector<OutputFile>& files, unsigned max_parallel) {
   GnuplotRun run;
   const fs::path log = plots_dir / "gnuplot.log";
   {
     std::error_code ec;
     fs::remove(log, ec);
   }
-  for (const auto& f : files) {
-    if (f.name.size() < 3 || f.name.compare(f.name.size() - 3, 3, ".gp") != 0) continue;
-    ++run.scripts;
-    const pid_t pid = ::fork();
+  std::vector<std::string> scripts;
+  for (const auto& f : files)
+    if (f.name.size() >= 3 && f.name.compare(f.name.size() - 3, 3, ".gp") == 0) scripts.push_back(f.name);
+  run.scripts = static_cast<int>(scripts.size());
+  // up to max_parallel gnuplot processes at once, one per script (issue 18 item 11: one after the
+  // other, 70 figures took 20 times the computation); a script's failure stays its own
+  std::vector<pid_t> running;
+  auto reap_one = [&]() {
+    int status = 0;
+    pid_t done = -1;
+    while ((done = ::waitpid(-1, &status, 0)) < 0 && errno == EINTR) {
+    }
+    if (done < 0) {  // no child left to wait for (should not happen): count the rest as failed
+      run.failed += static_cast<int>(running.size());
+      running.clear();
+      return;
+    }
+    const auto it = std::find(running.begin(), running.end(), done);
+    if (it == running.end()) return;  // not one of ours
+    running.erase(it);
+    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) ++run.failed;
+  };
+  const std::size_t width = std::max(1u, max_parallel);
+  for (const std::string& name : scripts) {
+    while (running.size() >= width) reap_one();
+    const pid_t pid = start_gnuplot(plots_dir, name);
     if (pid < 0) {
       ++run.failed;
       continue;
     }
-    if (pid == 0) {  // child: gnuplot <name>.gp in the plots folder, messages to gnuplot.log
-      if (::chdir(plots_dir.c_str()) != 0) ::_exit(127);
-      const int fd = ::open("gnuplot.log", O_WRONLY | O_CREAT | O_APPEND, 0644);
-      if (fd >= 0) {
-        ::dup2(fd, 1);
-        ::dup2(fd, 2);
-        ::close(fd);
-      }
-      const int nul = ::open("/dev/null", O_RDONLY);
-      if (nul >= 0) {
-        ::dup2(nul, 0);
-        ::close(nul);
-      }
-      const std::string script_name = f.name;
-      char arg0[] = "gnuplot";
-      std::vector<char> arg1(script_name.begin(), script_name.end());
-      arg1.push_back('\0');
-      char* argv[] = {arg0, arg1.data(), nullptr};
-      ::execvp("gnuplot", argv);
-      ::_exit(127);
-    }
-    int status = 0;
-    while (::waitpid(pid, &status, 0) < 0) {
-      if (errno != EINTR) break;
-    }
-    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) ++run.failed;
+    running.push_back(pid);
   }
-  std::error_code ec;
-  if (fs::exists(log, ec) && fs::file_size(log, ec) == 0) fs::remove(log, ec);
+  while (!running.empty()) reap_one();
+  // the scripts' messages, in the scripts' order, into one gnuplot.log (none: no file)
+  std::string messages;
+  for (const std::string& name : scripts) {
+    const fs::path one = plots_dir / (name + ".log");
+    std::ifstream in(one, std::ios::binary);
+    std::ostringstream text;
+    text << in.rdbuf();
+    in.close();
+    if (!text.str().empty()) messages += "== " + name + "\n" + text.str();
+    std::error_code ec;
+    fs::remove(one, ec);
+  }
+  if (!messages.empty()) {
+    std::ofstream out(log, std::ios::binary);
+    out << messages;
+  }
   return run;
 }
 

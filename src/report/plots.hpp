@@ -3,13 +3,15 @@
 // <name>.png and <name>.svg. The files are rendered in memory (written like the other outputs, into
 // DIR/plots/), then gnuplot is run on the scripts when it is on PATH. Figures
 // (manual/outputs_and_exports.md):
-//   rao_v<s>_<dof>               RAO amplitude and phase vs omega, one curve per heading (per speed, dof)
-//   coefficients_2d_station<n>   2-D added mass and damping (non-dimensional) vs xi of aft/mid/fore stations
+// (<V> is the speed in the deck's unit: V10kn, V5.144ms or Fn0.2; <mu> the heading: mu180)
+//   rao_<dof>_<V>                RAO amplitude vs omega, lambda/L and (V > 0) omega_e, and phase vs omega,
+//                                one curve per heading where the response is not zero
+//   coefficients_2d_station<n>_x<x>m  2-D added mass and damping (non-dimensional) vs xi, aft/mid/fore
 //   wave_spectra                 S_zeta(omega) of every sea state (when SPECTRUM cards exist)
-//   response_spectra_sea<i>_v<s>_h<h>  S_r(omega) = |H|^2 S_zeta of the six motions
-//   loads_v<s>                   vertical bending moment and shear amplitude vs x at each heading's peak
+//   response_spectra_<sea>_<V>_<mu>  S_r(omega) = |H|^2 S_zeta of the six motions (sea: the SPECTRUM name)
+//   loads_<V>                    vertical bending moment and shear amplitude vs x at each heading's peak
 //                                frequency (when the ch.8 loads were computed)
-//   added_resistance_v<s>        sigma_aw vs lambda/L, both methods, one curve per heading and method
+//   added_resistance_<V>         sigma_aw vs lambda/L, both methods, one curve per heading and method
 // Plots compute nothing new except |H|^2 S_zeta on a plotting grid (|H| linear between the run's
 // frequencies) and the choice of the peak frequency.
 #pragma once
@@ -34,9 +36,11 @@ struct GnuplotRun {
   int failed = 0;   ///< scripts for which gnuplot returned non-zero (messages in gnuplot.log)
 };
 
-/// Run `gnuplot <name>.gp` in `plots_dir` for every .gp file of `files`, one process per script;
-/// gnuplot's messages go to plots_dir/gnuplot.log (removed when empty). Never throws for a failing
+/// Run `gnuplot <name>.gp` in `plots_dir` for every .gp file of `files`, one process per script,
+/// up to `max_parallel` at once (the run's --threads); gnuplot's messages go to
+/// plots_dir/gnuplot.log, by script (no file when there are none). Never throws for a failing
 /// script; the caller prints a note.
-GnuplotRun run_gnuplot(const std::filesystem::path& plots_dir, const std::vector<OutputFile>& files);
+GnuplotRun run_gnuplot(const std::filesystem::path& plots_dir, const std::vector<OutputFile>& files,
+                       unsigned max_parallel = 1);
 
 }  // namespace seastrip::report

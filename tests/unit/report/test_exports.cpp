@@ -2,9 +2,11 @@
 // export table, and the plot writer (data and scripts; PNG files when gnuplot is on PATH).
 #include <doctest/doctest.h>
 
+#include <chrono>
 #include <cmath>
 #include <complex>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <sstream>
 #include <string>
@@ -41,6 +43,8 @@ Results run(const std::string& text, deck::Deck& d) {
   REQUIRE(diag.n_errors() == 0);
   return run_case(d, diag);
 }
+
+std::string fmt_name(int i) { return "s" + std::to_string(i) + ".gp"; }
 
 const std::string& content(const std::vector<report::OutputFile>& files, const std::string& name) {
   for (const auto& f : files)
@@ -385,20 +389,24 @@ TEST_CASE("plots: data and gnuplot scripts of every figure; PNG and SVG files wh
   report::ReportOptions opt;
   opt.deck_name = "barge";
   const auto files = report::render_plots(r, opt);
-  for (const char* stem : {"rao_v1_heave", "rao_v1_pitch", "coefficients_2d_station6", "wave_spectra",
-                           "response_spectra_sea1_v1_h1", "loads_v1", "added_resistance_v1"}) {
+  // names say what a figure shows: the speed in the deck's unit, the sea state's name, the heading
+  // (guards issue 18 item 12: rao_v1_heave, response_spectra_sea1_v1_h1 named indices)
+  for (const char* stem : {"rao_heave_V0ms", "rao_pitch_V0ms", "coefficients_2d_station6_x50m", "wave_spectra",
+                           "response_spectra_north_sea_V0ms_mu180", "loads_V0ms", "added_resistance_V0ms"}) {
     INFO(stem);
     CHECK(!content(files, std::string(stem) + ".dat").empty());
     CHECK(content(files, std::string(stem) + ".gp").find(std::string(stem) + ".'.ext") != std::string::npos);
   }
-  CHECK(content(files, "rao_v1_heave.dat").find("# omega[rad/s] lambda/L[-] amp(180) phase(180)") !=
+  CHECK(content(files, "rao_heave_V0ms.dat").find("# omega[rad/s] lambda/L[-] amp(180) phase(180)") !=
         std::string::npos);
+  // at zero speed omega_e = omega: no encounter-frequency panel
+  CHECK(content(files, "rao_heave_V0ms.gp").find("omega_e") == std::string::npos);
   const fs::path dir = fs::temp_directory_path() / ("seastrip_plots_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   report::prepare_output_dir(dir);
   report::write_atomically(dir, files);
-  CHECK(fs::exists(dir / "rao_v1_heave.gp"));
-  CHECK(fs::exists(dir / "rao_v1_heave.dat"));
+  CHECK(fs::exists(dir / "rao_heave_V0ms.gp"));
+  CHECK(fs::exists(dir / "rao_heave_V0ms.dat"));
   if (!report::gnuplot_available()) {
     MESSAGE("gnuplot is not on PATH: the PNG/SVG check is skipped");
     return;
@@ -427,16 +435,16 @@ TEST_CASE("plots: zero responses not drawn, colour-blind-safe colours, readable 
   report::ReportOptions opt;
   opt.deck_name = "barge";
   const auto files = report::render_plots(r, opt);
-  const std::string& roll = content(files, "rao_v2_roll.gp");
+  const std::string& roll = content(files, "rao_roll_V5kn.gp");
   CHECK(roll.find("title 'mu = 180 deg'") == std::string::npos);  // zero by symmetry: not drawn
   CHECK(roll.find("title 'mu = 90 deg'") != std::string::npos);
   CHECK(roll.find("linecolor rgb '#0072B2'") != std::string::npos);  // Okabe-Ito blue first
   CHECK(roll.find("V = 2.572 m/s = 5 kn (Fn = 0.082)") != std::string::npos);
-  const std::string& heave = content(files, "rao_v2_heave.gp");
+  const std::string& heave = content(files, "rao_heave_V5kn.gp");
   // the amplitudes also against lambda/L (column 2 of the data, logarithmic axis)
   CHECK(heave.find("set xlabel 'lambda / L [-]'\n  set ylabel 'heave amplitude [m/m]'\n  set logscale x\n") !=
         std::string::npos);
-  CHECK(heave.find("'rao_v2_heave.dat' using 2:3 ") != std::string::npos);
+  CHECK(heave.find("'rao_heave_V5kn.dat' using 2:3 ") != std::string::npos);
   CHECK(heave.find("title 'mu = 180 deg'") != std::string::npos);
   for (const auto& f : files) {
     if (f.name.size() < 3 || f.name.substr(f.name.size() - 3) != ".gp") continue;
@@ -457,10 +465,10 @@ TEST_CASE("plots: zero responses not drawn, colour-blind-safe colours, readable 
     }
   CHECK(roll.find("set lmargin at screen 0.10") != std::string::npos);
   CHECK(roll.find("set rmargin at screen 0.62") != std::string::npos);
-  const std::string& ar = content(files, "added_resistance_v2.gp");
+  const std::string& ar = content(files, "added_resistance_V5kn.gp");
   CHECK(ar.find("set xrange [*:3]") != std::string::npos);
   // the 45 deg (following-sea) radiated-energy column is NaN on every row; 180 deg is not
-  const std::string& dat = content(files, "added_resistance_v2.dat");
+  const std::string& dat = content(files, "added_resistance_V5kn.dat");
   std::istringstream in(dat);
   std::string line;
   int rows = 0;
@@ -476,4 +484,71 @@ TEST_CASE("plots: zero responses not drawn, colour-blind-safe colours, readable 
     ++rows;
   }
   CHECK(rows == 5);
+}
+
+TEST_CASE("plots: RAO against the encounter frequency at speed (issue 18 item 12)") {
+  // guards issue 18 item 12: RAOs were drawn against the wave frequency (and lambda/L) only
+  deck::Deck d;
+  const Results r = run(barge_text("SPEEDS KNOTS 10\n", ""), d);
+  report::ReportOptions opt;
+  const auto files = report::render_plots(r, opt);
+  const std::string& gp = content(files, "rao_heave_V10kn.gp");
+  CHECK(gp.find("set multiplot layout 4,1") != std::string::npos);
+  // 3 headings: amp/phase columns 3..8, physical 9..11, omega_e 12..14; head seas (180 deg) first
+  CHECK(gp.find("set xlabel 'encounter frequency omega_e = omega - k V cos(mu) [rad/s]'") != std::string::npos);
+  CHECK(gp.find("'rao_heave_V10kn.dat' using 12:3 ") != std::string::npos);
+  CHECK(gp.find("'rao_heave_V10kn.dat' using 14:7 ") != std::string::npos);
+  // the data's omega_e is omega - k V cos(mu) of R815 ch.2.2, checked on its own from the row's
+  // omega (deep water, k = omega^2/g): head seas omega + omega^2 V/g, beam seas omega
+  std::istringstream in(content(files, "rao_heave_V10kn.dat"));
+  std::string line;
+  int rows = 0;
+  const double v = 10.0 * 1852.0 / 3600.0, g = 9.81;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream row(line);
+    std::vector<double> c;
+    double x = 0.0;
+    while (row >> x) c.push_back(x);
+    REQUIRE(c.size() == 14);
+    const double om = c[0];
+    CHECK(c[11] == doctest::Approx(om + om * om * v / g).epsilon(1e-7));  // 8 printed digits
+    CHECK(c[13] == doctest::Approx(om).epsilon(1e-7));
+    ++rows;
+  }
+  CHECK(rows == 5);
+}
+
+TEST_CASE("plots: gnuplot runs several scripts at once; a failing script is counted and logged by name") {
+  // guards issue 18 item 11 (one gnuplot process after the other)
+  if (!report::gnuplot_available()) {
+    MESSAGE("gnuplot is not on PATH: skipped");
+    return;
+  }
+  const fs::path dir = fs::temp_directory_path() / ("seastrip_gnuplot_par_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::vector<report::OutputFile> files;
+  for (int i = 0; i < 5; ++i) {
+    // each script sleeps 1 s (gnuplot's pause) and writes its mark
+    files.push_back({fmt_name(i), "pause 1\nset print 'mark" + std::to_string(i) + ".txt'\nprint 1\n"});
+  }
+  files.push_back({"broken.gp", "plot no_such_function(x)\n"});
+  report::write_atomically(dir, files);
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto g = report::run_gnuplot(dir, files, 6);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  CHECK(g.scripts == 6);
+  CHECK(g.failed == 1);
+  for (int i = 0; i < 5; ++i) CHECK(fs::exists(dir / ("mark" + std::to_string(i) + ".txt")));
+  // five 1-s pauses side by side: well under the 5 s they take one after the other (margin for a
+  // loaded machine: 3.5 s)
+  CHECK(seconds < 3.5);
+  std::ifstream log(dir / "gnuplot.log");
+  std::ostringstream text;
+  text << log.rdbuf();
+  CHECK(text.str().find("== broken.gp\n") != std::string::npos);
+  CHECK(text.str().find("== s0.gp") == std::string::npos);  // silent scripts leave nothing
+  CHECK(!fs::exists(dir / "broken.gp.log"));
+  fs::remove_all(dir);
 }
