@@ -186,10 +186,12 @@ int run_section_tool(const std::vector<std::string>& args, std::ostream& out, st
     app.add_option("--segments", s_segments, "close-fit: re-sample to N equal panels (default: as given)")
         ->type_name("N");
     std::vector<std::string> words(args.rbegin(), args.rend());  // CLI11 takes them in reverse order
-    for (std::size_t i = 0; i + 1 < args.size(); ++i)  // a value may not look like an option
-      if (args[i].size() > 2 && args[i].compare(0, 2, "--") == 0 && args[i] != "--help" &&
-          args[i].find('=') == std::string::npos && args[i + 1].size() > 2 && args[i + 1].compare(0, 2, "--") == 0)
+    for (std::size_t i = 0; i < args.size(); ++i) {  // every option takes a value, which may not look like one
+      if (app.get_option_no_throw(args[i]) == nullptr || args[i] == "--help") continue;  // unknown: below
+      if (i + 1 == args.size()) throw BadArgument{fmt::format("{}: expected a value, found nothing", args[i])};
+      if (args[i + 1].size() > 2 && args[i + 1].compare(0, 2, "--") == 0)
         throw BadArgument{fmt::format("{}: expected a value, found the option '{}'", args[i], args[i + 1])};
+    }
     try {
       app.parse(words);
     } catch (const CLI::ParseError& e) {
