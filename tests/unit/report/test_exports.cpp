@@ -383,7 +383,7 @@ TEST_CASE("export: a deck without zero speed is refused with a clear message") {
   CHECK_THROWS_AS(report::render_wamit(r, "barge"), UsageError);
 }
 
-TEST_CASE("plots: data and gnuplot scripts of every figure; PNG and SVG files when gnuplot is on PATH") {
+TEST_CASE("plots: data and gnuplot scripts of every figure, PNG and SVG files when gnuplot is on PATH") {
   deck::Deck d;
   const Results r = run(barge_text("SPEEDS MS 0\n", "SPECTRUM north_sea JONSWAP 3 9\n"), d);
   report::ReportOptions opt;
@@ -519,7 +519,7 @@ TEST_CASE("plots: RAO against the encounter frequency at speed (issue 18 item 12
   CHECK(rows == 5);
 }
 
-TEST_CASE("plots: gnuplot runs several scripts at once; a failing script is counted and logged by name") {
+TEST_CASE("plots: gnuplot runs several scripts at once and counts and logs a failing script by name") {
   // guards issue 18 item 11 (one gnuplot process after the other)
   if (!report::gnuplot_available()) {
     MESSAGE("gnuplot is not on PATH: skipped");
