@@ -286,7 +286,9 @@ std::vector<StationCard> read_pdstrip(Reader& r, const HullImportOptions& option
   }
   double nse_v = 0.0, tg = 0.0;
   bool sym = true;
-  if (!integer(*t_nse, "the number of sections nse", 1, 100000, nse_v)) return {};
+  // limits: 10 times PDStrip's own (nsemax = 100, nofmax = 240), so that a small file with repeat
+  // counts cannot ask for billions of values
+  if (!integer(*t_nse, "the number of sections nse", 1, 1000, nse_v)) return {};
   if (!fortran_logical(t_sym->text, sym)) {
     r.error(*t_sym, fmt::format("the symmetry flag sym must be a Fortran logical, T or F (.TRUE. or .FALSE.); "
                                 "found \"{}\"", t_sym->text));
@@ -323,8 +325,8 @@ std::vector<StationCard> read_pdstrip(Reader& r, const HullImportOptions& option
       r.error(*tx, fmt::format("{}: the section position x must be a number [m]; found \"{}\"", which, tx->text));
       return {};
     }
-    if (!integer(*tn, fmt::format("{}: the number of offset points nof", which).c_str(), 2, 100000, nof_v) ||
-        !integer(*tgap, fmt::format("{}: the number of gaps ngap", which).c_str(), 0, 100000, ngap_v))
+    if (!integer(*tn, fmt::format("{}: the number of offset points nof", which).c_str(), 2, 2400, nof_v) ||
+        !integer(*tgap, fmt::format("{}: the number of gaps ngap", which).c_str(), 0, 2400, ngap_v))
       return {};
     for (std::size_t g = 0; g < static_cast<std::size_t>(ngap_v); ++g)
       if (in.next() == nullptr) {

@@ -138,6 +138,22 @@ TEST_CASE("hull import: a PDStrip offset file with full sections (sym = F) and X
   CHECK(diag2.all()[0].message.find("differs from the port half by up to 1 m") != std::string::npos);
 }
 
+TEST_CASE("hull import: PDStrip records as Fortran reads them (D exponents, the rest of a record's line skipped)") {
+  // "1 T 5.0D0 extra": PDStrip's READ of nse, sym, tg skips "extra" (a warning says so); x, nof,
+  // ngap on one record; 5.0D0 is Fortran's double-precision 5.0
+  Diagnostics diag;
+  const auto st = deck::import_hull("f.pd", "1 T 5.0D0 extra\n0.0 3 0\n0 1.0d1 10\n0 0 5.0D0\n",
+                                    deck::HullFormat::pdstrip, {}, diag);
+  REQUIRE(diag.n_errors() == 0);
+  REQUIRE(diag.n_warnings() == 1);
+  CHECK(diag.all()[0].where.line == 1);
+  CHECK(diag.all()[0].where.column == 11);
+  REQUIRE(st.size() == 1);
+  REQUIRE(st[0].points.size() == 3);
+  CHECK(st[0].points[1].y == 10.0);
+  CHECK(st[0].points[2].z == 5.0);
+}
+
 TEST_CASE("hull import: the invented pairs layout and bad PDStrip files are refused with located errors") {
   {
     // the layout the old reader took ("n_sections sym", then "x n" and pairs): the first record
