@@ -112,6 +112,10 @@ void check_option_values(const std::vector<std::string>& a) {
 
 /// After parsing: the values CLI11 took as text.
 void check_values(CommandLine& cl) {
+  const std::string& out = cl.args.out;  // also --out=-x: a folder whose name begins with '-' is ./-x
+  if (out.size() > 1 && out[0] == '-')
+    throw UsageError(fmt::format("--out expects a folder name; got the option \"{}\" (for a folder of that name "
+                                 "write ./{})", out, out));
   if (!cl.threads_text.empty()) {
     const std::string& v = cl.threads_text;
     char* end = nullptr;
