@@ -205,3 +205,16 @@ run(${SEASTRIP} ${WORK}/a/ship.dat ${WORK}/b/ship.dat --out ${WORK}/same --quiet
 if(NOT rc EQUAL 2 OR NOT err MATCHES "would both write into the output folder")
   message(FATAL_ERROR "two decks of one name on the command line should be refused, got ${rc}: ${err}")
 endif()
+
+# 8. issue 18 item 1: the barge from PDStrip's offset file (decks/barge_pdstrip) gives the same
+#    results, byte for byte, as the same barge from the XYZ table (decks/barge_xyz): same loops,
+#    same submerged hull (the PDStrip sections end at the waterline, the XYZ stations at the deck)
+run(${SEASTRIP} ${SRC}/decks/barge_pdstrip/barge_pdstrip.dat --out ${WORK}/bp --reproducible --quiet)
+run(${SEASTRIP} ${SRC}/decks/barge_xyz/barge_xyz.dat --out ${WORK}/bx --reproducible --quiet)
+foreach(f hydrostatics.csv coefficients.csv wave_loads.csv rao.csv roll_damping.csv)
+  file(SHA256 ${WORK}/bp/${f} a)
+  file(SHA256 ${WORK}/bx/${f} b)
+  if(NOT a STREQUAL b)
+    message(FATAL_ERROR "${f} of decks/barge_pdstrip differs from decks/barge_xyz")
+  endif()
+endforeach()

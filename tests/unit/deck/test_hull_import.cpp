@@ -138,6 +138,18 @@ TEST_CASE("hull import: a PDStrip offset file with full sections (sym = F) and X
   CHECK(diag2.all()[0].message.find("differs from the port half by up to 1 m") != std::string::npos);
 }
 
+TEST_CASE("hull import: decks/barge_pdstrip (PDStrip's offset file, full sections, X_SHIFT) is the native barge") {
+  Diagnostics diag;
+  const auto d = deck::read_deck(SEASTRIP_SOURCE_DIR "/decks/barge_pdstrip/barge_pdstrip.dat", diag);
+  INFO(diag.render());
+  REQUIRE(diag.n_errors() == 0);
+  CHECK(diag.n_warnings() == 0);
+  REQUIRE(d.stations.size() == 21);
+  CHECK(d.stations.front().x == 0.0);
+  CHECK(d.stations.back().x == 100.0);
+  check_same_hydrostatics(ch02::build_ship(d, diag).hydrostatics, native_barge());
+}
+
 TEST_CASE("hull import: PDStrip records as Fortran reads them (D exponents, the rest of a record's line skipped)") {
   // "1 T 5.0D0 extra": PDStrip's READ of nse, sym, tg skips "extra" (a warning says so); x, nof,
   // ngap on one record; 5.0D0 is Fortran's double-precision 5.0
