@@ -587,6 +587,8 @@ TEST_CASE("report: relative_motions.csv prints ch.11's swell-up, the one its gre
       seen = true;
     }
   CHECK(seen);
+}
+
 TEST_CASE("plots: RAO against the encounter frequency at speed (issue 18 item 12)") {
   // guards issue 18 item 12: RAOs were drawn against the wave frequency (and lambda/L) only
   deck::Deck d;
