@@ -21,6 +21,7 @@
 
 #include <array>
 #include <cmath>
+#include <vector>
 
 #include "core/constants.hpp"
 
@@ -117,6 +118,68 @@ SourceWave source_wave(double u_re, double u_im, SourceWaveMethod method) {
   const Cx e = exp_minus(u_re, u_im);
   // e^{-u} F(u) = -e^{v} E1(v) - i pi e^{-u}
   return {Cx{-g.re + pi * e.im, -g.im - pi * e.re}, e};
+}
+
+
+// Fast evaluation (issue 23): a table of Taylor polynomials in the complex u plane, the approach
+// of the panel codes' free-surface Green-function tables (Newman 1985, "Algorithms for the
+// free-surface Green function", J. Eng. Math. 19, tabulates the 3-D wave term by polynomial
+// approximations in sub-domains of the non-dimensional coordinates); here the 2-D term is
+// analytic in u away from u = 0 and the negative real axis, so its Taylor series about a point c
+// follows exactly from w' = -w + 1/u (which follows from F'(u) = e^u/u):
+//     a_0 = w(c),   a_{n+1} = (-a_n + (-1)^n c^{-(n+1)})/(n + 1).
+// The recurrence is forward-stable (its homogeneous part (-1)^n/n! decays).  The error of the
+// degree-D polynomial on a cell of half-diagonal d is that of the 1/u part, about
+// (d/|c|)^{D+1}/(|c| - d); with d = 0.177, |c| >= 1.8 and D = 12 it is below 5e-14, against
+// |w| >= 0.04 in the table's region (|w| ~ 1/|u| for large |u|), i.e. < 1e-12 relative; the centre
+// values come from source_wave() (accurate to ~1e-14, see above).  Test: "fast source wave".
+namespace {
+
+constexpr double fast_cell = 0.25;
+constexpr int fast_cells = 96;       // per axis: 0 .. 24
+constexpr int fast_degree = 12;
+constexpr double fast_r_min = 2.0;   // below: Porter series (cheap there, and 1/u is not smooth)
+
+struct FastTable {
+  std::vector<Cx> coef;  // [(i * fast_cells + j) * (fast_degree + 1) + n]
+  FastTable() : coef(static_cast<std::size_t>(fast_cells * fast_cells * (fast_degree + 1))) {
+    for (int i = 0; i < fast_cells; ++i) {
+      for (int j = 0; j < fast_cells; ++j) {
+        const Cx c{(i + 0.5) * fast_cell, -(j + 0.5) * fast_cell};
+        Cx* a = &coef[static_cast<std::size_t>((i * fast_cells + j) * (fast_degree + 1))];
+        a[0] = source_wave(c.re, c.im).w_bs;
+        const Cx inv_c = div(Cx{1.0, 0.0}, c);
+        Cx p = inv_c;  // (-1)^n c^{-(n+1)}
+        for (int n = 0; n < fast_degree; ++n) {
+          a[n + 1] = Cx{(p.re - a[n].re) / (n + 1), (p.im - a[n].im) / (n + 1)};
+          p = mul(p, Cx{-inv_c.re, -inv_c.im});
+        }
+      }
+    }
+  }
+};
+
+const FastTable& fast_table() {
+  static const FastTable table;
+  return table;
+}
+
+}  // namespace
+
+SourceWave source_wave_fast(double u_re, double u_im) {
+  const double v = -u_im;
+  if (u_re * u_re + v * v < fast_r_min * fast_r_min || !(u_re < fast_cells * fast_cell) ||
+      !(v < fast_cells * fast_cell)) {
+    return source_wave(u_re, u_im);
+  }
+  const int i = static_cast<int>(u_re / fast_cell), j = static_cast<int>(v / fast_cell);
+  const Cx* a = &fast_table().coef[static_cast<std::size_t>((i * fast_cells + j) * (fast_degree + 1))];
+  const Cx d{u_re - (i + 0.5) * fast_cell, u_im + (j + 0.5) * fast_cell};
+  Cx s = a[fast_degree];
+  for (int n = fast_degree - 1; n >= 0; --n) {
+    s = Cx{s.re * d.re - s.im * d.im + a[n].re, s.re * d.im + s.im * d.re + a[n].im};
+  }
+  return {s, exp_minus(u_re, u_im)};
 }
 
 }  // namespace seastrip::ch03::detail

@@ -37,3 +37,14 @@ SourceWave source_wave(double u_re, double u_im);
 SourceWave source_wave(double u_re, double u_im, SourceWaveMethod method);
 
 }  // namespace seastrip::ch03::detail
+
+namespace seastrip::ch03::detail {
+
+/// The same function, fast: for 2 <= |u| and u inside the square 0 <= Re u, -Im u < 24, a
+/// Taylor polynomial of degree 12 about the centre of the 0.25 x 0.25 cell holding u, its
+/// coefficients from the exact value at the centre and the recurrence of w' = -w + 1/u; elsewhere
+/// source_wave().  Truncation error below 1e-13 of |w| (detail_wave_function.cpp); the table
+/// (2 MB) is built on first use.  exp_u is computed directly in both cases.
+SourceWave source_wave_fast(double u_re, double u_im);
+
+}  // namespace seastrip::ch03::detail

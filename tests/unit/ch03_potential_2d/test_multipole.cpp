@@ -408,3 +408,23 @@ TEST_CASE("ch03: seastrip section tool") {
     CHECK(out.str().find("usage:") != std::string::npos);
   }
 }
+
+TEST_CASE("ch03: fast source wave (Taylor table) agrees with the direct evaluation (issue 23)") {
+  // source_wave_fast: Taylor polynomials of degree 12 on 0.25 x 0.25 cells for 2 <= |u| < 24
+  // (detail_wave_function.cpp); required 1e-11 of |w| over a fine grid of the quarter plane
+  // (truncation bound 1e-12; the direct evaluation's own accuracy is ~1e-14).
+  double worst = 0.0;
+  for (double ur = 0.0; ur <= 30.0; ur += 0.0731) {
+    for (double ui = 0.0; ui >= -30.0; ui -= 0.0677) {
+      if (ur * ur + ui * ui < 1e-6) continue;
+      const auto a = detail::source_wave(ur, ui);
+      const auto b = detail::source_wave_fast(ur, ui);
+      const double m = std::hypot(a.w_bs.re, a.w_bs.im);
+      const double e = std::hypot(a.w_bs.re - b.w_bs.re, a.w_bs.im - b.w_bs.im) / m;
+      worst = std::max(worst, e);
+      CHECK(b.exp_u.re == a.exp_u.re);
+    }
+  }
+  CHECK(worst <= 1e-11);
+  MESSAGE("fast source wave: largest relative difference " << worst);
+}
