@@ -17,10 +17,17 @@
 // dG_j/dn_i = n_k (constant strength per panel, mirror panel on the port side with sigma of the
 // same sign for heave and opposite sign for sway/roll).
 //
-// Coefficients by pressure integration (midpoint rule on the panels):
-//     w^2 A_jk + i w B_jk = -rho w^2 int phi_k n_j ds   =>  A = -rho Re I, B = -rho w Im I;
-// the diagonal damping is then taken from the far field (energy relation, below) and the
-// pressure value only checks it (issue 26 item 1).
+// Coefficients (issue 16 item 3): the stationary reciprocal form of the discrete potentials,
+//     w^2 A_jk + i w B_jk = -rho w^2 J_jk,   J_jk = P_jk + P_kj - F_jk,
+//     P_jk = int_C phi_k n_j ds,   F_jk = int_C phi_k dphi_j/dn ds   (both sides of the section),
+// symmetric by construction (F by Green's identity, see "Reciprocal" below) and stationary
+// about the exact potentials (second-order error).  Before, A and B were the collocation
+// pressure integral -rho sum_i phi_k(x_i) n_j(x_i) L_i, whose sway-roll pair differed by up to
+// 2.7e-3 of its scale.  The diagonal damping is taken from the far field (energy relation,
+// below) and the collocation pressure value only checks it (issue 26 item 1).
+// Speed (issue 23): the Rankine parts ln r +- ln r' (analytic, frequency-independent) are kept
+// per mesh in a per-thread cache, the wave function comes from a Taylor table
+// (detail::source_wave_fast).
 // Far field: phi_k ~ -2 pi i e^{Kz} e^{iK|y|} H, H = int sigma e^{Kb} e^{-iKa} ds, so the wave
 // amplitude ratio is eta/s = K |phi| = 2 pi K |H|; N = rho g^2 (eta/s)^2/w^3 is reported as a check.
 //
@@ -35,9 +42,11 @@
 #include "ch03_potential_2d/close_fit.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <complex>
 #include <cstddef>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -126,16 +135,16 @@ WavePart wave_part(double k, double a, double b, Point x) {
   double u_re = -k * yy, u_im = -k * ax;
   if (u_re < 0.0) u_re = 0.0;
   if (u_re * u_re + u_im * u_im < 1e-300) u_re = 1e-150;  // never hit (see the file comment)
-  const detail::SourceWave sw = detail::source_wave(u_re, u_im);
-  const double mod = std::hypot(u_re, u_im);
-  const double s_val = 2.0 * (sw.w_bs.re - std::log(mod)) + 2.0 * std::log(k);
+  const detail::SourceWave sw = detail::source_wave_fast(u_re, u_im);
+  const double s_val = 2.0 * sw.w_bs.re - std::log((u_re * u_re + u_im * u_im) / (k * k));  // 2[Re w - ln|u|] + 2 ln K
   const double ds_dz = 2.0 * k * sw.w_bs.re;
   const double ds_dax = -2.0 * k * sw.w_bs.im;
   const double sign = xx >= 0.0 ? 1.0 : -1.0;
-  const double e = std::exp(k * yy), c = std::cos(k * xx), sn = std::sin(k * xx);
-  const double gi = -2.0 * pi * e * c;
-  const double gi_dy = 2.0 * pi * k * e * sn;
-  const double gi_dz = -2.0 * pi * k * e * c;
+  // e^{-u} = e^{KY} (cos KX, sin K|X|): the imaginary part -2 pi e^{KY} cos KX and its gradient
+  const double ec = sw.exp_u.re, es = sign * sw.exp_u.im;
+  const double gi = -2.0 * pi * ec;
+  const double gi_dy = 2.0 * pi * k * es;
+  const double gi_dz = -2.0 * pi * k * ec;
   return {cplx(s_val, gi), cplx(sign * ds_dax, gi_dy), cplx(ds_dz, gi_dz)};
 }
 
@@ -162,17 +171,10 @@ int wave_order(double k, Point a, Point b, double len, Point x) {
   return 2;
 }
 
-// k = 0 stands for the infinite-frequency limit K -> infinity, where the wave part vanishes
-// like 1/K and G -> ln r - ln r' (phi = 0 on the free surface, no waves, no irregular
-// frequencies).
-Influence panel_influence(double k, Point a, Point b, Point x, bool self, bool adaptive) {
-  const LogIntegral direct = log_panel(a, b, x, self);
-  const LogIntegral image = log_panel({a.y, -a.z}, {b.y, -b.z}, x, false);
-  if (k <= 0.0) {
-    return {cplx(direct.value - image.value), cplx(direct.dy - image.dy), cplx(direct.dz - image.dz)};
-  }
-  Influence inf{cplx(direct.value + image.value), cplx(direct.dy + image.dy),
-                cplx(direct.dz + image.dz)};
+// Wave part (S + i G_i) of the influence of a unit-strength constant source on panel a -> b at
+// x, by Gauss–Legendre (wave_order).  The Rankine part is in rankine_influence.
+Influence wave_influence(double k, Point a, Point b, Point x, bool adaptive) {
+  Influence inf{cplx(0.0), cplx(0.0), cplx(0.0)};
   const double len = std::hypot(b.y - a.y, b.z - a.z);
   const GaussRule& gp = gauss_rule(adaptive ? wave_order(k, a, b, len, x) : 8);
   for (std::size_t q = 0; q < gp.x.size(); ++q) {
@@ -186,12 +188,23 @@ Influence panel_influence(double k, Point a, Point b, Point x, bool self, bool a
   return inf;
 }
 
-// Influences of every source panel j (starboard, and its port mirror) at every collocation
-// point i (body midpoints, then lid midpoints): the same for both symmetry classes, which only
-// combine them with a different sign, so they are computed once per frequency.
-struct InfluenceTable {
-  std::vector<Influence> direct, mirror;  // [i * n + j], n = body + lid panels
+// Rankine part of a source panel j and its port mirror at x, combined for a symmetry class
+// (sgn = +1 heave, -1 sway/roll) and the image sign (+1: ln r + ln r', the split of the wave
+// Green function; -1: ln r - ln r', the infinite-frequency limit K -> infinity, where the wave
+// part vanishes like 1/K: phi = 0 on the free surface, no waves, no irregular frequencies).
+struct RankineValue {
+  double value, dy, dz;
 };
+
+RankineValue rankine_influence(Point a, Point b, Point x, bool self, double sgn, double img) {
+  const LogIntegral d = log_panel(a, b, x, self);
+  const LogIntegral di = log_panel({a.y, -a.z}, {b.y, -b.z}, x, false);
+  // port mirror of the panel (same orientation reversed: the ln integral does not care)
+  const LogIntegral m = log_panel({-b.y, b.z}, {-a.y, a.z}, x, false);
+  const LogIntegral mi = log_panel({-b.y, -b.z}, {-a.y, -a.z}, x, false);
+  return {d.value + img * di.value + sgn * (m.value + img * mi.value), d.dy + img * di.dy + sgn * (m.dy + img * mi.dy),
+          d.dz + img * di.dz + sgn * (m.dz + img * mi.dz)};
+}
 
 // Dense complex LU with partial pivoting; solves a x = rhs for each rhs column in place.
 void lu_solve(std::vector<cplx>& a, int n, std::vector<std::vector<cplx>>& rhs, double omega) {
@@ -356,44 +369,311 @@ std::vector<Point> graded(const std::vector<Point>& pts, int n_min, double k) {
   return out;
 }
 
-// One symmetry class: solve for the source strengths of the given right-hand sides (one per
-// mode, values at the body midpoints) and return phi at the body midpoints and H per mode.
-struct ModeSolution {
-  std::vector<cplx> phi;  // at the body midpoints
-  cplx far = 0.0;         // H
+// ---------------------------------------------------------------------------------------------
+// Reciprocal (Green's-identity) coefficients, issue 16 item 3.
+//
+// The discrete potential phi_k = sum_j sigma_kj G_j of the collocation solution is an exact
+// potential in the fluid (harmonic, free-surface and radiation conditions hold for every source
+// of the free-surface Green function); only its normal velocity v_k = dphi_k/dn on the body
+// differs from the data n_k between the collocation points.  For two such potentials Green's
+// second identity over the fluid (body, free surface, far field; the free-surface and far-field
+// terms cancel because both satisfy the same conditions) gives exactly
+//     int_C phi_k v_j ds = int_C phi_j v_k ds,
+// so F_jk = int_C phi_k v_j ds (the exact radiation coefficients of the discrete potentials) is
+// symmetric (reciprocity: Wehausen & Laitone 1960, "Surface waves", Handbuch der Physik IX;
+// Newman 1977, Marine Hydrodynamics, ch. 6).  The coefficients use the stationary
+// combination J_jk = P_jk + P_kj - F_jk with P_jk = int_C phi_k n_j ds: J equals the exact
+// coefficient when phi is exact, its first variation vanishes there (dJ = int (dphi_j n_k -
+// phi_k d v_j) = 0 by the same identity), so its error is of second order in the potential's
+// error (the variational principle for impedances: Morse & Feshbach 1953, Methods of
+// Theoretical Physics, ch. 9), and J - J^T = F^T - F is the quadrature error of F only,
+// ~2e-7 of the coefficient scale (test), against ~3e-3 for the collocation pressure integral
+// sum_i phi_k(x_i) n_j(x_i) L_i used before, which is F by a one-point rule (v_j = n_j at the
+// collocation points) on integrands log-singular at the panel ends (the normal velocity of a
+// neighbouring panel) and at the corners (manual/ch03_close_fit.md).
+//
+// Quadrature: on each body panel, Gauss–Legendre of outer_order points in t after the
+// smoothstep substitution s = t^4 (35 - 84 t + 70 t^2 - 20 t^3) (s' = 140 t^3 (1 - t)^3), which
+// makes an end singularity ln s into t^3 ln t (a sigmoidal transformation: Sidi 1993, "A new
+// variable transformation for numerical integration", Int. Series Numer. Math. 112); the
+// Rankine parts (ln r +- ln r' of every panel, analytic) at these points, once per mesh; the
+// smooth wave parts at the 3 Gauss points of the panel (the middle one is the collocation
+// point) and interpolated quadratically to the outer points.  Split into the per-mesh matrices
+//     B_lm   = int_C R_l dR_m/dn ds                (Rankine x Rankine)
+//     P_gl   = int_C l_g R_l ds,  V_gl = int_C l_g dR_l/dn ds   (l_g the Lagrange basis of panel g)
+// the coefficient at one frequency is
+//     F_jk = s_k.B.s_j + (P s_k).w_j + (V s_j).p_k + sum_g w_g L p_k(g) w_j(g)
+// with p, w the wave parts of the potential and normal velocity at the Gauss points.
+constexpr int outer_order = 12;
+constexpr int wave_points = 3;  // Gauss points per body panel for the wave parts
+
+struct OuterRule {
+  std::vector<double> f, w;                // nodes on [0, 1] and weights
+  std::vector<std::array<double, 3>> lag;  // Lagrange basis of the 3 Gauss points at each node
+  GaussRule gauss3;                        // the 3 Gauss points on [0, 1]
 };
 
-InfluenceTable influence_table(const std::vector<Panel>& body, const std::vector<Panel>& lid, double k,
-                               bool adaptive) {
+const OuterRule& outer_rule() {
+  static const OuterRule rule = [] {
+    OuterRule r;
+    r.gauss3 = gauss_legendre(wave_points, 0.0, 1.0);
+    const GaussRule g = gauss_legendre(outer_order, 0.0, 1.0);
+    for (std::size_t q = 0; q < g.x.size(); ++q) {
+      const double t = g.x[q], t2 = t * t, t3 = t2 * t, t4 = t3 * t, u = 1.0 - t;
+      const double f = t4 * (35.0 - 84.0 * t + 70.0 * t2 - 20.0 * t3);
+      r.f.push_back(f);
+      r.w.push_back(g.w[q] * 140.0 * t3 * u * u * u);
+      std::array<double, 3> l{};
+      for (int a = 0; a < 3; ++a) {
+        double v = 1.0;
+        for (int b = 0; b < 3; ++b) {
+          if (b != a) v *= (f - r.gauss3.x[static_cast<std::size_t>(b)]) /
+                           (r.gauss3.x[static_cast<std::size_t>(a)] - r.gauss3.x[static_cast<std::size_t>(b)]);
+        }
+        l[static_cast<std::size_t>(a)] = v;
+      }
+      r.lag.push_back(l);
+    }
+    return r;
+  }();
+  return rule;
+}
+
+// The frequency-independent part of one panel mesh (issue 23: the Rankine parts once per
+// section, not per frequency), for one image sign.  Classes: 0 symmetric (heave), 1 antisymmetric.
+struct RankineMesh {
+  std::vector<double> nodes;  // key: body and lid end points, then the image sign
+  int nb = 0, n = 0;
+  std::array<std::vector<double>, 2> sys;  // [i * n + j]: body rows dphi/dn, lid rows dphi/dz
+  std::array<std::vector<double>, 2> val;  // [i * n + j], body rows: phi
+  std::array<std::vector<double>, 2> b;    // [l * n + m]: B_lm
+  std::array<std::vector<double>, 2> p, v; // [(i * 3 + g) * n + l]: P and V
+  std::vector<int> direct;                 // body panels whose wave parts are taken at the outer points
+  std::array<std::vector<double>, 2> dv, dn;  // [(d * nq + q) * n + l]: R and dR/dn there
+};
+
+// Body panels on which the wave parts are not interpolated but evaluated at every outer point:
+// those touching the free surface, where the wave part's gradient is log-singular (S ~ r' ln r').
+bool direct_panel(const Panel& p) {
+  return p.p1.z >= 0.0 || p.p2.z >= 0.0;
+}
+
+std::vector<double> mesh_key(const std::vector<Panel>& body, const std::vector<Panel>& lid, double img) {
+  std::vector<double> key;
+  key.reserve(4 * (body.size() + lid.size()) + 1);
+  for (const auto* list : {&body, &lid}) {
+    for (const Panel& p : *list) key.insert(key.end(), {p.p1.y, p.p1.z, p.p2.y, p.p2.z});
+  }
+  key.push_back(img);
+  return key;
+}
+
+std::shared_ptr<const RankineMesh> build_rankine(const std::vector<Panel>& body, const std::vector<Panel>& lid,
+                                                 double img, std::vector<double> key) {
+  auto m = std::make_shared<RankineMesh>();
+  m->nodes = std::move(key);
+  const int nb = static_cast<int>(body.size());
+  const int n = nb + static_cast<int>(lid.size());
+  m->nb = nb;
+  m->n = n;
+  auto panel = [&](int j) -> const Panel& {
+    return j < nb ? body[static_cast<std::size_t>(j)] : lid[static_cast<std::size_t>(j - nb)];
+  };
+  const auto nn = static_cast<std::size_t>(n * n);
+  const OuterRule& rule = outer_rule();
+  const std::size_t nq = rule.f.size();
+  std::vector<double> rv(nq * static_cast<std::size_t>(n)), rn(nq * static_cast<std::size_t>(n));
+  for (int c = 0; c < 2; ++c) {
+    const double sgn = c == 0 ? 1.0 : -1.0;
+    auto& sys = m->sys[static_cast<std::size_t>(c)];
+    auto& val = m->val[static_cast<std::size_t>(c)];
+    sys.assign(nn, 0.0);
+    val.assign(static_cast<std::size_t>(nb * n), 0.0);
+    for (int i = 0; i < n; ++i) {
+      const Panel& pi_ = panel(i);
+      for (int j = 0; j < n; ++j) {
+        const Panel& pj = panel(j);
+        const RankineValue r = rankine_influence(pj.p1, pj.p2, pi_.mid, i == j, sgn, img);
+        const auto ij = static_cast<std::size_t>(i * n + j);
+        if (i < nb) {
+          sys[ij] = r.dy * pi_.ny + r.dz * pi_.nz;
+          val[ij] = r.value;
+        } else {
+          sys[ij] = r.dz;  // lid: dphi/dz(0-)
+        }
+      }
+    }
+    // reciprocal matrices: outer points on every body panel (both sides: factor 2)
+    auto& bm = m->b[static_cast<std::size_t>(c)];
+    auto& pm = m->p[static_cast<std::size_t>(c)];
+    auto& vm = m->v[static_cast<std::size_t>(c)];
+    bm.assign(nn, 0.0);
+    pm.assign(static_cast<std::size_t>(nb * 3 * n), 0.0);
+    vm.assign(static_cast<std::size_t>(nb * 3 * n), 0.0);
+    if (c == 0) {
+      for (int i = 0; i < nb; ++i) {
+        if (direct_panel(panel(i))) m->direct.push_back(i);
+      }
+    }
+    m->dv[static_cast<std::size_t>(c)].assign(m->direct.size() * nq * static_cast<std::size_t>(n), 0.0);
+    m->dn[static_cast<std::size_t>(c)].assign(m->direct.size() * nq * static_cast<std::size_t>(n), 0.0);
+    for (int i = 0; i < nb; ++i) {
+      const Panel& pi_ = panel(i);
+      const auto dpos = std::find(m->direct.begin(), m->direct.end(), i);
+      const bool is_direct = dpos != m->direct.end();
+      for (std::size_t q = 0; q < nq; ++q) {
+        const Point x{pi_.p1.y + rule.f[q] * (pi_.p2.y - pi_.p1.y), pi_.p1.z + rule.f[q] * (pi_.p2.z - pi_.p1.z)};
+        for (int j = 0; j < n; ++j) {
+          const Panel& pj = panel(j);
+          const RankineValue r = rankine_influence(pj.p1, pj.p2, x, i == j, sgn, img);
+          rv[q * static_cast<std::size_t>(n) + static_cast<std::size_t>(j)] = r.value;
+          rn[q * static_cast<std::size_t>(n) + static_cast<std::size_t>(j)] = r.dy * pi_.ny + r.dz * pi_.nz;
+        }
+      }
+      if (is_direct) {
+        const auto d = static_cast<std::size_t>(dpos - m->direct.begin());
+        std::copy(rv.begin(), rv.end(), m->dv[static_cast<std::size_t>(c)].begin() + static_cast<std::ptrdiff_t>(d * rv.size()));
+        std::copy(rn.begin(), rn.end(), m->dn[static_cast<std::size_t>(c)].begin() + static_cast<std::ptrdiff_t>(d * rn.size()));
+      }
+      for (std::size_t q = 0; q < nq; ++q) {
+        const double wq = 2.0 * rule.w[q] * pi_.length;
+        const double* a = &rv[q * static_cast<std::size_t>(n)];
+        const double* d = &rn[q * static_cast<std::size_t>(n)];
+        for (int l = 0; l < n; ++l) {
+          const double wa = wq * a[l];
+          double* row = &bm[static_cast<std::size_t>(l * n)];
+          for (int mm = 0; mm < n; ++mm) row[mm] += wa * d[mm];
+        }
+        for (int gq = 0; gq < 3 && !is_direct; ++gq) {
+          const double wl = wq * rule.lag[q][static_cast<std::size_t>(gq)];
+          double* prow = &pm[static_cast<std::size_t>((i * 3 + gq) * n)];
+          double* vrow = &vm[static_cast<std::size_t>((i * 3 + gq) * n)];
+          for (int l = 0; l < n; ++l) {
+            prow[l] += wl * a[l];
+            vrow[l] += wl * d[l];
+          }
+        }
+      }
+    }
+  }
+  return m;
+}
+
+// Per-thread cache of the last meshes (the callers solve one section at many frequencies; the
+// mesh only changes with the waterline grading at high frequency).  Identical inputs give
+// identical bits whether cached or not, so results do not depend on the threads.
+std::shared_ptr<const RankineMesh> rankine_mesh(const std::vector<Panel>& body, const std::vector<Panel>& lid,
+                                                double img, bool use_cache) {
+  std::vector<double> key = mesh_key(body, lid, img);
+  if (!use_cache) return build_rankine(body, lid, img, std::move(key));
+  constexpr std::size_t cache_size = 64;
+  thread_local std::vector<std::shared_ptr<const RankineMesh>> cache;
+  for (std::size_t i = 0; i < cache.size(); ++i) {
+    if (cache[i]->nodes == key) {
+      auto hit = cache[i];
+      cache.erase(cache.begin() + static_cast<std::ptrdiff_t>(i));
+      cache.push_back(hit);
+      return hit;
+    }
+  }
+  auto m = build_rankine(body, lid, img, std::move(key));
+  if (cache.size() >= cache_size) cache.erase(cache.begin());
+  cache.push_back(m);
+  return m;
+}
+
+// Wave parts of every source (panel and mirror, per class) at the collocation points and at the
+// 3 Gauss points of every body panel.
+struct WaveTable {
+  std::vector<Influence> col_d, col_m;    // [i * n + j], collocation points
+  std::vector<Influence> gp_d, gp_m;      // [(i * 3 + g) * n + j], body Gauss points (g = 1: midpoint)
+  std::vector<Influence> do_d, do_m;      // [(d * nq + q) * n + j], outer points of the direct panels
+};
+
+WaveTable wave_table(const std::vector<Panel>& body, const std::vector<Panel>& lid, const RankineMesh& rm, double k,
+                     bool adaptive) {
   const int nb = static_cast<int>(body.size());
   const int n = nb + static_cast<int>(lid.size());
   auto panel = [&](int j) -> const Panel& {
     return j < nb ? body[static_cast<std::size_t>(j)] : lid[static_cast<std::size_t>(j - nb)];
   };
-  InfluenceTable t;
-  t.direct.resize(static_cast<std::size_t>(n * n));
-  t.mirror.resize(static_cast<std::size_t>(n * n));
+  WaveTable t;
+  t.col_d.resize(static_cast<std::size_t>(n * n));
+  t.col_m.resize(static_cast<std::size_t>(n * n));
+  t.gp_d.resize(static_cast<std::size_t>(nb * 3 * n));
+  t.gp_m.resize(static_cast<std::size_t>(nb * 3 * n));
+  auto at = [&](Point x, int j, Influence& d, Influence& m) {
+    const Panel& pj = panel(j);
+    d = wave_influence(k, pj.p1, pj.p2, x, adaptive);
+    m = wave_influence(k, {-pj.p2.y, pj.p2.z}, {-pj.p1.y, pj.p1.z}, x, adaptive);
+  };
   for (int i = 0; i < n; ++i) {
-    const Point x = panel(i).mid;
     for (int j = 0; j < n; ++j) {
-      const Panel& pj = panel(j);
       const auto ij = static_cast<std::size_t>(i * n + j);
-      t.direct[ij] = panel_influence(k, pj.p1, pj.p2, x, i == j, adaptive);
-      // port mirror of panel j (same orientation reversed: the ln integral does not care)
-      t.mirror[ij] = panel_influence(k, {-pj.p2.y, pj.p2.z}, {-pj.p1.y, pj.p1.z}, x, false, adaptive);
+      at(panel(i).mid, j, t.col_d[ij], t.col_m[ij]);
+    }
+  }
+  const GaussRule& g3 = outer_rule().gauss3;
+  for (int i = 0; i < nb; ++i) {
+    const Panel& pi_ = panel(i);
+    for (int gq = 0; gq < 3; ++gq) {
+      for (int j = 0; j < n; ++j) {
+        const auto ig = static_cast<std::size_t>((i * 3 + gq) * n + j);
+        if (gq == 1) {  // the middle Gauss point is the panel midpoint
+          t.gp_d[ig] = t.col_d[static_cast<std::size_t>(i * n + j)];
+          t.gp_m[ig] = t.col_m[static_cast<std::size_t>(i * n + j)];
+          continue;
+        }
+        const double f = g3.x[static_cast<std::size_t>(gq)];
+        at({pi_.p1.y + f * (pi_.p2.y - pi_.p1.y), pi_.p1.z + f * (pi_.p2.z - pi_.p1.z)}, j, t.gp_d[ig], t.gp_m[ig]);
+      }
+    }
+  }
+  const OuterRule& rule = outer_rule();
+  const std::size_t nq = rule.f.size();
+  t.do_d.resize(rm.direct.size() * nq * static_cast<std::size_t>(n));
+  t.do_m.resize(t.do_d.size());
+  for (std::size_t d = 0; d < rm.direct.size(); ++d) {
+    const Panel& pi_ = panel(rm.direct[d]);
+    for (std::size_t q = 0; q < nq; ++q) {
+      const Point x{pi_.p1.y + rule.f[q] * (pi_.p2.y - pi_.p1.y), pi_.p1.z + rule.f[q] * (pi_.p2.z - pi_.p1.z)};
+      for (int j = 0; j < n; ++j) {
+        const std::size_t at_ = (d * nq + q) * static_cast<std::size_t>(n) + static_cast<std::size_t>(j);
+        at(x, j, t.do_d[at_], t.do_m[at_]);
+      }
     }
   }
   return t;
 }
 
-std::vector<ModeSolution> solve_class(const std::vector<Panel>& body, const std::vector<Panel>& lid,
-                                      const InfluenceTable& table, double k, bool symmetric,
-                                      const std::vector<std::vector<double>>& normal_rhs,
-                                      double omega) {
+// One symmetry class: solve for the source strengths of the given right-hand sides (one per
+// mode, values at the body midpoints), return phi at the body midpoints, H per mode and the
+// reciprocal coefficient matrix F[j][k] = int_C phi_k dphi_j/dn ds over both sides.
+struct ModeSolution {
+  std::vector<cplx> phi;  // at the body midpoints
+  cplx far = 0.0;         // H
+};
+
+struct ClassSolution {
+  std::vector<ModeSolution> modes;
+  std::vector<std::vector<cplx>> f;  // F[j][k]
+  std::vector<std::vector<cplx>> p;  // P[j][k] = int_C phi_k n_j ds (accurate quadrature)
+};
+
+// Normal component n_j of mode j (2 sway, 3 heave, 4 roll about O) at x on a panel.
+double mode_normal(int mode, const Panel& p, Point x) {
+  return mode == 2 ? p.ny : mode == 3 ? p.nz : x.y * p.nz - x.z * p.ny;
+}
+
+ClassSolution solve_class(const std::vector<Panel>& body, const std::vector<Panel>& lid, const RankineMesh& rm,
+                          const WaveTable* wt, double k, bool symmetric,
+                          const std::vector<std::vector<double>>& normal_rhs, const std::vector<int>& mode_ids,
+                          double omega) {
   const int nb = static_cast<int>(body.size());
   const int nl = static_cast<int>(lid.size());
   const int n = nb + nl;
   const double sgn = symmetric ? 1.0 : -1.0;
+  const std::size_t c = symmetric ? 0 : 1;
   auto source_panel = [&](int j) -> const Panel& {
     return j < nb ? body[static_cast<std::size_t>(j)] : lid[static_cast<std::size_t>(j - nb)];
   };
@@ -403,16 +683,20 @@ std::vector<ModeSolution> solve_class(const std::vector<Panel>& body, const std:
     const bool body_row = i < nb;
     const Panel& pi_ = source_panel(i);
     for (int j = 0; j < n; ++j) {
-      const Influence& d = table.direct[static_cast<std::size_t>(i * n + j)];
-      const Influence& m = table.mirror[static_cast<std::size_t>(i * n + j)];
-      const cplx val = d.value + sgn * m.value;
-      if (body_row) {
-        const cplx dn = (d.dy + sgn * m.dy) * pi_.ny + (d.dz + sgn * m.dz) * pi_.nz;
-        a[static_cast<std::size_t>(i * n + j)] = dn;
-        phi_body[static_cast<std::size_t>(i * n + j)] = val;
-      } else {
-        a[static_cast<std::size_t>(i * n + j)] = d.dz + sgn * m.dz;  // lid: dphi/dz(0-) = 0
+      const auto ij = static_cast<std::size_t>(i * n + j);
+      cplx dn = rm.sys[c][ij], val = body_row ? rm.val[c][ij] : 0.0;
+      if (wt != nullptr) {
+        const Influence& d = wt->col_d[ij];
+        const Influence& m = wt->col_m[ij];
+        if (body_row) {
+          dn += (d.dy + sgn * m.dy) * pi_.ny + (d.dz + sgn * m.dz) * pi_.nz;
+          val += d.value + sgn * m.value;
+        } else {
+          dn += d.dz + sgn * m.dz;  // lid: dphi/dz(0-) = 0
+        }
       }
+      a[ij] = dn;
+      if (body_row) phi_body[ij] = val;
     }
   }
   std::vector<std::vector<cplx>> rhs;
@@ -422,7 +706,7 @@ std::vector<ModeSolution> solve_class(const std::vector<Panel>& body, const std:
     rhs.push_back(std::move(b));
   }
   lu_solve(a, n, rhs, omega);
-  std::vector<ModeSolution> out;
+  ClassSolution out;
   for (const auto& sigma : rhs) {
     ModeSolution ms;
     ms.phi.assign(static_cast<std::size_t>(nb), cplx(0.0));
@@ -447,7 +731,135 @@ std::vector<ModeSolution> solve_class(const std::vector<Panel>& body, const std:
       }
       ms.far += h * sigma[static_cast<std::size_t>(j)];
     }
-    out.push_back(std::move(ms));
+    out.modes.push_back(std::move(ms));
+  }
+  // Reciprocal coefficients (see above).
+  const std::size_t nm = rhs.size();
+  const auto un = static_cast<std::size_t>(n);
+  const auto ng = static_cast<std::size_t>(nb * 3);
+  // Rankine parts: B s, and P s, V s at the Gauss points
+  std::vector<std::vector<cplx>> bs(nm, std::vector<cplx>(un)), ps(nm, std::vector<cplx>(ng)),
+      vs(nm, std::vector<cplx>(ng)), pw(nm, std::vector<cplx>(ng)), vw(nm, std::vector<cplx>(ng));
+  for (std::size_t md = 0; md < nm; ++md) {
+    const std::vector<cplx>& s = rhs[md];
+    for (std::size_t l = 0; l < un; ++l) {
+      cplx acc = 0.0;
+      const double* row = &rm.b[c][l * un];
+      for (std::size_t j = 0; j < un; ++j) acc += row[j] * s[j];
+      bs[md][l] = acc;
+    }
+    for (std::size_t gq = 0; gq < ng; ++gq) {
+      cplx ap = 0.0, av = 0.0;
+      const double* prow = &rm.p[c][gq * un];
+      const double* vrow = &rm.v[c][gq * un];
+      for (std::size_t j = 0; j < un; ++j) {
+        ap += prow[j] * s[j];
+        av += vrow[j] * s[j];
+      }
+      ps[md][gq] = ap;
+      vs[md][gq] = av;
+      if (wt == nullptr) continue;
+      const Panel& pg = body[gq / 3];
+      cplx wp = 0.0, wv = 0.0;
+      for (std::size_t j = 0; j < un; ++j) {
+        const Influence& d = wt->gp_d[gq * un + j];
+        const Influence& m = wt->gp_m[gq * un + j];
+        wp += (d.value + sgn * m.value) * s[j];
+        wv += ((d.dy + sgn * m.dy) * pg.ny + (d.dz + sgn * m.dz) * pg.nz) * s[j];
+      }
+      pw[md][gq] = wp;
+      vw[md][gq] = wv;
+    }
+  }
+  const GaussRule& g3 = outer_rule().gauss3;
+  // panels touching the free surface: wave parts at the outer points themselves
+  std::vector<char> is_direct(static_cast<std::size_t>(nb), 0);
+  for (int i : rm.direct) is_direct[static_cast<std::size_t>(i)] = 1;
+  std::vector<std::vector<cplx>> direct_f(nm, std::vector<cplx>(nm, cplx(0.0)));
+  if (wt != nullptr) {
+    const OuterRule& rule = outer_rule();
+    const std::size_t nq = rule.f.size();
+    std::vector<cplx> pr(nm), vr(nm), pwv(nm), vwv(nm);
+    for (std::size_t d = 0; d < rm.direct.size(); ++d) {
+      const Panel& pi_ = body[static_cast<std::size_t>(rm.direct[d])];
+      for (std::size_t q = 0; q < nq; ++q) {
+        const std::size_t base = (d * nq + q) * un;
+        for (std::size_t md = 0; md < nm; ++md) {
+          cplx a1 = 0.0, a2 = 0.0, a3 = 0.0, a4 = 0.0;
+          for (std::size_t j = 0; j < un; ++j) {
+            const cplx s = rhs[md][j];
+            const Influence& dd = wt->do_d[base + j];
+            const Influence& mm = wt->do_m[base + j];
+            a1 += rm.dv[c][base + j] * s;
+            a2 += rm.dn[c][base + j] * s;
+            a3 += (dd.value + sgn * mm.value) * s;
+            a4 += ((dd.dy + sgn * mm.dy) * pi_.ny + (dd.dz + sgn * mm.dz) * pi_.nz) * s;
+          }
+          pr[md] = a1;
+          vr[md] = a2;
+          pwv[md] = a3;
+          vwv[md] = a4;
+        }
+        const double wq = 2.0 * rule.w[q] * pi_.length;
+        for (std::size_t jm = 0; jm < nm; ++jm) {
+          for (std::size_t km = 0; km < nm; ++km) {
+            direct_f[jm][km] += wq * (pr[km] * vwv[jm] + pwv[km] * vr[jm] + pwv[km] * vwv[jm]);
+          }
+        }
+      }
+    }
+  }
+  // P[j][k] = int_C phi_k n_j ds: n_j is linear on a panel, so its quadratic interpolant is exact
+  out.p.assign(nm, std::vector<cplx>(nm, cplx(0.0)));
+  {
+    const OuterRule& rule = outer_rule();
+    const std::size_t nq = rule.f.size();
+    for (std::size_t jm = 0; jm < nm; ++jm) {
+      for (std::size_t km = 0; km < nm; ++km) {
+        cplx acc = 0.0;
+        for (std::size_t gq = 0; gq < ng; ++gq) {
+          const Panel& pg = body[gq / 3];
+          if (is_direct[gq / 3]) continue;
+          const double f = g3.x[gq % 3];
+          const double nj = mode_normal(mode_ids[jm], pg, {pg.p1.y + f * (pg.p2.y - pg.p1.y), pg.p1.z + f * (pg.p2.z - pg.p1.z)});
+          acc += nj * ps[km][gq];
+          if (wt != nullptr) acc += 2.0 * g3.w[gq % 3] * pg.length * nj * pw[km][gq];
+        }
+        for (std::size_t d = 0; d < rm.direct.size(); ++d) {
+          const Panel& pi_ = body[static_cast<std::size_t>(rm.direct[d])];
+          for (std::size_t q = 0; q < nq; ++q) {
+            const std::size_t base = (d * nq + q) * un;
+            cplx ph = 0.0;
+            for (std::size_t j = 0; j < un; ++j) {
+              cplx r = rm.dv[c][base + j];
+              if (wt != nullptr) r += wt->do_d[base + j].value + sgn * wt->do_m[base + j].value;
+              ph += r * rhs[km][j];
+            }
+            const double f = rule.f[q];
+            const double nj = mode_normal(mode_ids[jm], pi_, {pi_.p1.y + f * (pi_.p2.y - pi_.p1.y), pi_.p1.z + f * (pi_.p2.z - pi_.p1.z)});
+            acc += 2.0 * rule.w[q] * pi_.length * nj * ph;
+          }
+        }
+        out.p[jm][km] = acc;
+      }
+    }
+  }
+  out.f.assign(nm, std::vector<cplx>(nm, cplx(0.0)));
+  for (std::size_t jm = 0; jm < nm; ++jm) {    // v_j
+    for (std::size_t km = 0; km < nm; ++km) {  // phi_k
+      cplx f = 0.0;
+      // s_k . B . s_j: B_lm = int R_l dR_m/dn, so sum_l s_k(l) (B s_j)(l)
+      for (std::size_t l = 0; l < un; ++l) f += rhs[km][l] * bs[jm][l];
+      if (wt != nullptr) {
+        for (std::size_t gq = 0; gq < ng; ++gq) {
+          if (is_direct[gq / 3]) continue;
+          const double wgl = 2.0 * g3.w[gq % 3] * body[gq / 3].length;
+          f += ps[km][gq] * vw[jm][gq] + pw[km][gq] * vs[jm][gq] + wgl * pw[km][gq] * vw[jm][gq];
+        }
+        f += direct_f[jm][km];
+      }
+      out.f[jm][km] = f;
+    }
   }
   return out;
 }
@@ -541,26 +953,34 @@ SectionHydrodynamics solve_once(const std::vector<ContourPoint>& contour, double
     n3[i] = p.nz;
     n4[i] = p.mid.y * p.nz - p.mid.z * p.ny;
   }
-  // A_jk + i B_jk/w = -rho int phi_k n_j ds over the whole section (twice the half)
+  // Radiation coefficients from the stationary reciprocal form (see "Reciprocal" above):
+  //     w^2 A_jk + i w B_jk = -rho w^2 J_jk,   J_jk = P_jk + P_kj - F_jk,
+  // symmetric by construction (P_jk + P_kj is, and F is by Green's identity to the quadrature
+  // error) and second-order accurate (stationary about the exact potentials).  Diagonal damping:
+  // from the far-field wave by the energy relation N = rho g^2 (eta/s)^2/omega^3 (R815 ch.3.2;
+  // >= 0 by construction, as radiation damping must be), the J value being the check
+  // (energy_error).  Where a mode radiates almost nothing (heave of a wall-sided section at high
+  // frequency: N ~ 0) the pressure value is the difference of large numbers and could come out
+  // slightly negative (issue 26 item 1).
+  auto coefficient = [&](const ClassSolution& cs, std::size_t j, std::size_t m) {
+    return -rho * (cs.p[j][m] + cs.p[m][j] - cs.f[j][m]);
+  };
+  // The energy check keeps the collocation pressure integral -rho sum_i phi_k(x_i) n_j(x_i) L_i
+  // (the discrete solution's own pressure at its collocation points; its damping against the far
+  // field measures the discretisation and drives the refinement, as before).
   auto pressure = [&](const std::vector<cplx>& phi, const std::vector<double>& nj) {
     cplx s = 0.0;
     for (std::size_t i = 0; i < nb; ++i) s += phi[i] * nj[i] * body[i].length;
     return -2.0 * rho * s;
   };
-  // Diagonal damping: from the far-field wave by the energy relation N = rho g^2 (eta/s)^2/omega^3
-  // (R815 ch.3.2; >= 0 by construction, as radiation damping must be), the pressure integral
-  // being the check (energy_error).  Where a mode radiates almost nothing (heave of a wall-sided
-  // section at high frequency: N ~ 0) the pressure value is the difference of large numbers and
-  // could come out slightly negative (issue 26 item 1).
   std::vector<double> pressure_damping;
-  auto mode = [&](const ModeSolution& ms, const std::vector<double>& nj) {
-    const cplx f = pressure(ms.phi, nj);
+  auto mode = [&](const ModeSolution& ms, const std::vector<double>& nj, cplx f) {
     ModeCoefficients m;
     m.added_mass = f.real();
     m.wave_amplitude_ratio = 2.0 * pi * k * std::abs(ms.far);
     m.damping = k_used > 0.0 ? rho * g * g * m.wave_amplitude_ratio * m.wave_amplitude_ratio / (w * w * w) : 0.0;
     if (k_used <= 0.0) m.wave_amplitude_ratio = 0.0;
-    pressure_damping.push_back(k_used > 0.0 ? w * f.imag() : 0.0);
+    pressure_damping.push_back(k_used > 0.0 ? w * pressure(ms.phi, nj).imag() : 0.0);
     return m;
   };
   // Energy balance N = rho g^2 (eta/s)^2/omega^3 (pressure against far field), relative to the
@@ -573,14 +993,18 @@ SectionHydrodynamics solve_once(const std::vector<ContourPoint>& contour, double
     return scale > 0.0 ? std::fabs(n_pressure - radiated) / scale : 0.0;
   };
 
-  const InfluenceTable table = influence_table(body, lid, k_used, options.adaptive_quadrature);
-  const auto sym = solve_class(body, lid, table, k_used, true, {n3}, omega);
-  out.heave = mode(sym[0], n3);
-  const auto anti = solve_class(body, lid, table, k_used, false, {n2, n4}, omega);
-  out.sway = mode(anti[0], n2);
-  out.roll = mode(anti[1], n4);
-  const cplx f42 = pressure(anti[0].phi, n4);  // roll moment from sway
-  const cplx f24 = pressure(anti[1].phi, n2);  // sway force from roll
+  const std::shared_ptr<const RankineMesh> rm =
+      rankine_mesh(body, lid, k_used > 0.0 ? 1.0 : -1.0, options.reuse_rankine);
+  WaveTable wt;
+  if (k_used > 0.0) wt = wave_table(body, lid, *rm, k_used, options.adaptive_quadrature);
+  const WaveTable* wtp = k_used > 0.0 ? &wt : nullptr;
+  const ClassSolution sym = solve_class(body, lid, *rm, wtp, k_used, true, {n3}, {3}, omega);
+  const ClassSolution anti = solve_class(body, lid, *rm, wtp, k_used, false, {n2, n4}, {2, 4}, omega);
+  out.heave = mode(sym.modes[0], n3, coefficient(sym, 0, 0));
+  out.sway = mode(anti.modes[0], n2, coefficient(anti, 0, 0));
+  out.roll = mode(anti.modes[1], n4, coefficient(anti, 1, 1));
+  const cplx f42 = coefficient(anti, 1, 0);  // roll moment from sway (phi_2 on n_4)
+  const cplx f24 = coefficient(anti, 0, 1);  // sway force from roll (phi_4 on n_2)
   out.sway_roll_added_mass = f42.real();
   out.sway_roll_damping = w * f42.imag();
   out.roll_sway_added_mass = f24.real();

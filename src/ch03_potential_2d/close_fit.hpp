@@ -26,6 +26,8 @@ struct CloseFitOptions {
                                 ///< > 0 and graded only; at most max_panels / 2 body panels)
   bool remove_irregular = true; ///< add the interior-waterline lid (dphi/dz = 0 below it)
   bool adaptive_quadrature = true; ///< wave part: 2/4/8 Gauss points by distance (false: 8 always)
+  bool reuse_rankine = true;    ///< keep the frequency-independent Rankine influences of the last
+                                ///< meshes of this thread (false: recompute; same bits either way)
 };
 
 /// Solve sway, heave and roll of one symmetric section at one frequency.

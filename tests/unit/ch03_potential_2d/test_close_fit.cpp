@@ -432,40 +432,84 @@ double impedance(const ModeCoefficients& m, double w) { return std::hypot(w * m.
 
 }  // namespace
 
-TEST_CASE("ch03: close-fit sway-roll reciprocity M24 = M42, N24 = N42 (guards issue 16 item 3)") {
+TEST_CASE("ch03: close-fit sway-roll reciprocity M24 = M42, N24 = N42 to 1e-6 (guards issue 16 item 3)") {
   // Green's reciprocity makes the radiation impedance symmetric: omega M24 + i N24 = omega M42 +
-  // i N42.  Constant-strength collocation is not a symmetric discretisation, so the computed pair
-  // differs by the discretisation error, which is concentrated at corners (the source density is
-  // singular at a right-angled bilge, ~ r^{-1/3}): with 32 equal panels the rectangle's pair
-  // differed by up to 1.5 % of sqrt(|Z22| |Z44|) and shrank only like n^{-2/3} (manual).  The panels
-  // graded towards corners (close_fit.cpp) bring it to 2.7e-3 with the 32 panels of a ship
-  // section (1.3e-3 with 64); required 3e-3 of sqrt(|Z22| |Z44|) from xi = 0.05 to 50, and halving with 64 panels
-  // (first order), which a lost term or a wrong moment arm would not do.
-  double worst32 = 0.0, worst64 = 0.0;
+  // i N42.  The coefficients are the stationary reciprocal form J = P + P^T - F of the discrete
+  // potentials (close_fit.cpp), symmetric by construction up to the quadrature error of F, which
+  // is ~2e-7 of sqrt(|Z22| |Z44|).  Required 1e-6 with 32 and 64 panels from xi = 0.05 to 50 on the
+  // box, the triangle and the Wigley section.  The collocation pressure integral used before
+  // (midpoint rule of phi_k n_j) gave up to 2.7e-3 with 32 panels (1.3e-3 with 64) and fails this.
+  double worst = 0.0;
   for (const auto& shape : issue_sections()) {
     for (double xi : {0.05, 0.2, 0.5, 1.0, 1.5, 2.0, 3.0, 5.0, 10.0, 20.0, 50.0}) {
       const double w = omega_of(xi, 20.0);
-      double err[2] = {0.0, 0.0};
-      for (int pass = 0; pass < 2; ++pass) {
+      for (int n : {32, 64}) {
         CloseFitOptions o;
-        o.n_segments = pass == 0 ? 32 : 64;
+        o.n_segments = n;
         o.energy_target = 1.0;  // the fixed panel count of the pass
         const SectionHydrodynamics r = solve_section_close_fit(shape, w, rho, g, o);
         const double scale = std::sqrt(impedance(r.sway, w) * impedance(r.roll, w));
-        err[pass] = std::max(w * std::fabs(r.sway_roll_added_mass - r.roll_sway_added_mass),
-                             std::fabs(r.sway_roll_damping - r.roll_sway_damping)) /
-                    scale;
+        const double err = std::max(w * std::fabs(r.sway_roll_added_mass - r.roll_sway_added_mass),
+                                    std::fabs(r.sway_roll_damping - r.roll_sway_damping)) /
+                           scale;
+        CAPTURE(shape.size());
+        CAPTURE(xi);
+        CAPTURE(n);
+        CHECK(err <= 1e-6);
+        worst = std::max(worst, err);
       }
-      CAPTURE(shape.size());
-      CAPTURE(xi);
-      CHECK(err[0] <= 3e-3);
-      worst32 = std::max(worst32, err[0]);
-      worst64 = std::max(worst64, err[1]);
     }
   }
-  CHECK(worst64 <= 0.6 * worst32);
-  MESSAGE("close-fit reciprocity: largest |Z24 - Z42| / sqrt(|Z22||Z44|) " << worst32 << " (32 panels), "
-                                                                           << worst64 << " (64 panels)");
+  MESSAGE("close-fit reciprocity: largest |Z24 - Z42| / sqrt(|Z22||Z44|) " << worst);
+}
+
+TEST_CASE("ch03: close-fit sway-roll coupling converges: 32 panels near 128 (issue 16 item 3)") {
+  // The stationary form is second-order in the discretisation error: the coupling impedance Z24
+  // with 32 panels must be within 2e-3 of sqrt(|Z22||Z44|) of the 128-panel value on the three
+  // sections (observed <= 1.1e-3; the collocation pressure integral was up to 8e-3 away, its 128-
+  // panel value itself still moving).
+  double worst = 0.0;
+  for (const auto& shape : issue_sections()) {
+    for (double xi : {0.2, 0.5, 1.0, 1.5, 2.0, 3.0, 5.0}) {
+      const double w = omega_of(xi, 20.0);
+      CloseFitOptions o32, o128;
+      o32.n_segments = 32;
+      o128.n_segments = 128;
+      o32.energy_target = o128.energy_target = 1.0;
+      const SectionHydrodynamics a = solve_section_close_fit(shape, w, rho, g, o32);
+      const SectionHydrodynamics b = solve_section_close_fit(shape, w, rho, g, o128);
+      const double scale = std::sqrt(impedance(b.sway, w) * impedance(b.roll, w));
+      const double err = std::hypot(w * (a.sway_roll_added_mass - b.sway_roll_added_mass),
+                                    a.sway_roll_damping - b.sway_roll_damping) /
+                         scale;
+      CAPTURE(shape.size());
+      CAPTURE(xi);
+      CHECK(err <= 2e-3);
+      worst = std::max(worst, err);
+    }
+  }
+  MESSAGE("close-fit Z24, 32 against 128 panels: largest difference " << worst << " of sqrt(|Z22||Z44|)");
+}
+
+TEST_CASE("ch03: close-fit reuse of the Rankine influences gives the same bits (issue 23)") {
+  // The frequency-independent Rankine parts are kept per mesh (thread-local cache); a solve from
+  // the cache must equal a fresh one exactly (threads stay byte-identical).
+  const auto shapes = issue_sections();
+  CloseFitOptions cached, fresh;
+  cached.n_segments = fresh.n_segments = 32;
+  fresh.reuse_rankine = false;
+  for (const auto& shape : shapes) {
+    for (double xi : {0.3, 1.0, 30.0}) {
+      const double w = omega_of(xi, 20.0);
+      (void)solve_section_close_fit(shape, w, rho, g, cached);  // fills the cache
+      const SectionHydrodynamics a = solve_section_close_fit(shape, w, rho, g, cached);
+      const SectionHydrodynamics b = solve_section_close_fit(shape, w, rho, g, fresh);
+      CHECK(a.heave.added_mass == b.heave.added_mass);
+      CHECK(a.roll.damping == b.roll.damping);
+      CHECK(a.sway_roll_added_mass == b.sway_roll_added_mass);
+      CHECK(a.roll_sway_damping == b.roll_sway_damping);
+    }
+  }
 }
 
 TEST_CASE("ch03: close-fit energy balance and non-negative damping up to xi = 50 (guards issue 26 item 1)") {
