@@ -102,7 +102,7 @@ struct LogIntegral {
 
 LogIntegral log_panel(Point a, Point b, Point x, bool self) {
   const double dy = b.y - a.y, dz = b.z - a.z;
-  const double len = std::hypot(dy, dz);
+  const double len = std::sqrt(dy * dy + dz * dz);
   if (len <= 0.0) return {0.0, 0.0, 0.0};
   const double ty = dy / len, tz = dz / len;  // tangent
   const double ny = tz, nz = -ty;             // normal (fluid side for body panels)
@@ -110,17 +110,20 @@ LogIntegral log_panel(Point a, Point b, Point x, bool self) {
   const double s = rx * ty + rz * tz;         // along the panel from a
   const double h = self ? 0.0 : rx * ny + rz * nz + 0.0;
   const double t1 = -s, t2 = len - s;         // source minus field, along the panel
-  auto prim = [h](double t) {  // int 1/2 ln(t^2 + h^2) dt
-    const double q = t * t + h * h;
-    const double lg = q > 0.0 ? 0.5 * t * std::log(q) : 0.0;
-    const double at = h != 0.0 ? h * std::atan(t / h) : 0.0;
-    return lg - t + at;
-  };
-  const double value = prim(t2) - prim(t1);
   const double q1 = t1 * t1 + h * h, q2 = t2 * t2 + h * h;
-  // d/ds_field = ln(r1/r2); d/dh = atan2(h, s - len) - atan2(h, s)
-  const double d_s = (q1 > 0.0 && q2 > 0.0) ? 0.5 * std::log(q1 / q2) : 0.0;
-  const double d_h = std::atan2(h, s - len) - std::atan2(h, s);
+  const double l1 = q1 > 0.0 ? std::log(q1) : 0.0, l2 = q2 > 0.0 ? std::log(q2) : 0.0;
+  // int 1/2 ln(t^2 + h^2) dt = t/2 ln(t^2 + h^2) - t + h atan(t/h); the angle subtended by the
+  // panel, d/dh of the integral, is atan(t2/h) - atan(t1/h) (pi on the panel itself, h -> 0+)
+  double value = 0.5 * (t2 * l2 - t1 * l1) - len, d_h = 0.0;
+  if (h != 0.0) {
+    const double a1 = std::atan(t1 / h), a2 = std::atan(t2 / h);
+    value += h * (a2 - a1);
+    d_h = a2 - a1;
+  } else if (t1 < 0.0 && t2 > 0.0) {
+    d_h = pi;
+  }
+  // d/ds_field = ln(r1/r2)
+  const double d_s = (q1 > 0.0 && q2 > 0.0) ? 0.5 * (l1 - l2) : 0.0;
   return {value, d_s * ty + d_h * ny, d_s * tz + d_h * nz};
 }
 

@@ -466,7 +466,7 @@ TEST_CASE("ch03: close-fit sway-roll reciprocity M24 = M42, N24 = N42 to 1e-6 (g
 TEST_CASE("ch03: close-fit sway-roll coupling converges: 32 panels near 128 (issue 16 item 3)") {
   // The stationary form is second-order in the discretisation error: the coupling impedance Z24
   // with 32 panels must be within 2e-3 of sqrt(|Z22||Z44|) of the 128-panel value on the three
-  // sections (observed <= 1.1e-3; the collocation pressure integral was up to 8e-3 away, its 128-
+  // sections (observed 9.0e-4; the collocation pressure integral was up to 5.2e-3 away, its 128-
   // panel value itself still moving).
   double worst = 0.0;
   for (const auto& shape : issue_sections()) {
