@@ -580,8 +580,24 @@ std::shared_ptr<const RankineMesh> rankine_mesh(const std::vector<Panel>& body, 
     }
   }
   auto m = build_rankine(body, lid, img, std::move(key));
-  if (cache.size() >= cache_size) cache.erase(cache.begin());
+  // at most cache_size meshes and cache_bytes per thread (a 32-panel section holds ~0.3 MB, a
+  // refined one with 128 panels ~2 MB)
+  constexpr std::size_t cache_bytes = std::size_t{32} << 20;
+  auto bytes = [](const RankineMesh& r) {
+    std::size_t b = 0;
+    for (std::size_t c = 0; c < 2; ++c) {
+      b += r.sys[c].size() + r.val[c].size() + r.b[c].size() + r.p[c].size() + r.v[c].size() + r.dv[c].size() +
+           r.dn[c].size();
+    }
+    return 8 * b;
+  };
   cache.push_back(m);
+  std::size_t total = 0;
+  for (const auto& e : cache) total += bytes(*e);
+  while (cache.size() > 1 && (cache.size() > cache_size || total > cache_bytes)) {
+    total -= bytes(*cache.front());
+    cache.erase(cache.begin());
+  }
   return m;
 }
 
