@@ -72,7 +72,8 @@ foreach(deck ${SEASTRIP_BAD_DECKS})
            COMMAND ${CMAKE_COMMAND} -DSEASTRIP=$<TARGET_FILE:seastrip> -DDECK=${name}.dat
                    -DDIR=${CMAKE_CURRENT_SOURCE_DIR}/bad_decks
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/run_bad_deck.cmake)
-  set_tests_properties(deck_errors.${name} PROPERTIES LABELS "deck-errors;quick")
+  # a deck that reads without end (issue 22: INCLUDE /dev/zero) fails in a minute, not at ctest's 1500 s
+  set_tests_properties(deck_errors.${name} PROPERTIES LABELS "deck-errors;quick" TIMEOUT 60)
 endforeach()
 
 # Architecture rule: a chapter folder includes only core/ and earlier chapters.

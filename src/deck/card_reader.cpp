@@ -16,6 +16,42 @@
 
 namespace seastrip::deck {
 
+std::string read_input_file(const std::filesystem::path& p, std::string& text, int* open_error) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::file_status st = fs::status(p, ec);
+  if (fs::exists(st) && !fs::is_regular_file(st)) {
+    const char* what = fs::is_directory(st)       ? "a folder"
+                       : fs::is_character_file(st) ? "a character device"
+                       : fs::is_block_file(st)     ? "a block device"
+                       : fs::is_fifo(st)           ? "a pipe"
+                       : fs::is_socket(st)         ? "a socket"
+                                                   : "not a regular file";
+    return fmt::format("\"{}\" is {}, not a file; only regular files are read", p.string(), what);
+  }
+  const auto too_large = [&](std::uintmax_t n) {
+    return fmt::format("\"{}\" is larger than the limit of {} bytes (16 MiB) for a deck, INCLUDE or HULL_FILE "
+                       "file{}", p.string(), max_input_file_bytes,
+                       n > 0 ? fmt::format(" ({} bytes)", n) : std::string());
+  };
+  if (fs::exists(st)) {
+    const std::uintmax_t size = fs::file_size(p, ec);
+    if (!ec && size > max_input_file_bytes) return too_large(size);
+  }
+  std::ifstream in(p, std::ios::binary);
+  if (!in) {
+    const int err = errno;
+    if (open_error != nullptr) *open_error = err;
+    return fmt::format("cannot open \"{}\": {}", p.string(), std::strerror(err));
+  }
+  // read at most one byte beyond the limit (a file that grows while it is read stays bounded)
+  text.assign(max_input_file_bytes + 1, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  if (text.size() > max_input_file_bytes) return too_large(0);
+  return {};
+}
+
 const std::string& CardSet::text_of(const Token& t) const {
   static const std::string empty;
   if (t.line_id < 0 || t.line_id >= static_cast<int>(line_texts.size())) return empty;
@@ -214,16 +250,13 @@ struct Reader {
                                     chain), line, static_cast<int>(f.text.size()));
       return;
     }
-    std::ifstream in(p, std::ios::binary);
-    if (!in) {
-      diag.error(f.loc, fmt::format("INCLUDE: cannot open \"{}\": {}", p.string(), std::strerror(errno)),
-                 line, static_cast<int>(f.text.size()));
+    std::string text;
+    if (const std::string why = read_input_file(p, text); !why.empty()) {
+      diag.error(f.loc, "INCLUDE: " + why, line, static_cast<int>(f.text.size()));
       return;
     }
-    std::ostringstream ss;
-    ss << in.rdbuf();
     ++depth;
-    read_text(p.string(), ss.str(), false);
+    read_text(p.string(), text, false);
     --depth;
   }
 };
@@ -244,11 +277,13 @@ CardSet read_cards(const std::string& path, Diagnostics& diag) {
   namespace fs = std::filesystem;
   std::error_code ec;
   if (fs::is_directory(path, ec)) throw IoError(fmt::format("{}: is a directory, not a deck file", path));
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw IoError(fmt::format("{}: cannot open the deck: {}", path, std::strerror(errno)));
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return read_cards_from_text(path, ss.str(), diag);
+  std::string text;
+  int open_error = 0;
+  if (const std::string why = read_input_file(path, text, &open_error); !why.empty()) {
+    if (open_error != 0) throw IoError(fmt::format("{}: cannot open the deck: {}", path, std::strerror(open_error)));
+    throw IoError(fmt::format("{}: not read as a deck: {}", path, why));
+  }
+  return read_cards_from_text(path, text, diag);
 }
 
 }  // namespace seastrip::deck

@@ -6,6 +6,8 @@
 // Windows line ends and a UTF-8 byte-order mark are accepted.
 #pragma once
 
+#include <cstdint>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -38,6 +40,17 @@ struct CardSet {
   /// Length of the token that starts at `at` (1 if unknown).
   [[nodiscard]] int token_width_at(const SourceLoc& at) const;
 };
+
+/// Largest deck, INCLUDE or HULL_FILE file that is read [bytes]: 16 MiB, some 200 times the largest
+/// real hull table (a 50,000-point XYZ file is about 2 MB); beyond it the file is refused, not read.
+inline constexpr std::uintmax_t max_input_file_bytes = 16u * 1024u * 1024u;
+
+/// Read the whole input file `p` into `text`. Returns "" or why it was refused: it cannot be opened
+/// (with errno's text), it is a folder or not a regular file (a device such as /dev/zero, a pipe or a
+/// socket: such a file could be read without end), or it is larger than max_input_file_bytes
+/// (guards issue 22, "Hangs"). The message names the file in quotes and reads after "INCLUDE: ".
+/// When the file cannot be opened, *open_error (if given) receives errno.
+std::string read_input_file(const std::filesystem::path& p, std::string& text, int* open_error = nullptr);
 
 /// Read `path`. I/O failure of the main file throws IoError; syntax problems go to diag.
 CardSet read_cards(const std::string& path, Diagnostics& diag);

@@ -782,14 +782,12 @@ void on_hull_file(const Card& card, ParseContext& c) {
   namespace fs = std::filesystem;
   fs::path p = card.values[1].text;
   if (p.is_relative()) p = fs::path(card.keyword.loc.file).parent_path() / p;
-  std::ifstream in(p, std::ios::binary);
-  if (!in) {
-    error_at(c, card.values[1], fmt::format("HULL_FILE: cannot open \"{}\": {}", p.string(), std::strerror(errno)));
+  std::string text;
+  if (const std::string why = read_input_file(p, text); !why.empty()) {  // guards issue 22 (devices, size)
+    error_at(c, card.values[1], "HULL_FILE: " + why);
     return;
   }
-  std::ostringstream text;
-  text << in.rdbuf();
-  auto stations = import_hull(p.string(), text.str(), f == "xyz" ? HullFormat::xyz : HullFormat::pdstrip, z, c.diag);
+  auto stations = import_hull(p.string(), text, f == "xyz" ? HullFormat::xyz : HullFormat::pdstrip, z, c.diag);
   for (auto& st : stations) c.deck.stations.push_back(std::move(st));
 }
 // ---- end HULL_FILE ----
