@@ -22,6 +22,7 @@
 #include "report/export_wamit.hpp"  // --export wamit
 #include "report/plots.hpp"         // --plots
 #include "report/report.hpp"
+#include "report/run_folder.hpp"
 
 namespace {
 
@@ -119,10 +120,11 @@ void print_summary(const Diagnostics& diag, const char* what) {
                diag.n_warnings(), diag.n_warnings() == 1 ? "" : "s", what);
 }
 
-/// run_deck after a deck that reads without errors: check, or compute, report and write.
-/// `made` receives the output folders created (outermost first).
+/// run_deck after a deck that reads without errors: check, or compute, report and write. The run is
+/// written into a hidden staging folder and swapped in whole at the end (report::RunFolder); a
+/// failure before that leaves the output folder as it was and takes away what the run made.
 int compute_and_write(const std::string& path, const fs::path& out_dir, const Args& args, const deck::Deck& deck,
-                      Diagnostics& diag, std::vector<fs::path>& made) {
+                      Diagnostics& diag) {
   const std::string stem = fs::path(path).stem().string();
   if (args.check) {
     // Building the ship also checks hydrostatic sanity (GM, LCG, mass); it is cheap.
@@ -135,7 +137,7 @@ int compute_and_write(const std::string& path, const fs::path& out_dir, const Ar
     const std::string problem = report::wamit_export_problem(deck);
     if (!problem.empty()) throw UsageError(fmt::format("{}: {}", path, problem));
   }
-  made = report::prepare_output_dir(out_dir);  // fail before computing
+  report::RunFolder folder(out_dir);  // fail before computing (also: a folder that is not a seastrip run)
 
   std::vector<std::pair<std::string, double>> timings;
   RunOptions run_options;
@@ -150,7 +152,7 @@ int compute_and_write(const std::string& path, const fs::path& out_dir, const Ar
     for (auto& f : report::render_wamit(results, stem)) files.push_back(std::move(f));
     files.push_back({"rao_export.csv", report::rao_export_csv(results)});
   }
-  report::write_atomically(out_dir, files);
+  folder.write(files);
   if (args.timing) {
     double total = 0.0;
     for (const auto& [chapter, seconds] : timings) {
@@ -162,10 +164,9 @@ int compute_and_write(const std::string& path, const fs::path& out_dir, const Ar
   }
   if (args.plots) {  // --plots: data and scripts, then gnuplot when it is on PATH
     const auto plots = report::render_plots(results, options);
-    for (auto& p : report::prepare_output_dir(out_dir / "plots")) made.push_back(std::move(p));
-    report::write_atomically(out_dir / "plots", plots);
+    folder.write(plots, "plots");
     if (report::gnuplot_available()) {
-      const auto run = report::run_gnuplot(out_dir / "plots", plots);
+      const auto run = report::run_gnuplot(folder.staging() / "plots", plots);  // the figures are part of the run
       if (run.failed > 0)
         std::fprintf(stderr, "seastrip: note: gnuplot failed on %d of %d figures; see %s\n", run.failed, run.scripts,
                      (out_dir / "plots" / "gnuplot.log").string().c_str());
@@ -174,6 +175,7 @@ int compute_and_write(const std::string& path, const fs::path& out_dir, const Ar
                    (out_dir / "plots").string().c_str());
     }
   }
+  folder.commit(path);  // the manifest last, then the whole folder swapped in
   if (!args.quiet) {
     std::fputs(diag.render().c_str(), stderr);
     std::printf("seastrip: report written to %s\n", (out_dir / (stem + ".out")).string().c_str());
@@ -191,14 +193,11 @@ int run_deck(const std::string& path, const fs::path& out_dir, const Args& args)
     return static_cast<int>(ExitCode::deck);
   }
   // A failure after this point still prints every warning (and error) gathered before it, and a
-  // failed run takes away the output folder it made if nothing was written into it (guards
-  // issue 27 items 2 and 6).
-  std::vector<fs::path> made;
+  // failed run takes away the folders it made (guards issue 27 items 2 and 6; RunFolder does it).
   try {
-    return compute_and_write(path, out_dir, args, deck, diag, made);
+    return compute_and_write(path, out_dir, args, deck, diag);
   } catch (...) {
     std::fputs(diag.render().c_str(), stderr);
-    report::remove_empty_folders(made);
     throw;
   }
 }

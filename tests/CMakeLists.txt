@@ -104,6 +104,13 @@ add_test(NAME cli.behaviour
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli -P ${CMAKE_CURRENT_SOURCE_DIR}/run_cli.cmake)
 set_tests_properties(cli.behaviour PROPERTIES LABELS "cli;quick")
 
+# A run's output folder is one transaction: killed at every commit step, the folder holds one complete
+# run, old or new, and nothing stale (issue 22).
+add_test(NAME cli.commit_is_atomic
+         COMMAND ${CMAKE_COMMAND} -DSEASTRIP=$<TARGET_FILE:seastrip> -DSRC=${PROJECT_SOURCE_DIR}
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/commit -P ${CMAKE_CURRENT_SOURCE_DIR}/run_commit.cmake)
+set_tests_properties(cli.commit_is_atomic PROPERTIES LABELS "cli;quick")
+
 # Validation report (issue 24): scripts/validate.sh --check runs the 2-D semicircle and the Wigley
 # III/IV zero-speed cases of validation/ (close-fit thinned, no figures), writes the report into
 # build/validation_runs/ and fails if a run fails, if a summary row has no computed verdict (or one

@@ -16,6 +16,7 @@
 #include <fmt/format.h>
 
 #include "core/error.hpp"
+#include "report/run_folder.hpp"  // write_synced, sync_folder
 
 namespace seastrip::report {
 
@@ -173,43 +174,6 @@ void remove_empty_folders(const std::vector<fs::path>& folders) {
     fs::remove(*it, ec);
   }
 }
-
-namespace {
-/// Write `content` to a new file `path` and fsync it. Returns 0 or the errno of the first failure
-/// (open, write, fsync or close: a full disk may only show at fsync or close on some file systems).
-int write_synced(const fs::path& path, const std::string& content) {
-  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
-  if (fd < 0) return errno;
-  const char* p = content.data();
-  std::size_t left = content.size();
-  while (left > 0) {
-    const ssize_t n = ::write(fd, p, left);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) {
-      const int err = n < 0 ? errno : EIO;
-      ::close(fd);
-      return err;
-    }
-    p += n;
-    left -= static_cast<std::size_t>(n);
-  }
-  if (::fsync(fd) != 0) {
-    const int err = errno;
-    ::close(fd);
-    return err;
-  }
-  return ::close(fd) != 0 ? errno : 0;
-}
-
-/// fsync a folder, so that the renames into it survive a power cut. Returns 0 or errno.
-int sync_folder(const fs::path& dir) {
-  const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (fd < 0) return errno;
-  const int rc = ::fsync(fd) != 0 ? errno : 0;
-  ::close(fd);
-  return rc == EINVAL ? 0 : rc;  // EINVAL: this file system does not sync folders
-}
-}  // namespace
 
 void write_atomically(const fs::path& dir, const std::vector<OutputFile>& files) {
   std::vector<std::pair<fs::path, fs::path>> staged;

@@ -1,0 +1,155 @@
+// Tests of the output folder as one transaction (report/run_folder.hpp; guards issue 22, "A run is
+// one transaction"). The kill -9 at every commit step is tested end to end by tests/run_commit.cmake.
+#include <doctest/doctest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <string>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "core/error.hpp"
+#include "report/run_folder.hpp"
+
+using namespace seastrip;
+namespace fs = std::filesystem;
+
+namespace {
+std::string read(const fs::path& p) {
+  std::ifstream f(p, std::ios::binary);
+  std::ostringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+std::set<std::string> names_in(const fs::path& dir) {
+  std::set<std::string> n;
+  for (const auto& e : fs::directory_iterator(dir)) n.insert(e.path().filename().string());
+  return n;
+}
+/// The pid of a process that has finished (a child that exits at once, waited for).
+long dead_pid() {
+  const pid_t child = ::fork();
+  if (child == 0) ::_exit(0);
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  return static_cast<long>(child);
+}
+}  // namespace
+
+TEST_CASE("run folder: SHA-256 of the FIPS 180-4 example messages") {
+  // The example digests of FIPS 180-4 (one block, two blocks, a million bytes) and the empty message.
+  CHECK(report::sha256_hex("") == "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855");
+  CHECK(report::sha256_hex("abc") == "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
+  CHECK(report::sha256_hex("abcdbcdecdefdefgefghfghighijhijkijkljklmklmnlmnomnopnopq") ==
+        "248d6a61d20638b8e5c026930c3e6039a33ce45964ff2167f6ecedd419db06c1");
+  CHECK(report::sha256_hex(std::string(1000000, 'a')) ==
+        "cdc76e5c9914fb9281a1c7e284d73e67f1809a48a497200e046d39ccc7112cd0");
+}
+
+TEST_CASE("run folder: a smaller run replaces a larger one whole, with its manifest, and nothing stale") {
+  const fs::path top = fs::temp_directory_path() / "seastrip_run_folder_test";
+  fs::remove_all(top);
+  fs::create_directories(top);
+  const fs::path deck = top / "ship.dat";
+  std::ofstream(deck) << "LPP 10\n";
+  const fs::path out = top / "a" / "out";
+  {
+    report::RunFolder run(out);
+    run.write({{"ship.out", "first\n"}, {"spectra.csv", "s\n"}, {"statistics.csv", "t\n"}});
+    run.write({{"fig.gp", "plot\n"}}, "plots");
+    run.commit(deck);
+  }
+  CHECK(names_in(out) == std::set<std::string>{"plots", "seastrip_manifest.txt", "ship.out", "spectra.csv",
+                                               "statistics.csv"});
+  const std::string manifest = read(out / "seastrip_manifest.txt");
+  CHECK(manifest.find("\ndeck ship.dat\n") != std::string::npos);
+  CHECK(manifest.find("\ndeck_sha256 " + report::sha256_hex("LPP 10\n") + "\n") != std::string::npos);
+  CHECK(manifest.find(report::sha256_hex("first\n") + "          6  ship.out\n") != std::string::npos);
+  CHECK(manifest.find("  plots/fig.gp\n") != std::string::npos);
+  CHECK(manifest.find("\nfiles 4\n") != std::string::npos);
+  {
+    report::RunFolder run(out);
+    run.write({{"ship.out", "second\n"}});
+    run.commit(deck);
+  }
+  // guards issue 22: the earlier run's spectra.csv, statistics.csv and plots/ were left beside the new files
+  CHECK(names_in(out) == std::set<std::string>{"seastrip_manifest.txt", "ship.out"});
+  CHECK(read(out / "ship.out") == "second\n");
+  CHECK(names_in(top / "a") == std::set<std::string>{"out"});  // no temporaries beside it
+  fs::remove_all(top);
+}
+
+TEST_CASE("run folder: a run that is not committed changes nothing and leaves nothing") {
+  const fs::path top = fs::temp_directory_path() / "seastrip_run_folder_abort_test";
+  fs::remove_all(top);
+  const fs::path out = top / "out";
+  {
+    report::RunFolder run(out);
+    run.write({{"a.out", "earlier\n"}});
+    run.commit(top / "missing.dat");  // an unreadable deck is named as such, not an error
+  }
+  CHECK(read(out / "seastrip_manifest.txt").find("deck_sha256 unreadable") != std::string::npos);
+  {
+    report::RunFolder run(out);
+    run.write({{"a.out", "later\n"}, {"b.csv", "b\n"}});
+    // destroyed without commit: a failure while computing or writing
+  }
+  CHECK(read(out / "a.out") == "earlier\n");
+  CHECK(names_in(out) == std::set<std::string>{"a.out", "seastrip_manifest.txt"});
+  CHECK(names_in(top) == std::set<std::string>{"out"});
+  // and the folders a failed run made are taken away when empty (issue 27 item 6)
+  { report::RunFolder run(top / "new" / "deeper" / "out"); }
+  CHECK_FALSE(fs::exists(top / "new"));
+  fs::remove_all(top);
+}
+
+TEST_CASE("run folder: a folder holding files seastrip did not write is refused and left alone") {
+  const fs::path top = fs::temp_directory_path() / "seastrip_run_folder_foreign_test";
+  fs::remove_all(top);
+  fs::create_directories(top / "mine");
+  std::ofstream(top / "mine" / "thesis.tex") << "\\chapter{}\n";
+  std::string message;
+  try {
+    report::RunFolder run(top / "mine");
+  } catch (const IoError& e) {
+    message = e.what();
+  }
+  CHECK(message.find("the output folder holds files that are not a seastrip run") != std::string::npos);
+  CHECK(names_in(top / "mine") == std::set<std::string>{"thesis.tex"});
+  CHECK(names_in(top) == std::set<std::string>{"mine"});  // no staging folder left
+  // a file where the folder should be
+  CHECK_THROWS_AS(report::RunFolder(top / "mine" / "thesis.tex"), IoError);
+  // an empty folder is taken (and the run replaces it)
+  fs::create_directories(top / "empty");
+  {
+    report::RunFolder run(top / "empty");
+    run.write({{"a.out", "x\n"}});
+    run.commit(top / "none.dat");
+  }
+  CHECK(fs::exists(top / "empty" / "a.out"));
+  fs::remove_all(top);
+}
+
+TEST_CASE("run folder: what a killed run left beside the folder is removed, a live run's is not") {
+  const fs::path top = fs::temp_directory_path() / "seastrip_run_folder_leftover_test";
+  fs::remove_all(top);
+  const long dead = dead_pid();
+  const long live = static_cast<long>(::getppid());  // our parent is alive
+  fs::create_directories(top / (".out.tmp-" + std::to_string(dead)));
+  fs::create_directories(top / (".out.tmp-" + std::to_string(live)));
+  fs::create_directories(top / (".other.tmp-" + std::to_string(dead)));  // another folder's: not ours to judge
+  // the rename fallback killed between its two renames: the earlier run, complete, beside a missing folder
+  fs::create_directories(top / (".out.old-" + std::to_string(dead)));
+  std::ofstream(top / (".out.old-" + std::to_string(dead)) / "a.out") << "earlier\n";
+  std::ofstream(top / (".out.old-" + std::to_string(dead)) / report::manifest_name) << "files 1\n";
+  {
+    report::RunFolder run(top / "out");
+    CHECK(read(top / "out" / "a.out") == "earlier\n");  // put back before anything else
+  }
+  CHECK(names_in(top) == std::set<std::string>{"out", ".out.tmp-" + std::to_string(live),
+                                               ".other.tmp-" + std::to_string(dead)});
+  fs::remove_all(top);
+}
