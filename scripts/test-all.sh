@@ -5,6 +5,8 @@
 #      outputs (GCC Release numbers, compared within their .tol files: phases modulo 360 and not
 #      where the amplitude is round-off, so that clang's last-digit differences pass);
 #   2. the Release build with warnings as errors (GCC) and the whole suite.
+#   3. only with SEASTRIP_TSAN=1: the suite under ThreadSanitizer (scripts/test-tsan.sh; about 10 more
+#      minutes on two cores, so CI leaves it to the release check).
 # Both configurations set SEASTRIP_BUILD_TESTS=ON (a plain configure builds the program alone) and
 # ctest refuses to find no tests. Exits non-zero if anything fails.
 set -e
@@ -18,3 +20,6 @@ ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DSEASTRIP_WERROR=ON -DSEASTRIP_BUILD_TESTS=ON
 cmake --build build -j2
 ctest --test-dir build --output-on-failure --no-tests=error -j2
+if [ "${SEASTRIP_TSAN:-0}" = 1 ]; then
+  sh scripts/test-tsan.sh
+fi

@@ -13,7 +13,7 @@ target_include_directories(seastrip_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(Threads REQUIRED)
 target_link_libraries(seastrip_core PUBLIC Eigen3::Eigen fmt::fmt Threads::Threads PRIVATE seastrip_warnings)
 target_compile_definitions(seastrip_core PUBLIC SEASTRIP_VERSION="${PROJECT_VERSION}")
-if(SEASTRIP_SANITIZE)
+if(SEASTRIP_SANITIZE OR SEASTRIP_TSAN)
   target_link_libraries(seastrip_core PUBLIC seastrip_warnings)
 endif()
 
