@@ -221,6 +221,13 @@ RunFolder::RunFolder(const fs::path& dir) : dir_(dir) {
   if (fs::is_symlink(target_, ec)) target_ = fs::canonical(target_, ec);  // replace what the link points to
   if (target_.empty() || target_ == target_.root_path() || target_.filename() == "..")
     throw IoError(fmt::format("{}: cannot be used as an output folder", dir.string()));
+  // The run replaces the whole folder: never the current folder or one that holds it.
+  const fs::path cwd = fs::current_path(ec);
+  const fs::path inside = ec ? fs::path("..") : cwd.lexically_relative(target_);
+  if (!inside.empty() && *inside.begin() != "..")
+    throw IoError(fmt::format("{}: the output folder cannot be the current folder or one that holds it (the run "
+                              "replaces the whole folder); give a new folder with --out",
+                              dir.string()));
   const fs::path parent = target_.parent_path();
   const std::string name = target_.filename().string();
   const long own = static_cast<long>(::getpid());

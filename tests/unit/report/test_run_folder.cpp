@@ -122,6 +122,13 @@ TEST_CASE("run folder: a folder holding files seastrip did not write is refused 
   CHECK(names_in(top) == std::set<std::string>{"mine"});  // no staging folder left
   // a file where the folder should be
   CHECK_THROWS_AS(report::RunFolder(top / "mine" / "thesis.tex"), IoError);
+  // the current folder, or one holding it, even when empty: replacing it would pull it from under the shell
+  fs::create_directories(top / "here" / "sub");
+  const fs::path was = fs::current_path();
+  fs::current_path(top / "here" / "sub");
+  CHECK_THROWS_AS(report::RunFolder("."), IoError);
+  CHECK_THROWS_AS(report::RunFolder(".."), IoError);
+  fs::current_path(was);
   // an empty folder is taken (and the run replaces it)
   fs::create_directories(top / "empty");
   {
