@@ -96,6 +96,16 @@ if(SEASTRIP_FUZZ)
                    -DWORK=${CMAKE_CURRENT_BINARY_DIR}/fuzz -DSECONDS=${SEASTRIP_FUZZ_SECONDS}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzz.cmake)
   set_tests_properties(fuzz.deck_reader PROPERTIES LABELS fuzz TIMEOUT 600)
+  # The whole chain (ch.2-11 and the rendered outputs) on small fuzzed decks (issue 22).
+  add_executable(fuzz_chain fuzz/fuzz_chain.cpp)
+  target_link_libraries(fuzz_chain PRIVATE seastrip::core seastrip_warnings)
+  target_compile_options(fuzz_chain PRIVATE -fsanitize=fuzzer)
+  target_link_options(fuzz_chain PRIVATE -fsanitize=fuzzer)
+  add_test(NAME fuzz.whole_chain
+           COMMAND ${CMAKE_COMMAND} -DFUZZER=$<TARGET_FILE:fuzz_chain> -DSRC=${PROJECT_SOURCE_DIR}
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/fuzz_chain -DSECONDS=${SEASTRIP_FUZZ_SECONDS}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzz.cmake)
+  set_tests_properties(fuzz.whole_chain PROPERTIES LABELS fuzz TIMEOUT 600)
 endif()
 
 # Command line: template, batch, determinism, nothing lost on failure, exit codes.

@@ -1,7 +1,10 @@
-# Run the deck fuzzer for SECONDS seconds on a corpus seeded from decks/ and tests/bad_decks/.
+# Run a fuzzer (FUZZER) for SECONDS seconds on a corpus seeded from the repository's seed corpus:
+# every deck of decks/, every bad deck of tests/bad_decks/ (with the files they include) and the
+# small decks and past findings of tests/fuzz/corpus/ (see tests/fuzz/README.md).
 file(REMOVE_RECURSE ${WORK})
 file(MAKE_DIRECTORY ${WORK}/corpus ${WORK}/seeds)
-file(GLOB_RECURSE seeds ${SRC}/decks/*.dat ${SRC}/tests/bad_decks/*.dat)
+file(GLOB_RECURSE seeds ${SRC}/decks/*.dat ${SRC}/tests/bad_decks/*.dat ${SRC}/tests/bad_decks/*.inc
+                        ${SRC}/tests/fuzz/corpus/*)
 foreach(s ${seeds})
   get_filename_component(n ${s} NAME)
   file(COPY_FILE ${s} ${WORK}/seeds/${n})
