@@ -30,9 +30,11 @@ bool small_enough(const seastrip::deck::Deck& d) {
   const std::size_t n_freq = d.frequencies.value.size(), n_head = d.headings_deg.value.size(),
                     n_speed = d.speeds.value.size();
   if (n_freq > 8 || n_head > 4 || n_speed > 3) return false;
-  // close-fit sources solve one system per section and encounter frequency (~10 ms each)
-  if (d.section_close_fit.value && n_freq * std::max<std::size_t>(n_head, 1) * std::max<std::size_t>(n_speed, 1) > 8)
-    return false;
+  // at most 16 frequency-heading-speed combinations (an input must run well inside libFuzzer's 10 s
+  // under the sanitizers, some 40 times slower than Release), 8 with close-fit sections (one solve
+  // per section and encounter frequency)
+  const std::size_t combos = n_freq * std::max<std::size_t>(n_head, 1) * std::max<std::size_t>(n_speed, 1);
+  if (combos > (d.section_close_fit.value ? 8u : 16u)) return false;
   return true;
 }
 
