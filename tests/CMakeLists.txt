@@ -72,7 +72,8 @@ foreach(deck ${SEASTRIP_BAD_DECKS})
            COMMAND ${CMAKE_COMMAND} -DSEASTRIP=$<TARGET_FILE:seastrip> -DDECK=${name}.dat
                    -DDIR=${CMAKE_CURRENT_SOURCE_DIR}/bad_decks
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/run_bad_deck.cmake)
-  set_tests_properties(deck_errors.${name} PROPERTIES LABELS "deck-errors;quick")
+  # a deck that reads without end (issue 22: INCLUDE /dev/zero) fails in a minute, not at ctest's 1500 s
+  set_tests_properties(deck_errors.${name} PROPERTIES LABELS "deck-errors;quick" TIMEOUT 60)
 endforeach()
 
 # Architecture rule: a chapter folder includes only core/ and earlier chapters.
@@ -95,6 +96,16 @@ if(SEASTRIP_FUZZ)
                    -DWORK=${CMAKE_CURRENT_BINARY_DIR}/fuzz -DSECONDS=${SEASTRIP_FUZZ_SECONDS}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzz.cmake)
   set_tests_properties(fuzz.deck_reader PROPERTIES LABELS fuzz TIMEOUT 600)
+  # The whole chain (ch.2-11 and the rendered outputs) on small fuzzed decks (issue 22).
+  add_executable(fuzz_chain fuzz/fuzz_chain.cpp)
+  target_link_libraries(fuzz_chain PRIVATE seastrip::core seastrip_warnings)
+  target_compile_options(fuzz_chain PRIVATE -fsanitize=fuzzer)
+  target_link_options(fuzz_chain PRIVATE -fsanitize=fuzzer)
+  add_test(NAME fuzz.whole_chain
+           COMMAND ${CMAKE_COMMAND} -DFUZZER=$<TARGET_FILE:fuzz_chain> -DSRC=${PROJECT_SOURCE_DIR}
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/fuzz_chain -DSECONDS=${SEASTRIP_FUZZ_SECONDS}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzz.cmake)
+  set_tests_properties(fuzz.whole_chain PROPERTIES LABELS fuzz TIMEOUT 600)
 endif()
 
 # Command line: template, batch, determinism, nothing lost on failure, exit codes.
@@ -102,6 +113,13 @@ add_test(NAME cli.behaviour
          COMMAND ${CMAKE_COMMAND} -DSEASTRIP=$<TARGET_FILE:seastrip> -DSRC=${PROJECT_SOURCE_DIR}
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli -P ${CMAKE_CURRENT_SOURCE_DIR}/run_cli.cmake)
 set_tests_properties(cli.behaviour PROPERTIES LABELS "cli;quick")
+
+# A run's output folder is one transaction: killed at every commit step, the folder holds one complete
+# run, old or new, and nothing stale (issue 22).
+add_test(NAME cli.commit_is_atomic
+         COMMAND ${CMAKE_COMMAND} -DSEASTRIP=$<TARGET_FILE:seastrip> -DSRC=${PROJECT_SOURCE_DIR}
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/commit -P ${CMAKE_CURRENT_SOURCE_DIR}/run_commit.cmake)
+set_tests_properties(cli.commit_is_atomic PROPERTIES LABELS "cli;quick")
 
 # Validation report (issue 24): scripts/validate.sh --check runs the 2-D semicircle and the Wigley
 # III/IV zero-speed cases of validation/ (close-fit thinned, no figures), writes the report into
