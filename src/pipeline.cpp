@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <memory>
 #include <optional>
 
 #include <fmt/format.h>
@@ -50,7 +51,6 @@ ch04::Options ch04_options(const deck::Deck& deck, const ch02::Ship& ship) {
   const auto& r = deck.resistance.value;
   for (std::size_t i = 0; i + 1 < r.size(); i += 2) o.resistance.emplace_back(r[i], r[i + 1]);
   o.form_factor = deck.form_factor.value;
-  o.section_method = deck.section_close_fit.value ? ch03::SectionMethod::close_fit : ch03::SectionMethod::lewis;
   return o;
 }
 
@@ -85,6 +85,7 @@ struct LoadInputs {
   std::optional<ch08::Options> loads;  ///< unset: no ch.8 loads in this run
   ch09::Options added_resistance;      ///< the run's, with its orbital velocities (computed once)
   ch05::Options coefficients;          ///< the run's ch.5 options (ch.11 solves extra frequencies)
+  const ch03::SectionTable* table = nullptr;  ///< ch.3's table of the run
   ch06::Options wave;                  ///< the run's ch.6 options
 };
 
@@ -125,14 +126,12 @@ ch11::Statistics statistics_of_run(const deck::Deck& deck, const ch02::Ship& shi
       return ch09::added_resistance(ship, *load_inputs.lewis, cond, coefficients, wave_loads, m, o, quiet);
     };
   // ch.5 and ch.6 at the extra wave frequencies of ch.11's own grid (issue 17), one speed and
-  // heading at a time, from one section table for the whole encounter range of the run (5 % beyond
-  // its largest |omega_e|: the clusters lie between the deck's points, where |omega_e| may be larger).
+  // heading at a time, from ch.3's table of the run (which covers 5 % beyond the run's largest
+  // |omega_e|: the clusters lie between the deck's points, where |omega_e| may be larger).
   double we_hi = 0.0;
   for (const auto& v : coefficients.values)
     if (!v.empty()) we_hi = std::max(we_hi, v.back().omega_e);
-  std::optional<ch05::SectionTable> table;
-  if (we_hi > coefficients.omega_e_floor)
-    table.emplace(ship, *load_inputs.lewis, coefficients.omega_e_floor, 1.05 * we_hi, load_inputs.coefficients);
+  const ch03::SectionTable* table = we_hi > coefficients.omega_e_floor ? load_inputs.table : nullptr;
   if (table)
     in.solve_case = [&](std::size_t speed, std::size_t heading, const std::vector<double>& omegas) {
       ch02::Conditions c = cond;
@@ -141,13 +140,12 @@ ch11::Statistics statistics_of_run(const deck::Deck& deck, const ch02::Ship& shi
       c.headings.headings_rad = {cond.headings.headings_rad[heading]};
       c.frequencies.omegas = omegas;
       ch05::Options o5 = load_inputs.coefficients;
-      o5.table = &*table;
       o5.threads = 1;  // ch.11 runs the cases in parallel
       ch06::Options o6 = load_inputs.wave;
       o6.threads = 1;
       Diagnostics quiet;  // the run's ch.5 gave the warnings (floored omega_e) for the deck's points
       ch11::CaseData d;
-      d.coefficients = ch05::ship_coefficients(ship, *load_inputs.lewis, c, o5, quiet);
+      d.coefficients = ch05::ship_coefficients(ship, *load_inputs.lewis, *table, c, o5, quiet);
       d.loads = ch06::wave_loads(ship, *load_inputs.lewis, c, d.coefficients, o6);
       return d;
     };
@@ -211,33 +209,37 @@ Results run_case(const deck::Deck& deck, Diagnostics& diag, const RunOptions& op
   ch02::Conditions conditions = ch02::build_conditions(deck, ship, diag);    // ch.2
   clock.lap("ch.2 ship and hydrostatics");
   std::vector<ch03::LewisForm> lewis = ch03::lewis_forms(ship, diag);        // ch.3 intro
-  ch03::SectionCoefficients sections_2d =                                    // ch.3.2-3.4
-      ch03::section_coefficients(ship, lewis, conditions.frequencies.omegas, diag, options.threads,
-                                 deck.section_close_fit.value ? ch03::SectionMethod::close_fit
-                                                              : ch03::SectionMethod::lewis);
-  clock.lap("ch.3 2-D coefficients");
   ch05::Options ch05_options;                                                // ch.5 (deck: END_TERMS)
   ch05_options.end_terms = deck.end_terms.value;
   ch05_options.threads = options.threads;
-  ch05_options.surge = deck.surge_longitudinal_lewis.value ? ch05::SurgeMethod::longitudinal_lewis
-                                                           : ch05::SurgeMethod::sargent_kaplan;
-  ch05_options.section_method = deck.section_close_fit.value ? ch03::SectionMethod::close_fit
-                                                              : ch03::SectionMethod::lewis;
   ch04::Options viscous_options = ch04_options(deck, ship);
+  // ch.3.2-3.4: the one table of 2-D coefficients of the run, over every frequency a later chapter
+  // reads it at: ch.4 (roll natural frequency), ch.5 (|omega_e|, 5 % beyond for ch.11's grid), the
+  // report (the wave frequencies).
+  ch03::FrequencyRange range = ch05::encounter_range(ship, conditions, ch05_options);
+  if (!range.empty()) range.add(ch11::encounter_margin * range.hi);
+  range.add(ch04::frequency_range(ship, viscous_options));
+  for (double w : conditions.frequencies.omegas) range.add(w);
+  if (range.empty()) range.add(ch05::encounter_floor(ship, ch05_options));  // no frequencies: a token table
+  ch03::TableOptions table_options;
+  table_options.method = deck.section_close_fit.value ? ch03::SectionMethod::close_fit : ch03::SectionMethod::lewis;
+  table_options.surge = deck.surge_longitudinal_lewis.value ? ch03::SurgeMethod::longitudinal_lewis
+                                                            : ch03::SurgeMethod::sargent_kaplan;
+  table_options.threads = options.threads;
+  const auto table = std::make_shared<const ch03::SectionTable>(ship, lewis, range, table_options, diag);
+  ch03::SectionCoefficients sections_2d = table->coefficients_at(conditions.frequencies.omegas);
+  clock.lap("ch.3 2-D coefficients");
   if (viscous_options.method == ch04::RollDampingMethod::decay) {
     // The decay route subtracts from the test the potential b44 that ch.7 takes from ch.5: ch.5's
-    // own strip integration at (V, omega), on the sections solved directly at omega.
-    viscous_options.potential_b44 = [&ship, &lewis, ch05_options](double speed, double omega) {
-      ch05::Options o = ch05_options;
-      o.method = ch05::EncounterMethod::direct;
-      const ch05::SectionTable table(ship, lewis, omega, omega, o);
-      return ch05::strip_coefficients(ship, table.at(omega), speed, o).B(idx(Dof::roll), idx(Dof::roll));
+    // own strip integration at (V, omega), on ch.3's table at omega.
+    viscous_options.potential_b44 = [&ship, table, ch05_options](double speed, double omega) {
+      return ch05::strip_coefficients(ship, table->at(omega), speed, ch05_options).B(idx(Dof::roll), idx(Dof::roll));
     };
   }
   ch04::ViscousDamping viscous =                                             // ch.4
-      ch04::viscous_damping(ship, lewis, conditions.speeds, viscous_options, diag);
+      ch04::viscous_damping(ship, lewis, table, conditions.speeds, viscous_options, diag);
   clock.lap("ch.4 viscous damping");
-  ch05::ShipCoefficients coefficients = ch05::ship_coefficients(ship, lewis, conditions, ch05_options, diag);
+  ch05::ShipCoefficients coefficients = ch05::ship_coefficients(ship, lewis, *table, conditions, ch05_options, diag);
   clock.lap("ch.5 hydromechanic coefficients");
   ch06::Options ch06_options;                                                // ch.6 (deck: ORBITAL_VELOCITY)
   ch06_options.end_terms = deck.end_terms.value;
@@ -260,6 +262,7 @@ Results run_case(const deck::Deck& deck, Diagnostics& diag, const RunOptions& op
   LoadInputs load_inputs;  // for ch.11, which recomputes ch.8 and ch.9 for the motions it re-solves
   load_inputs.lewis = &lewis;
   load_inputs.coefficients = ch05_options;
+  load_inputs.table = table.get();
   load_inputs.wave = ch06_options;
   if (wants_loads(deck)) {
     load_inputs.loads = ch08_options(deck, ch06_options, ch07_options.viscous);

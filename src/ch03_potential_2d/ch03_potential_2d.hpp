@@ -3,11 +3,13 @@
 //
 // What: the Lewis form of every section (ch.3 introduction), and its 2-D added mass and damping
 // in sway, heave and roll and their couplings at given frequencies of oscillation
-// (ch.3.2-3.4, multipole.hpp). Inputs: ch02::Ship. Outputs: SectionCoefficients.
+// (ch.3.2-3.4, multipole.hpp). Inputs: ch02::Ship, the frequency range the run needs. Outputs:
+// SectionTable (read by ch.4, ch.5 and the report), SectionCoefficients (the report's rows).
 // Validity: deep water, zero speed (speed effects are added in ch.5 by the strip theory
 // operator); the frequency is the encounter frequency of the run.
 #pragma once
 
+#include <array>
 #include <vector>
 
 #include "ch02_ship/ch02_ship.hpp"
@@ -39,7 +41,8 @@ std::vector<ContourPoint> close_fit_contour(const ch02::Section& section);
 SectionHydrodynamics solve_ship_section(const ch02::Section& section, const LewisForm& form,
                                         SectionMethod wanted, double omega, double rho, double g);
 
-/// 2-D coefficients of every section at every frequency: values[section][frequency].
+/// 2-D coefficients of every section at every frequency: values[section][frequency] (the report's
+/// table at the wave frequencies, SectionTable::coefficients_at).
 struct SectionCoefficients {
   std::vector<double> omegas;  ///< frequencies of oscillation [rad/s]
   std::vector<std::vector<SectionHydrodynamics>> values;
@@ -48,11 +51,93 @@ struct SectionCoefficients {
   [[nodiscard]] std::size_t n_frequencies() const { return omegas.size(); }
 };
 
-/// Solve every non-degenerate section at every frequency (> 0), on `threads` threads (the
-/// result does not depend on the count). A poor fit gives one warning per section naming the
-/// worst frequency; a non-finite result throws CalcError naming section and frequency.
-SectionCoefficients section_coefficients(const ch02::Ship& ship, const std::vector<LewisForm>& forms,
-                                         const std::vector<double>& omegas, Diagnostics& diag,
-                                         unsigned threads = 1, SectionMethod method = SectionMethod::lewis);
+/// Surge 2-D terms [R815 ch.3.1] (deck card SURGE_METHOD).
+enum class SurgeMethod {
+  sargent_kaplan,      ///< Sargent-Kaplan added mass, Kaplan-Jacobs thin-ship damping (default)
+  longitudinal_lewis,  ///< the longitudinal profile as a swaying Lewis section (report's alternative)
+};
+
+/// Sectional (2-D, per metre) coefficients at one frequency, ship axes, roll about O [R815 ch.3].
+struct SectionValues {
+  double m11 = 0, n11 = 0;  ///< surge M11' [kg/m], N11' [kg/(m s)] (surge.hpp)
+  double m22 = 0, n22 = 0;  ///< sway M22', N22'
+  double m33 = 0, n33 = 0;  ///< heave M33', N33'
+  double m44 = 0, n44 = 0;  ///< roll about O: M44' [kg m], N44' [kg m/s]
+  double m24 = 0, n24 = 0;  ///< sway force per roll acceleration / velocity, about O [kg]
+  double m42 = 0, n42 = 0;  ///< roll moment about O per sway acceleration / velocity [kg]
+};
+
+/// A range of frequencies of oscillation [rad/s]; empty (lo > hi) until something is added.
+struct FrequencyRange {
+  double lo = 1e300, hi = 0.0;
+  void add(double omega) {
+    lo = omega < lo ? omega : lo;
+    hi = omega > hi ? omega : hi;
+  }
+  void add(const FrequencyRange& r) {
+    if (r.lo <= r.hi) {
+      add(r.lo);
+      add(r.hi);
+    }
+  }
+  [[nodiscard]] bool empty() const { return !(lo <= hi); }
+};
+
+struct TableOptions {
+  SectionMethod method = SectionMethod::lewis;       ///< SECTION_METHOD card
+  SurgeMethod surge = SurgeMethod::sargent_kaplan;   ///< SURGE_METHOD card
+  double nodes_per_log_unit = 12.0;                  ///< table nodes per unit of ln(omega) [-]
+  /// true: no table, every at() solves the sections at that frequency (a reference for the tests
+  /// of the interpolation error; never used by a run)
+  bool direct = false;
+  unsigned threads = 1;  ///< worker threads of the solves (the table does not depend on the count)
+};
+
+/// THE 2-D coefficients of every section as functions of the frequency of oscillation, for the
+/// whole run: every section's 2-D problem (ch.3.2-3.4, Lewis multipoles or close-fit, per
+/// SECTION_METHOD) is solved once per node, at nodes uniform in ln(omega) over the range the run
+/// needs (each chapter states its part: ch.4 the roll natural frequency, ch.5 the encounter
+/// frequencies, ch.11 its own grid, the report the wave frequencies), and a natural cubic spline in
+/// ln(omega) goes through each coefficient. ch.4, ch.5 (and through ch.5's sectional values ch.6,
+/// ch.8 and ch.9) and the report read it; nobody else solves a 2-D problem.
+/// Interpolation error: below 0.1 % of each coefficient's range over the frequencies (measured
+/// 4e-4 on Wigley and box sections at 12 nodes per unit ln(omega), tests/unit/ch03_potential_2d).
+class SectionTable {
+ public:
+  /// Prepare for frequencies in `range` (rad/s, > 0). A poor multipole fit at some node gives one
+  /// warning per section naming the worst node; a non-finite result throws CalcError naming
+  /// section and frequency.
+  SectionTable(const ch02::Ship& ship, const std::vector<LewisForm>& forms, FrequencyRange range,
+               const TableOptions& options, Diagnostics& diag);
+  /// All sections at omega (clamped into the prepared range), surge terms included.
+  [[nodiscard]] std::vector<SectionValues> at(double omega) const;
+  /// The report's table: every section at each of `omegas`, interpolated as at() (fit diagnostics
+  /// of the interpolated entries are those of the nearest node below).
+  [[nodiscard]] SectionCoefficients coefficients_at(const std::vector<double>& omegas) const;
+  [[nodiscard]] std::size_t n_nodes() const { return log_omega_.size(); }
+  [[nodiscard]] const TableOptions& options() const { return options_; }
+  [[nodiscard]] const std::vector<SectionMethod>& methods() const { return methods_; }
+  /// The prepared range (the nodes reach half a step beyond it) [rad/s].
+  [[nodiscard]] FrequencyRange range() const { return range_; }
+
+ private:
+  // Copies of what at() needs (the table outlives nothing: it holds no pointer into the run).
+  TableOptions options_;
+  FrequencyRange range_;
+  double lpp_ = 0, breadth_ = 0, draught_ = 0, cb_ = 0, rho_ = 0, g_ = 0;
+  std::vector<double> x_, b_, d_, sigma_;  // per section: position, breadth, draught, area coefficient
+  std::vector<char> degenerate_;           // per section: Lewis form degenerate (all zero)
+  std::vector<SectionMethod> methods_;
+  std::vector<ch02::Section> sections_;    // direct mode only
+  std::vector<LewisForm> forms_;           // direct mode only
+  std::vector<double> m11_;            // surge added mass (Sargent-Kaplan), frequency independent
+  std::vector<double> surge_weights_;  // |dA/dx| / int |dA/dx| [1/m]
+  std::vector<double> log_omega_;      // table nodes
+  std::vector<double> xi_per_omega2_;  // xi / omega^2 per section [s^2]
+  // [section][quantity][node]: value and spline second derivative; quantities m22 .. n42 and the
+  // three wave amplitude ratios (13)
+  std::vector<std::vector<std::vector<double>>> value_, second_;
+  [[nodiscard]] std::vector<std::array<double, 13>> interpolate(double omega) const;
+};
 
 }  // namespace seastrip::ch03

@@ -6,14 +6,10 @@
 
 #include "ch03_potential_2d/ch03_potential_2d.hpp"
 #include "core/error.hpp"
-#include "core/parallel.hpp"
 
 namespace seastrip::ch03 {
 
 namespace {
-// A fit is called poor (and warned about) above these; see manual/ch03_potential_coefficients.md.
-constexpr double poor_energy_error = 1e-3;
-constexpr double poor_fit_residual = 2e-2;
 // Panels of a ship section for SECTION_METHOD CLOSE_FIT (half contour, keel to waterline): the
 // least number; graded towards corners and refined near the waterline at high frequency
 // (close_fit.cpp, manual/ch03_close_fit.md).
@@ -102,62 +98,6 @@ SectionHydrodynamics solve_ship_section(const ch02::Section& section, const Lewi
     return r;
   }
   return solve_section(form, omega, rho, g);
-}
-
-SectionCoefficients section_coefficients(const ch02::Ship& ship, const std::vector<LewisForm>& forms,
-                                         const std::vector<double>& omegas, Diagnostics& diag,
-                                         unsigned threads, SectionMethod method) {
-  SectionCoefficients out;
-  out.omegas = omegas;
-  for (std::size_t i = 0; i < forms.size(); ++i) out.methods.push_back(section_method_used(ship.sections[i], method));
-  out.values.resize(forms.size());
-  for (auto& v : out.values) v.resize(omegas.size());
-  // Independent solves: one work item per (section, frequency), each writing its own slot.
-  const std::size_t n_omega = omegas.size();
-  parallel_for(forms.size() * n_omega, threads, [&](std::size_t k) {
-    const std::size_t i = k / n_omega, j = k % n_omega;
-    try {
-      out.values[i][j] = solve_ship_section(ship.sections[i], forms[i], method, omegas[j], ship.rho, ship.g);
-    } catch (const CalcError& e) {
-      CalcContext where = e.where();
-      where.section = static_cast<int>(i) + 1;
-      where.omega = omegas[j];
-      throw CalcError(where, e.detail());
-    }
-  });
-  for (std::size_t i = 0; i < forms.size(); ++i) {
-    // close-fit: energy_error measures the panel discretisation and is enforced in
-    // solve_ship_section (refinement, then a CalcError beyond close_fit_energy_tolerance); no
-    // warning here (manual/ch03_close_fit.md)
-    if (out.methods[i] == SectionMethod::close_fit) continue;
-    int n_poor = 0;
-    std::size_t worst = 0;
-    double worst_residual = 0.0;
-    for (std::size_t j = 0; j < n_omega; ++j) {
-      const auto& r = out.values[i][j];
-      if (r.energy_error > poor_energy_error || r.fit_residual > poor_fit_residual) {
-        ++n_poor;
-        if (r.fit_residual >= worst_residual) {
-          worst_residual = r.fit_residual;
-          worst = j;
-        }
-      }
-    }
-    if (n_poor > 0) {
-      const auto& w = out.values[i][worst];
-      // one line for all such sections, with their x range and the worst (issue 18 item 7)
-      diag.repeated_warning(ship.sections[i].loc,
-                   fmt::format("section {} (x = {:.4f} m): the multipole fit is poor at {} of {} frequencies; worst "
-                               "at omega = {:.4f} rad/s (xi = {:.3f}): relative residual {:.2e}, energy balance "
-                               "error {:.2e}; its 2-D coefficients are uncertain there [R815 ch.3]",
-                               i + 1, ship.sections[i].x, n_poor, n_omega, w.omega, w.xi, w.fit_residual,
-                               w.energy_error),
-                   Repeat{"the multipole fit is poor at some frequencies of several sections; their 2-D coefficients "
-                          "are uncertain there [R815 ch.3]",
-                          "x", "m", ship.sections[i].x, "relative residual", w.fit_residual});
-    }
-  }
-  return out;
 }
 
 }  // namespace seastrip::ch03

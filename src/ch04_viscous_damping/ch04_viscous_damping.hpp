@@ -15,7 +15,7 @@
 //    omega0 is the test's at every speed).
 //  * Surge (4.1): N11,visc = dR/dV of a resistance curve (user curve or ITTC-1957 line with a form
 //    factor), and its pitch coupling through the lever z_R - z_G.
-// Inputs: ch02::Ship, the Lewis forms of ch03 (eddy making), ch03 multipole solutions (wave part),
+// Inputs: ch02::Ship, the Lewis forms of ch03 (eddy making), ch03's 2-D table (wave part, a44),
 //   Options (bilge keels, decay data, resistance curve, roll amplitude, viscosity) made by the pipeline.
 // Outputs: ViscousDamping (per speed: surge terms; a table of roll components at a compact frequency
 //   set around the roll natural frequency), and the function roll_damping() for ch.7's iteration.
@@ -34,6 +34,7 @@
 
 #include <cstddef>
 #include <functional>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -96,8 +97,6 @@ struct Options {
   double kinematic_viscosity = 1.1883e-6;  ///< nu [m^2/s] (sea water, 15 deg C, ITTC 2011)
   std::vector<std::pair<double, double>> resistance;  ///< (V [m/s], R [N]); empty: ITTC-1957 line
   double form_factor = -1.0;  ///< k of the ITTC line; < 0: empirical estimate (see surge.cpp)
-  /// 2-D method of the potential (wave) roll damping and added inertia, as ch.5 (SECTION_METHOD)
-  ch03::SectionMethod section_method = ch03::SectionMethod::lewis;
   /// Decay route: the potential roll damping b44(V, omega) about G that ch.5 gives and ch.7 adds the
   /// viscous part to [N m s/rad] (made by the pipeline from ch.5's own strip integration, speed and
   /// end terms included). Empty: the zero-speed ch.3 strip integral B_W(omega), which is ch.5's b44
@@ -120,9 +119,9 @@ struct RollHull {
   std::vector<EddySection> eddy;   ///< per section (degenerate: draught 0)
   std::vector<double> eddy_cr;     ///< Ikeda's C_R per section (eddy_coefficient at og), computed once
   std::vector<double> bilge_radius;  ///< R_b per section [m] (see bilge_radius_from_offsets)
-  std::vector<ch03::LewisForm> lewis;  ///< for the wave part
-  std::vector<ch02::Section> sections;  ///< the ship's sections (close-fit contours of the wave part)
-  ch03::SectionMethod section_method = ch03::SectionMethod::lewis;  ///< 2-D method of the wave part
+  /// ch.3's 2-D table of the run (the wave part and the roll added inertia read it); shared, so
+  /// that a ViscousDamping stays usable after the run returns. nullptr: ROLL_DAMPING NONE.
+  std::shared_ptr<const ch03::SectionTable> table;
   std::vector<BilgeKeel> bilge_keels;
 };
 
@@ -135,7 +134,13 @@ double bilge_radius_from_offsets(const ch02::Section& s);
 double bilge_radius_from_area(double draught, double h0, double sigma);
 
 RollHull roll_hull(const ch02::Ship& ship, const std::vector<ch03::LewisForm>& lewis,
-                   const Options& options, Diagnostics& diag);
+                   std::shared_ptr<const ch03::SectionTable> table, const Options& options, Diagnostics& diag);
+
+/// The frequencies of oscillation ch.4 reads ch.3's table at [rad/s]: the roll natural frequency
+/// omega0 and the table omega0 x (0.5 .. 1.5), bounded by the dry frequency omega_d = sqrt(c44/I_xx)
+/// (a44 >= 0, so omega0 <= omega_d): [0.25, 1.5] omega_d, which holds omega0 x 0.5 for a44 up to
+/// 3 I_xx (beyond it viscous_damping throws). Empty with ROLL_DAMPING NONE or without GM_T > 0.
+ch03::FrequencyRange frequency_range(const ch02::Ship& ship, const Options& options);
 
 /// Equivalent linear roll damping about G, component by component [N m s/rad].
 struct RollDampingComponents {
@@ -153,7 +158,7 @@ struct RollDampingComponents {
 };
 
 /// Potential roll damping and added inertia of the whole ship about G at omega, zero speed, from
-/// the ch.3 multipole solutions [R815 ch.3.4, transfer to G as ch.5].
+/// ch.3's table (hull.table) [R815 ch.3.4, transfer to G as ch.5].
 struct RollPotential {
   double b44 = 0.0;  ///< [N m s/rad]
   double a44 = 0.0;  ///< [kg m^2]
@@ -161,8 +166,8 @@ struct RollPotential {
 RollPotential roll_potential(const RollHull& hull, double omega);
 
 /// Ikeda components at speed V [m/s], frequency of oscillation omega [rad/s] (encounter) and roll
-/// amplitude phi_a [rad]. The wave part needs n_sections multipole solves; pass a known zero-speed
-/// value in wave_zero_speed (>= 0) to skip them (ch.7's amplitude iteration).
+/// amplitude phi_a [rad]. The wave part reads ch.3's table; pass a known zero-speed value in
+/// wave_zero_speed (>= 0) to skip it (ch.7's amplitude iteration).
 RollDampingComponents ikeda_roll_damping(const RollHull& hull, double speed, double omega, double phi_a,
                                          double wave_zero_speed = -1.0);
 
@@ -223,7 +228,7 @@ struct ViscousDamping {
 };
 
 /// Roll damping of the selected method at (speed, omega, phi_a), all components including the wave
-/// part (n_sections multipole solves). Decay curves are interpolated in speed.
+/// part (ch.3's table). Decay curves are interpolated in speed.
 RollDampingComponents roll_damping(const ViscousDamping& v, double speed, double omega, double phi_a);
 
 /// Only what is added to the potential b44 of ch.5 [N m s/rad]: friction + eddy + lift + bilge keels
@@ -233,8 +238,11 @@ RollDampingComponents roll_damping(const ViscousDamping& v, double speed, double
 double viscous_roll_damping(const ViscousDamping& v, double speed, double omega, double phi_a);
 
 /// ch.4 for the run: surge terms per speed and the roll table at omega0 x {0.5, 0.75, 1, 1.25, 1.5}
-/// and amplitudes {2, 5, 10, 15 deg} plus the ROLL_AMPLITUDE.
+/// and amplitudes {2, 5, 10, 15 deg} plus the ROLL_AMPLITUDE, the 2-D values read from ch.3's table
+/// (which must cover frequency_range()). With ROLL_DAMPING NONE only the surge terms (no omega0, no
+/// roll table: nothing of ch.3 is read).
 ViscousDamping viscous_damping(const ch02::Ship& ship, const std::vector<ch03::LewisForm>& lewis,
-                               const SpeedGrid& speeds, const Options& options, Diagnostics& diag);
+                               std::shared_ptr<const ch03::SectionTable> table, const SpeedGrid& speeds,
+                               const Options& options, Diagnostics& diag);
 
 }  // namespace seastrip::ch04

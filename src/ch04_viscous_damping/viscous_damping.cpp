@@ -104,8 +104,20 @@ double bilge_radius_from_offsets(const ch02::Section& s) {
   return std::min(limit, t_best / (std::numbers::sqrt2 - 1.0));
 }
 
-RollHull roll_hull(const ch02::Ship& ship, const std::vector<ch03::LewisForm>& lewis, const Options& options,
-                   Diagnostics& diag) {
+ch03::FrequencyRange frequency_range(const ch02::Ship& ship, const Options& options) {
+  ch03::FrequencyRange r;
+  if (options.method == RollDampingMethod::none) return r;
+  const double inertia = ship.loading.mass * ship.loading.kxx * ship.loading.kxx;
+  const double c44 = ship.rho * ship.g * ship.hydrostatics.volume * ship.hydrostatics.gm_t;
+  if (!(c44 > 0.0) || !(inertia > 0.0)) return r;
+  const double dry = std::sqrt(c44 / inertia);
+  r.add(0.25 * dry);
+  r.add(1.5 * dry);
+  return r;
+}
+
+RollHull roll_hull(const ch02::Ship& ship, const std::vector<ch03::LewisForm>& lewis,
+                   std::shared_ptr<const ch03::SectionTable> table, const Options& options, Diagnostics& diag) {
   RollHull h;
   h.fluid = {ship.rho, ship.g, options.kinematic_viscosity};
   h.lpp = ship.lpp;
@@ -117,9 +129,7 @@ RollHull roll_hull(const ch02::Ship& ship, const std::vector<ch03::LewisForm>& l
   h.volume = ship.hydrostatics.volume;
   h.inertia_xx = ship.loading.mass * ship.loading.kxx * ship.loading.kxx;
   h.c44 = ship.rho * ship.g * ship.hydrostatics.volume * ship.hydrostatics.gm_t;  // c44 = rho g nabla GM_T
-  h.lewis = lewis;
-  h.sections = ship.sections;
-  h.section_method = options.section_method;
+  h.table = std::move(table);
   std::vector<double> g2, gz;
   for (std::size_t i = 0; i < ship.n_sections(); ++i) {
     const ch02::Section& s = ship.sections[i];
@@ -166,15 +176,13 @@ RollPotential roll_potential(const RollHull& hull, double omega) {
   // Strip integral of the 2-D roll damping and added inertia about G (transfer from O as ch.5:
   // N44 + z_G (N24 + N42) + z_G^2 N22, z_G = -OG up) [R815 ch.3.4, ch.5.4].
   const double zg = -hull.og;
+  SEASTRIP_ASSERT(hull.table != nullptr, "roll_potential: no ch.3 table (ROLL_DAMPING NONE reads none)");
   std::vector<double> b(hull.x.size(), 0.0), a(hull.x.size(), 0.0);
+  const std::vector<ch03::SectionValues> sv = hull.table->at(omega);  // degenerate sections: zero
   for (std::size_t i = 0; i < hull.x.size(); ++i) {
-    if (hull.lewis[i].is_degenerate()) continue;
-    // the same 2-D method as ch.5 (Lewis multipoles, or close-fit on the section's offsets)
-    const ch03::SectionHydrodynamics sh = ch03::solve_ship_section(hull.sections[i], hull.lewis[i], hull.section_method,
-                                                                   omega, hull.fluid.rho, hull.fluid.g);
-    b[i] = sh.roll.damping + zg * (sh.roll_sway_damping + sh.sway_roll_damping) + zg * zg * sh.sway.damping;
-    a[i] = sh.roll.added_mass + zg * (sh.roll_sway_added_mass + sh.sway_roll_added_mass) +
-           zg * zg * sh.sway.added_mass;
+    const ch03::SectionValues& v = sv[i];
+    b[i] = v.n44 + zg * (v.n24 + v.n42) + zg * zg * v.n22;
+    a[i] = v.m44 + zg * (v.m24 + v.m42) + zg * zg * v.m22;
   }
   return {ch02::integrate_along_length(hull.x, b), ch02::integrate_along_length(hull.x, a)};
 }
@@ -301,15 +309,28 @@ double viscous_roll_damping(const ViscousDamping& v, double speed, double omega,
 }
 
 ViscousDamping viscous_damping(const ch02::Ship& ship, const std::vector<ch03::LewisForm>& lewis,
-                               const SpeedGrid& speeds, const Options& options, Diagnostics& diag) {
+                               std::shared_ptr<const ch03::SectionTable> table, const SpeedGrid& speeds,
+                               const Options& options, Diagnostics& diag) {
   ViscousDamping v;
   v.method = options.method;
   v.roll_amplitude = options.roll_amplitude;
-  v.hull = roll_hull(ship, lewis, options, diag);
+  const bool none = options.method == RollDampingMethod::none;
+  v.hull = roll_hull(ship, lewis, none ? nullptr : std::move(table), options, diag);
   v.decay = options.decay;
   v.speeds = speeds.speeds_ms;
   if (v.speeds.empty()) v.speeds.push_back(0.0);
+  if (none) {  // potential damping only: the surge terms, nothing of ch.3 (issue 23)
+    for (double s : v.speeds) v.surge.push_back(surge_damping(v.hull, options, ship.loading.kg, s));
+    return v;
+  }
   v.omega0 = roll_natural_frequency(v.hull);
+  const ch03::FrequencyRange covered = v.hull.table->range();
+  if (v.omega0 > 0.0 && (0.5 * v.omega0 < covered.lo * (1.0 - 1e-9) || 1.5 * v.omega0 > covered.hi * (1.0 + 1e-9)))
+    throw CalcError({"ch.4 (viscous damping)"},
+                    fmt::format("the roll natural frequency omega0 = {:.4g} rad/s lies outside the frequencies "
+                                "prepared for it ({:.4g} .. {:.4g} rad/s for omega0 x 0.5 .. 1.5): the roll added "
+                                "inertia a44 exceeds 3 I_xx (radius of gyration k_xx too small?)",
+                                v.omega0, covered.lo, covered.hi));
   if (v.method == RollDampingMethod::decay && options.decay.empty())
     throw CalcError({"ch.4 (viscous damping)"}, "ROLL_DAMPING DECAY needs at least one ROLL_DECAY card");
   if (v.omega0 > 0.0) {

@@ -8,16 +8,15 @@
 // coefficient expressions as in Gerritsma & Beukelman (1967) and Journee (1988), general form with
 // end (transom) terms; x_b forward of G, z_G = KG - T = height of G above the still waterline.
 //
-// Inputs: ch02::Ship, the Lewis forms of ch03, ch02::Conditions (speeds, headings, wave
+// Inputs: ch02::Ship, the Lewis forms and the 2-D table of ch03, ch02::Conditions (speeds, headings, wave
 // frequencies: they define the encounter frequencies), Options.
 // Outputs: ShipCoefficients — per speed and distinct encounter frequency: Matrix6d A, B, C about G
 // (plus the 2-D sectional values used, for ch06), and the map (speed, heading, omega) -> entry.
 //
 // Assumptions and choices (manual/ch05_hydromechanic_forces.md):
-//  * 2-D coefficients at the encounter frequency, from a per-section table of direct multipole
-//    solves uniform in ln(omega) with a natural cubic spline (interpolation error measured in
-//    tests/unit/ch05_hydromechanics: below 0.3 % of the section's largest value), or by a direct
-//    solve at every encounter frequency (Options::method).
+//  * 2-D coefficients at the encounter frequency, read from ch.3's one table of the run
+//    (ch03::SectionTable: direct solves uniform in ln(omega), natural cubic spline; interpolation
+//    error measured in tests/unit/ch03_potential_2d: below 0.1 % of each coefficient's range).
 //  * Negative omega_e (following and quartering seas): the section coefficients are evaluated at
 //    |omega_e|; A, B, C are the real time-domain coefficients and do not depend on the sign; ch07
 //    keeps the signed omega_e in -omega_e^2 (m + A) + i omega_e B + C.
@@ -55,61 +54,15 @@ namespace seastrip::ch05 {
 
 using Matrix6d = Eigen::Matrix<double, 6, 6>;
 
-enum class EncounterMethod {
-  interpolate,  ///< spline in ln(omega) through direct solves per section (default)
-  direct,       ///< one multipole solve per section and distinct encounter frequency
-};
-
-/// Surge 2-D terms [R815 ch.3.1].
-enum class SurgeMethod {
-  sargent_kaplan,      ///< Sargent-Kaplan added mass, Kaplan-Jacobs thin-ship damping (default)
-  longitudinal_lewis,  ///< the longitudinal profile as a swaying Lewis section (report's alternative)
-};
-
-class SectionTable;
+/// Surge 2-D terms [R815 ch.3.1]: ch.3's (the table holds them).
+using SurgeMethod = ch03::SurgeMethod;
+/// Sectional (2-D, per metre) coefficients at one frequency: ch.3's table rows.
+using SectionValues = ch03::SectionValues;
 
 struct Options {
   bool end_terms = true;  ///< keep the transom terms [g M']_A^F of the strip integrals
-  EncounterMethod method = EncounterMethod::interpolate;
-  double nodes_per_log_unit = 12.0;  ///< table nodes per unit of ln(omega) [-]
   double floor_factor = 0.05;        ///< |omega_e| >= floor_factor * sqrt(g / L_pp) [-]
-  SurgeMethod surge = SurgeMethod::sargent_kaplan;  ///< SURGE_METHOD card
-  ch03::SectionMethod section_method = ch03::SectionMethod::lewis;  ///< SECTION_METHOD card
   unsigned threads = 1;              ///< worker threads (results do not depend on the count)
-  /// A table prepared beforehand (ch.11's extra frequencies, issue 17): used instead of building one
-  /// for the run's range; encounter frequencies outside its range are clamped into it.
-  const SectionTable* table = nullptr;
-};
-
-/// Sectional (2-D, per metre) coefficients at one frequency, ship axes, roll about O [R815 ch.3].
-struct SectionValues {
-  double m11 = 0, n11 = 0;  ///< surge M11' [kg/m], N11' [kg/(m s)] (ch03/surge.hpp)
-  double m22 = 0, n22 = 0;  ///< sway M22', N22'
-  double m33 = 0, n33 = 0;  ///< heave M33', N33'
-  double m44 = 0, n44 = 0;  ///< roll about O: M44' [kg m], N44' [kg m/s]
-  double m24 = 0, n24 = 0;  ///< sway force per roll acceleration / velocity, about O [kg]
-  double m42 = 0, n42 = 0;  ///< roll moment about O per sway acceleration / velocity [kg]
-};
-
-/// The 2-D coefficients of every section as functions of the frequency of oscillation.
-class SectionTable {
- public:
-  /// Prepare for frequencies in [omega_lo, omega_hi] (rad/s, > 0).
-  SectionTable(const ch02::Ship& ship, const std::vector<ch03::LewisForm>& forms, double omega_lo,
-               double omega_hi, const Options& options);
-  /// All sections at omega (clamped into the prepared range for the interpolated method).
-  [[nodiscard]] std::vector<SectionValues> at(double omega) const;
-  [[nodiscard]] std::size_t n_nodes() const { return log_omega_.size(); }
-
- private:
-  const ch02::Ship* ship_;
-  const std::vector<ch03::LewisForm>* forms_;
-  Options options_;
-  std::vector<double> m11_;         // surge added mass (Sargent-Kaplan), frequency independent
-  std::vector<double> surge_weights_;  // |dA/dx| / int |dA/dx| [1/m]
-  std::vector<double> log_omega_;   // table nodes
-  // [section][quantity][node]: value and spline second derivative; quantities m22 .. n42 (10)
-  std::vector<std::vector<std::vector<double>>> value_, second_;
 };
 
 /// A, B, C of the ship at one speed and one encounter frequency.
@@ -154,9 +107,16 @@ EncounterCoefficients strip_coefficients(const ch02::Ship& ship, const std::vect
 
 /// All speeds and encounter frequencies of the run. Floored or negative encounter frequencies give
 /// a diagnostic; a non-finite coefficient throws CalcError (chapter, speed, frequency).
+/// The 2-D coefficients come from ch.3's table at |omega_e| (floored); it must cover
+/// encounter_range() (frequencies outside its range are clamped into it).
 ShipCoefficients ship_coefficients(const ch02::Ship& ship, const std::vector<ch03::LewisForm>& forms,
-                                   const ch02::Conditions& conditions, const Options& options,
-                                   Diagnostics& diag);
+                                   const ch03::SectionTable& table, const ch02::Conditions& conditions,
+                                   const Options& options, Diagnostics& diag);
+
+/// The frequencies ch.5 reads ch.3's table at for the run: |omega_e| of every speed, heading and
+/// wave frequency, floored at encounter_floor() [rad/s].
+ch03::FrequencyRange encounter_range(const ch02::Ship& ship, const ch02::Conditions& conditions,
+                                     const Options& options);
 
 /// Warn when a diagonal restoring term (c33, c44, c55) of a free mode that is positive at rest is
 /// zero or negative at some speed and encounter frequency (the speed terms outweigh the
@@ -172,7 +132,7 @@ void warn_restoring_sign_changes(const ch02::Ship& ship, const ShipCoefficients&
 /// known. With SECTION_METHOD close-fit the limit is still that of the Lewis form of each section.
 /// (The omega -> 0 limit does not exist in 2-D: M33' grows like ln omega.)
 void infinite_frequency_added_mass(const ch02::Ship& ship, const std::vector<ch03::LewisForm>& forms,
-                                   const Options& options, ShipCoefficients& out);
+                                   SurgeMethod surge, const Options& options, ShipCoefficients& out);
 
 /// Simpson weights of ch02::integrate_along_length for the stations (sum w_i f_i = int f dx).
 std::vector<double> length_weights(const std::vector<double>& x);

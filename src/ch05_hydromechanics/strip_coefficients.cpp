@@ -197,10 +197,10 @@ EncounterCoefficients strip_coefficients(const ch02::Ship& ship, const std::vect
 }
 
 void infinite_frequency_added_mass(const ch02::Ship& ship, const std::vector<ch03::LewisForm>& forms,
-                                   const Options& options, ShipCoefficients& out) {
+                                   SurgeMethod surge, const Options& options, ShipCoefficients& out) {
   const std::size_t n = forms.size();
   std::vector<SectionValues> sections(n);
-  const bool surge_known = options.surge == SurgeMethod::sargent_kaplan;
+  const bool surge_known = surge == SurgeMethod::sargent_kaplan;
   if (surge_known) {
     std::vector<double> x(n), area(n);
     for (std::size_t i = 0; i < n; ++i) {
@@ -225,9 +225,22 @@ void infinite_frequency_added_mass(const ch02::Ship& ship, const std::vector<ch0
     }
 }
 
+ch03::FrequencyRange encounter_range(const ch02::Ship& ship, const ch02::Conditions& conditions,
+                                     const Options& options) {
+  ch03::FrequencyRange r;
+  const double floor = encounter_floor(ship, options);
+  for (double v : conditions.speeds.speeds_ms)
+    for (double mu : conditions.headings.headings_rad)
+      for (double omega : conditions.frequencies.omegas) {
+        const double k = ch02::wave_number(omega, ship.g, conditions.water_depth);
+        r.add(std::max(std::abs(ch02::encounter_frequency(omega, k, v, mu)), floor));
+      }
+  return r;
+}
+
 ShipCoefficients ship_coefficients(const ch02::Ship& ship, const std::vector<ch03::LewisForm>& forms,
-                                   const ch02::Conditions& conditions, const Options& options,
-                                   Diagnostics& diag) {
+                                   const ch03::SectionTable& table, const ch02::Conditions& conditions,
+                                   const Options& options, Diagnostics& diag) {
   ShipCoefficients out;
   out.speeds_ms = conditions.speeds.speeds_ms;
   out.n_headings = conditions.headings.size();
@@ -238,13 +251,12 @@ ShipCoefficients ship_coefficients(const ch02::Ship& ship, const std::vector<ch0
   out.omega_e.assign(ns * nh * nw, 0.0);
   out.entry.assign(ns * nh * nw, 0);
   out.values.resize(ns);
-  infinite_frequency_added_mass(ship, forms, options, out);
+  infinite_frequency_added_mass(ship, forms, table.options().surge, options, out);
   if (ns * nh * nw == 0) return out;
 
   // Encounter frequencies [R815 ch.2.2] and the |omega_e| (floored) the coefficients are wanted at.
   std::vector<double> used(ns * nh * nw);
   int n_floored = 0, n_negative = 0;
-  double lo = std::numeric_limits<double>::infinity(), hi = 0.0;
   for (std::size_t s = 0; s < ns; ++s)
     for (std::size_t h = 0; h < nh; ++h)
       for (std::size_t j = 0; j < nw; ++j) {
@@ -256,8 +268,6 @@ ShipCoefficients ship_coefficients(const ch02::Ship& ship, const std::vector<ch0
         if (we < 0.0) ++n_negative;
         if (std::abs(we) < out.omega_e_floor) ++n_floored;
         used[f] = std::max(std::abs(we), out.omega_e_floor);
-        lo = std::min(lo, used[f]);
-        hi = std::max(hi, used[f]);
       }
   if (n_negative > 0)
     diag.note(SourceLoc{}, fmt::format("{} combinations of speed, heading and frequency have a negative encounter "
@@ -303,9 +313,6 @@ ShipCoefficients ship_coefficients(const ch02::Ship& ship, const std::vector<ch0
     }
   }
 
-  std::optional<SectionTable> own;
-  if (options.table == nullptr) own.emplace(ship, forms, lo, hi, options);
-  const SectionTable& table = options.table != nullptr ? *options.table : *own;
   for (std::size_t s = 0; s < ns; ++s) {
     // Distinct |omega_e| of this speed, increasing.
     std::vector<double> distinct;

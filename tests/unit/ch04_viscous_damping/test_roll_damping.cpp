@@ -3,6 +3,7 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <memory>
 #include <filesystem>
 #include <fstream>
 #include <numbers>
@@ -59,6 +60,16 @@ deck::Deck series60_bk(double lambda = 1.0) {
   return d;
 }
 
+/// ch.3's table in direct mode (a solve per lookup: the values these tests were written against).
+std::shared_ptr<const ch03::SectionTable> direct_table(const ch02::Ship& ship, const std::vector<ch03::LewisForm>& lewis,
+                                                       ch03::SectionMethod method) {
+  ch03::TableOptions o;
+  o.direct = true;
+  o.method = method;
+  Diagnostics diag;
+  return std::make_shared<const ch03::SectionTable>(ship, lewis, ch03::FrequencyRange{}, o, diag);
+}
+
 struct ShipCase {
   ch02::Ship ship;
   std::vector<ch03::LewisForm> lewis;
@@ -73,7 +84,7 @@ ShipCase make_case(double lambda, double nu, bool with_keels = true) {
   ch04::Options o;
   o.kinematic_viscosity = nu;
   if (with_keels) o.bilge_keels.push_back({32.5 * lambda, 0.40 * lambda, 58.5 * lambda});
-  c.hull = ch04::roll_hull(c.ship, c.lewis, o, diag);
+  c.hull = ch04::roll_hull(c.ship, c.lewis, direct_table(c.ship, c.lewis, ch03::SectionMethod::lewis), o, diag);
   return c;
 }
 
@@ -314,8 +325,8 @@ TEST_CASE("ch04: the wave part follows SECTION_METHOD (close-fit sections)") {
   Diagnostics diag;
   ShipCase c = make_case(1.0, 1.1883e-6);
   ch04::Options o;
-  o.section_method = ch03::SectionMethod::close_fit;
-  const ch04::RollHull cf = ch04::roll_hull(c.ship, c.lewis, o, diag);
+  const ch04::RollHull cf =
+      ch04::roll_hull(c.ship, c.lewis, direct_table(c.ship, c.lewis, ch03::SectionMethod::close_fit), o, diag);
   const double w = 0.5;
   const ch04::RollPotential lewis = ch04::roll_potential(c.hull, w), close = ch04::roll_potential(cf, w);
   // independent strip integral of the close-fit values, about G (z_G = -OG)

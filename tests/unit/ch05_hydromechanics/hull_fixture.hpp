@@ -8,6 +8,7 @@
 
 #include "ch02_ship/ch02_ship.hpp"
 #include "ch03_potential_2d/ch03_potential_2d.hpp"
+#include "ch05_hydromechanics/ch05_hydromechanics.hpp"
 #include "core/diagnostics.hpp"
 #include "deck/parse.hpp"
 
@@ -54,6 +55,13 @@ inline Case make_case(const std::string& text) {
   c.conditions = ch02::build_conditions(d, c.ship, diag);
   c.lewis = ch03::lewis_forms(c.ship, diag);
   return c;
+}
+
+/// ch.3's table over the encounter frequencies ch.5 reads for the case (what the run's table
+/// covers at least).
+inline ch03::SectionTable table_for(const Case& c, const ch03::TableOptions& options = {}) {
+  Diagnostics diag;
+  return ch03::SectionTable(c.ship, c.lewis, ch05::encounter_range(c.ship, c.conditions, {}), options, diag);
 }
 
 }  // namespace seastrip::test

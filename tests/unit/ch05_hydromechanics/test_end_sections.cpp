@@ -25,7 +25,7 @@ int end_term_warnings(const std::string& deck, bool end_terms) {
   Diagnostics diag;
   ch05::Options o;
   o.end_terms = end_terms;
-  (void)ch05::ship_coefficients(c.ship, c.lewis, c.conditions, o, diag);
+  (void)ch05::ship_coefficients(c.ship, c.lewis, test::table_for(c), c.conditions, o, diag);
   const std::string text = diag.render(1000);
   int n = 0;
   for (std::size_t at = text.find("as a dry transom"); at != std::string::npos; at = text.find("as a dry transom", at + 1))

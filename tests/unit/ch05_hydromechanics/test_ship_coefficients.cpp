@@ -31,7 +31,7 @@ test::Case wigley_case(const char* speeds) {
 TEST_CASE("ch05: zero-speed added mass and damping matrices are symmetric") {
   for (const auto& c : {wigley_case("0"), test::make_case(test::box_deck(100, 20, 5, 21, "KG 5\nOMEGA 0.4 0.8 1.2\n"))}) {
     Diagnostics diag;
-    const auto co = ch05::ship_coefficients(c.ship, c.lewis, c.conditions, {}, diag);
+    const auto co = ch05::ship_coefficients(c.ship, c.lewis, test::table_for(c), c.conditions, {}, diag);
     for (const auto& e : co.values[0])
       for (int k = 0; k < 6; ++k)
         for (int j = 0; j < 6; ++j) {
@@ -47,7 +47,7 @@ TEST_CASE("ch05: zero-speed added mass and damping matrices are symmetric") {
 TEST_CASE("ch05: speed relations b35 - b53 = 2V a33 and b26 - b62 = -2V a22 (end values zero)") {
   const auto c = wigley_case("0 0.3");
   Diagnostics diag;
-  const auto co = ch05::ship_coefficients(c.ship, c.lewis, c.conditions, {}, diag);
+  const auto co = ch05::ship_coefficients(c.ship, c.lewis, test::table_for(c), c.conditions, {}, diag);
   const double V = co.speeds_ms[1];
   REQUIRE(V > 0.0);
   for (std::size_t j = 0; j < co.values[1].size(); ++j) {
@@ -72,7 +72,7 @@ TEST_CASE("ch05: speed relations b35 - b53 = 2V a33 and b26 - b62 = -2V a22 (end
 TEST_CASE("ch05: exact hydrostatic restoring and rigid-body terms") {
   const auto c = test::make_case(test::box_deck(100, 20, 5, 21, "KG 5\nOMEGA 0.5\n"));
   Diagnostics diag;
-  const auto co = ch05::ship_coefficients(c.ship, c.lewis, c.conditions, {}, diag);
+  const auto co = ch05::ship_coefficients(c.ship, c.lewis, test::table_for(c), c.conditions, {}, diag);
   const auto& C = co.values[0][0].C;
   const double rg = c.ship.rho * c.ship.g;
   // Box 100 x 20 x 5 with G at midship: A_w = 2000 m^2, GM_T = KB + B^2/(12 T) - KG = 2.5 + 6.667 - 5.
@@ -88,7 +88,7 @@ TEST_CASE("ch05: heave natural frequency of a box barge is close to the Lewis-bo
   // fixed point, checked against 2-D strip values (no 3-D end correction in strip theory).
   const auto c = test::make_case(test::box_deck(100, 20, 5, 21, "KG 5\nOMEGA 0.9\n"));
   Diagnostics diag;
-  const auto co = ch05::ship_coefficients(c.ship, c.lewis, c.conditions, {}, diag);
+  const auto co = ch05::ship_coefficients(c.ship, c.lewis, test::table_for(c), c.conditions, {}, diag);
   const auto& e = co.values[0][0];
   const double w0 = std::sqrt(e.C(i3, i3) / (co.mass(i3, i3) + e.A(i3, i3)));
   // Rough hand value: a33 ~ 0.8 rho B^2 L pi/8 for a box with B/T = 4 near xi_b ~ 0.8, giving w0 ~ 0.9 rad/s.
@@ -100,8 +100,8 @@ TEST_CASE("ch05: end terms only matter at a transom and only with speed") {
   Diagnostics diag;
   ch05::Options drop;
   drop.end_terms = false;
-  const auto keep_c = ch05::ship_coefficients(c.ship, c.lewis, c.conditions, {}, diag);
-  const auto drop_c = ch05::ship_coefficients(c.ship, c.lewis, c.conditions, drop, diag);
+  const auto keep_c = ch05::ship_coefficients(c.ship, c.lewis, test::table_for(c), c.conditions, {}, diag);
+  const auto drop_c = ch05::ship_coefficients(c.ship, c.lewis, test::table_for(c), c.conditions, drop, diag);
   const double s = scale(c.ship, 2, 2) * 0.6;
   CHECK((keep_c.values[0][0].B - drop_c.values[0][0].B).cwiseAbs().maxCoeff() <= 1e-12 * s * 1e4);
   // At V = 5 m/s the box has M33' != 0 at both ends: b33 = int N33' - V [M33']_A^F, but [M33'] = 0 for
@@ -112,48 +112,12 @@ TEST_CASE("ch05: end terms only matter at a transom and only with speed") {
   CHECK(k1.B(i3, i5) - d1.B(i3, i5) == doctest::Approx(5.0 * 100.0 * m_end).epsilon(1e-9));
 }
 
-TEST_CASE("ch05: interpolated 2-D coefficients agree with direct solves") {
-  // Error of the spline in ln(omega) (12 nodes per unit ln omega) at frequencies between the nodes,
-  // relative to the largest value of each coefficient over the range (so that zero crossings of the
-  // couplings do not inflate it). Measured: 4.2e-4 (Wigley III sections) and 3.1e-4 (box sections);
-  // the assertion allows 1e-3, i.e. 0.1 % of the coefficient's range.
-  for (const auto& c : {wigley_case("0"), test::make_case(test::box_deck(100, 20, 5, 5, "KG 5\nOMEGA 0.4\n"))}) {
-    const double lo = 0.3 * std::sqrt(c.ship.g / c.ship.lpp), hi = 6.0 * std::sqrt(c.ship.g / c.ship.lpp);
-    ch05::Options interp, direct;
-    direct.method = ch05::EncounterMethod::direct;
-    const ch05::SectionTable ti(c.ship, c.lewis, lo, hi, interp), td(c.ship, c.lewis, lo, hi, direct);
-    std::vector<std::vector<ch05::SectionValues>> a, b;
-    for (int j = 0; j <= 60; ++j) {
-      const double w = lo * std::pow(hi / lo, (j + 0.37) / 61.0);
-      a.push_back(ti.at(w));
-      b.push_back(td.at(w));
-    }
-    double worst = 0.0;
-    for (std::size_t i = 0; i < c.ship.n_sections(); ++i) {
-      auto field = [&](const ch05::SectionValues& v, int q) {
-        const double f[10] = {v.m22, v.n22, v.m33, v.n33, v.m44, v.n44, v.m24, v.n24, v.m42, v.n42};
-        return f[q];
-      };
-      for (int q = 0; q < 10; ++q) {
-        double mx = 0.0, err = 0.0;
-        for (std::size_t j = 0; j < a.size(); ++j) {
-          mx = std::max(mx, std::abs(field(b[j][i], q)));
-          err = std::max(err, std::abs(field(a[j][i], q) - field(b[j][i], q)));
-        }
-        if (mx > 0.0) worst = std::max(worst, err / mx);
-      }
-    }
-    MESSAGE("largest relative interpolation error: " << worst);
-    CHECK(worst < 1e-3);
-  }
-}
-
 TEST_CASE("ch05: surge placeholder (Sargent-Kaplan added mass) integrates to alpha rho nabla") {
   // Lamb's factor at L/B = 5 is 0.059 (theory ch03.1 check value).
   CHECK(ch03::surge_added_mass_factor(5.0, 1.0) == doctest::Approx(0.0591).epsilon(0.01));
   const auto c = wigley_case("0");
   Diagnostics diag;
-  const auto co = ch05::ship_coefficients(c.ship, c.lewis, c.conditions, {}, diag);
+  const auto co = ch05::ship_coefficients(c.ship, c.lewis, test::table_for(c), c.conditions, {}, diag);
   const double alpha = ch03::surge_added_mass_factor(c.ship.lpp, c.ship.breadth);
   // Integral of the trapezoid-normalised distribution by Simpson: agrees to the difference of the two rules.
   CHECK(co.values[0][0].A(i1, i1) == doctest::Approx(alpha * c.ship.rho * c.ship.hydrostatics.volume).epsilon(0.03));
@@ -175,9 +139,9 @@ TEST_CASE("ch05: surge of a full-ended box barge is not zero (guards issue 16 it
     CAPTURE(lewis_profile);
     const auto c = test::make_case(test::box_deck(100, 20, 5, 21, "KG 5\nOMEGA 0.4 0.8 1.2\n"));
     Diagnostics diag;
-    ch05::Options o;
+    ch03::TableOptions o;
     o.surge = lewis_profile ? ch05::SurgeMethod::longitudinal_lewis : ch05::SurgeMethod::sargent_kaplan;
-    const auto co = ch05::ship_coefficients(c.ship, c.lewis, c.conditions, o, diag);
+    const auto co = ch05::ship_coefficients(c.ship, c.lewis, test::table_for(c, o), c.conditions, {}, diag);
     const double mass = c.ship.rho * c.ship.hydrostatics.volume;
     for (const auto& e : co.values[0]) {
       CAPTURE(e.omega_e);

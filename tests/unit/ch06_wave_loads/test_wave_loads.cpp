@@ -19,7 +19,7 @@ struct Run {
 Run run(const std::string& deck, ch06::Options o = {}) {
   Run r{test::make_case(deck), {}, {}};
   Diagnostics diag;
-  r.co = ch05::ship_coefficients(r.c.ship, r.c.lewis, r.c.conditions, {}, diag);
+  r.co = ch05::ship_coefficients(r.c.ship, r.c.lewis, test::table_for(r.c), r.c.conditions, {}, diag);
   r.wl = ch06::wave_loads(r.c.ship, r.c.lewis, r.c.conditions, r.co, o);
   return r;
 }

@@ -21,7 +21,7 @@ struct MotionRun {
 inline MotionRun run_motions(const std::string& deck, const ch05::Options& o5 = {}, const ch06::Options& o6 = {}) {
   MotionRun r{make_case(deck), {}, {}, {}};
   Diagnostics diag;
-  r.co = ch05::ship_coefficients(r.c.ship, r.c.lewis, r.c.conditions, o5, diag);
+  r.co = ch05::ship_coefficients(r.c.ship, r.c.lewis, test::table_for(r.c), r.c.conditions, o5, diag);
   r.wl = ch06::wave_loads(r.c.ship, r.c.lewis, r.c.conditions, r.co, o6);
   r.rao = ch07::motions(r.c.ship, r.co, r.wl);
   return r;

@@ -28,7 +28,7 @@ struct Run {
 Run run(const std::string& deck, const ch09::Options& options = {}) {
   Run r{test::make_case(deck), {}, {}, {}, {}};
   Diagnostics diag;
-  r.co = ch05::ship_coefficients(r.c.ship, r.c.lewis, r.c.conditions, {}, diag);
+  r.co = ch05::ship_coefficients(r.c.ship, r.c.lewis, test::table_for(r.c), r.c.conditions, {}, diag);
   r.wl = ch06::wave_loads(r.c.ship, r.c.lewis, r.c.conditions, r.co, {});
   r.rao = ch07::motions(r.c.ship, r.co, r.wl);
   r.ar = ch09::added_resistance(r.c.ship, r.c.lewis, r.c.conditions, r.co, r.wl, r.rao, options, diag);

@@ -35,25 +35,4 @@ TEST_CASE("core: parallel_for re-throws the exception of the lowest failing item
   }
 }
 
-TEST_CASE("ch03: section coefficients are bit-identical for 1 and 2 threads") {
-  std::vector<ch02::Section> sections;
-  ch02::Ship ship;
-  ship.rho = 1025;
-  ship.g = 9.81;
-  for (int i = 0; i < 7; ++i) {
-    const double b = 2.0 + i;
-    ship.sections.push_back(ch02::section_geometry(i, {{0, 0}, {0.5 * b, 0.3}, {0.5 * b, 2.0}}, 2.0));
-  }
-  Diagnostics d1, d2;
-  const auto forms = ch03::lewis_forms(ship, d1);
-  const std::vector<double> omegas{0.3, 0.6, 0.9, 1.2, 1.5};
-  const auto a = ch03::section_coefficients(ship, forms, omegas, d1, 1);
-  const auto b = ch03::section_coefficients(ship, forms, omegas, d2, 2);
-  for (std::size_t i = 0; i < a.n_sections(); ++i)
-    for (std::size_t j = 0; j < a.n_frequencies(); ++j) {
-      CHECK(a.values[i][j].heave.added_mass == b.values[i][j].heave.added_mass);
-      CHECK(a.values[i][j].sway.damping == b.values[i][j].sway.damping);
-      CHECK(a.values[i][j].roll_sway_added_mass == b.values[i][j].roll_sway_added_mass);
-    }
-  CHECK(d1.render() == d2.render());
-}
+// (ch.3's table across thread counts: tests/unit/ch03_potential_2d/test_section_table.cpp)

@@ -1,0 +1,269 @@
+// ch03_potential_2d/section_table.cpp — the run's one table of 2-D coefficients [R815 ch.3.1-3.4],
+// read at the encounter frequency by ch.5 (and through it ch.6, ch.8, ch.9), at the roll
+// frequencies by ch.4 and at the wave frequencies by the report.
+//
+// Per section, direct solves (solve_ship_section: Lewis multipoles or close-fit, per the
+// SECTION_METHOD card) at nodes uniform in ln(omega) over the range needed, and a natural cubic
+// spline in ln(omega) through each of the ten coefficients and the three wave amplitude ratios.
+// ln(omega) is the natural variable: the heave added mass is ~ ln(omega) at low frequency, and the
+// nodes are dense where the coefficients change fastest per octave.
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "ch03_potential_2d/ch03_potential_2d.hpp"
+#include "ch03_potential_2d/surge.hpp"
+#include "core/error.hpp"
+#include "core/parallel.hpp"
+
+namespace seastrip::ch03 {
+
+namespace {
+
+constexpr std::size_t n_quantities = 13;  // m22 n22 m33 n33 m44 n44 m24 n24 m42 n42, eta/s sway heave roll
+using Quantities = std::array<double, n_quantities>;
+
+// A multipole fit is called poor (and warned about) above these; see manual/ch03_potential_coefficients.md.
+constexpr double poor_energy_error = 1e-3;
+constexpr double poor_fit_residual = 2e-2;
+
+Quantities pack(const SectionHydrodynamics& h) {
+  return {h.sway.added_mass,      h.sway.damping,           h.heave.added_mass,        h.heave.damping,
+          h.roll.added_mass,      h.roll.damping,           h.roll_sway_added_mass,    h.roll_sway_damping,
+          h.sway_roll_added_mass, h.sway_roll_damping,      h.sway.wave_amplitude_ratio, h.heave.wave_amplitude_ratio,
+          h.roll.wave_amplitude_ratio};
+}
+
+void unpack(const Quantities& q, SectionValues& v) {
+  v.m22 = q[0];
+  v.n22 = q[1];
+  v.m33 = q[2];
+  v.n33 = q[3];
+  v.m44 = q[4];
+  v.n44 = q[5];
+  v.m24 = q[6];
+  v.n24 = q[7];
+  v.m42 = q[8];
+  v.n42 = q[9];
+}
+
+void unpack(const Quantities& q, SectionHydrodynamics& h) {
+  h.sway.added_mass = q[0];
+  h.sway.damping = q[1];
+  h.heave.added_mass = q[2];
+  h.heave.damping = q[3];
+  h.roll.added_mass = q[4];
+  h.roll.damping = q[5];
+  h.roll_sway_added_mass = q[6];
+  h.roll_sway_damping = q[7];
+  h.sway_roll_added_mass = q[8];
+  h.sway_roll_damping = q[9];
+  h.sway.wave_amplitude_ratio = q[10];
+  h.heave.wave_amplitude_ratio = q[11];
+  h.roll.wave_amplitude_ratio = q[12];
+}
+
+/// Second derivatives of the natural cubic spline through (t_i, f_i) (tridiagonal solve).
+std::vector<double> spline_second(const std::vector<double>& t, const std::vector<double>& f) {
+  const std::size_t n = t.size();
+  std::vector<double> y2(n, 0.0), u(n, 0.0);
+  for (std::size_t i = 1; i + 1 < n; ++i) {
+    const double sig = (t[i] - t[i - 1]) / (t[i + 1] - t[i - 1]);
+    const double p = sig * y2[i - 1] + 2.0;
+    y2[i] = (sig - 1.0) / p;
+    const double d = (f[i + 1] - f[i]) / (t[i + 1] - t[i]) - (f[i] - f[i - 1]) / (t[i] - t[i - 1]);
+    u[i] = (6.0 * d / (t[i + 1] - t[i - 1]) - sig * u[i - 1]) / p;
+  }
+  y2[n - 1] = 0.0;
+  for (std::size_t k = n - 1; k-- > 0;) y2[k] = y2[k] * y2[k + 1] + u[k];
+  y2[0] = 0.0;
+  return y2;
+}
+
+}  // namespace
+
+SectionTable::SectionTable(const ch02::Ship& ship, const std::vector<LewisForm>& forms, FrequencyRange range,
+                           const TableOptions& options, Diagnostics& diag)
+    : options_(options), range_(range) {
+  const std::size_t n_sec = forms.size();
+  SEASTRIP_ASSERT(n_sec == ship.sections.size(), "SectionTable: one Lewis form per section");
+  lpp_ = ship.lpp;
+  breadth_ = ship.breadth;
+  draught_ = ship.draught;
+  cb_ = ship.hydrostatics.cb;
+  rho_ = ship.rho;
+  g_ = ship.g;
+  std::vector<double> area(n_sec);
+  for (std::size_t i = 0; i < n_sec; ++i) {
+    const ch02::Section& s = ship.sections[i];
+    x_.push_back(s.x);
+    b_.push_back(s.breadth);
+    d_.push_back(s.draught);
+    sigma_.push_back(s.area_coefficient);
+    area[i] = s.area;
+    degenerate_.push_back(forms[i].is_degenerate() ? 1 : 0);
+    methods_.push_back(section_method_used(s, options.method));
+  }
+  m11_ = surge_added_mass(x_, area, ship.lpp, ship.breadth, ship.hydrostatics.volume, ship.rho);
+  surge_weights_ = surge_distribution(x_, area);
+  if (options.direct) {
+    sections_ = ship.sections;
+    forms_ = forms;
+    return;
+  }
+  SEASTRIP_ASSERT(!range.empty() && range.lo > 0.0, "SectionTable: an empty or non-positive frequency range");
+
+  const double omega_lo = range.lo, omega_hi = std::max(range.hi, range.lo);
+  const double span = std::log(omega_hi / omega_lo);
+  // At least 6 nodes; the range is widened by half a step each side so that every wanted
+  // frequency lies well inside the table.
+  const auto n_int = static_cast<std::size_t>(std::ceil(span * options.nodes_per_log_unit));
+  const std::size_t n_nodes = std::max<std::size_t>(6, n_int + 1);
+  const double step = std::max(span, 1e-3) / static_cast<double>(n_nodes - 1);
+  const double t0 = std::log(omega_lo) - 0.5 * step;
+  log_omega_.resize(n_nodes + 1);
+  for (std::size_t j = 0; j <= n_nodes; ++j) log_omega_[j] = t0 + step * static_cast<double>(j);
+  const std::size_t nn = log_omega_.size();
+
+  value_.assign(n_sec, std::vector<std::vector<double>>(n_quantities, std::vector<double>(nn)));
+  second_ = value_;
+  xi_per_omega2_.assign(n_sec, 0.0);
+  // Fit quality per section and node (multipoles; close-fit enforces its own, solve_ship_section).
+  std::vector<std::vector<SectionHydrodynamics>> solved(n_sec, std::vector<SectionHydrodynamics>(nn));
+  // Independent per (section, node): each writes its own slot (parallel, deterministic).
+  parallel_for(n_sec * nn, options.threads, [&](std::size_t k) {
+    const std::size_t i = k / nn, j = k % nn;
+    if (forms[i].is_degenerate()) return;  // all zero
+    const double omega = std::exp(log_omega_[j]);
+    try {
+      solved[i][j] = solve_ship_section(ship.sections[i], forms[i], options.method, omega, ship.rho, ship.g);
+    } catch (const CalcError& e) {
+      CalcContext where = e.where();
+      where.section = static_cast<int>(i) + 1;
+      where.omega = omega;
+      throw CalcError(where, e.detail());
+    }
+    const Quantities q = pack(solved[i][j]);
+    for (std::size_t c = 0; c < n_quantities; ++c) value_[i][c][j] = q[c];
+  });
+  for (std::size_t i = 0; i < n_sec; ++i) {
+    if (forms[i].is_degenerate()) continue;
+    for (std::size_t c = 0; c < n_quantities; ++c) second_[i][c] = spline_second(log_omega_, value_[i][c]);
+    // xi = omega^2 B_s/(2 g) of the solver's B_s, from the highest node (the solvers clamp xi at 1e-6)
+    xi_per_omega2_[i] = solved[i][nn - 1].xi / (solved[i][nn - 1].omega * solved[i][nn - 1].omega);
+    for (std::size_t j = 0; j < nn; ++j) {
+      const auto& r = solved[i][j];
+      if (!std::isfinite(r.xi)) continue;
+      const Quantities q = pack(r);
+      if (!std::all_of(q.begin(), q.end(), [](double v) { return std::isfinite(v); })) {
+        CalcContext where;
+        where.chapter = "ch.3 (2-D potential coefficients)";
+        where.section = ship.sections[i].number;
+        where.omega = r.omega;
+        throw CalcError(where, "a 2-D coefficient is not finite [R815 ch.3]");
+      }
+    }
+    // close-fit: energy_error measures the panel discretisation and is enforced in
+    // solve_ship_section (a CalcError beyond its tolerance); no warning here (manual/ch03_close_fit.md)
+    if (methods_[i] == SectionMethod::close_fit) continue;
+    int n_poor = 0;
+    std::size_t worst = 0;
+    double worst_residual = 0.0;
+    for (std::size_t j = 0; j < nn; ++j) {
+      const auto& r = solved[i][j];
+      if (r.energy_error > poor_energy_error || r.fit_residual > poor_fit_residual) {
+        ++n_poor;
+        if (r.fit_residual >= worst_residual) {
+          worst_residual = r.fit_residual;
+          worst = j;
+        }
+      }
+    }
+    if (n_poor > 0) {
+      const auto& w = solved[i][worst];
+      // one line for all such sections, with their x range and the worst (issue 18 item 7)
+      diag.repeated_warning(ship.sections[i].loc,
+                   fmt::format("section {} (x = {:.4f} m): the multipole fit is poor at {} of {} table frequencies; "
+                               "worst at omega = {:.4f} rad/s (xi = {:.3f}): relative residual {:.2e}, energy "
+                               "balance error {:.2e}; its 2-D coefficients are uncertain there [R815 ch.3]",
+                               i + 1, ship.sections[i].x, n_poor, nn, w.omega, w.xi, w.fit_residual,
+                               w.energy_error),
+                   Repeat{"the multipole fit is poor at some frequencies of several sections; their 2-D coefficients "
+                          "are uncertain there [R815 ch.3]",
+                          "x", "m", ship.sections[i].x, "relative residual", w.fit_residual});
+    }
+  }
+}
+
+std::vector<std::array<double, 13>> SectionTable::interpolate(double omega) const {
+  const std::size_t n_sec = degenerate_.size();
+  std::vector<Quantities> out(n_sec, Quantities{});
+  if (options_.direct) {
+    for (std::size_t i = 0; i < n_sec; ++i)
+      if (degenerate_[i] == 0) out[i] = pack(solve_ship_section(sections_[i], forms_[i], options_.method, omega, rho_, g_));
+    return out;
+  }
+  const double t = std::clamp(std::log(omega), log_omega_.front(), log_omega_.back());
+  const auto it = std::upper_bound(log_omega_.begin(), log_omega_.end(), t);
+  std::size_t hi = static_cast<std::size_t>(it - log_omega_.begin());
+  hi = std::clamp<std::size_t>(hi, 1, log_omega_.size() - 1);
+  const std::size_t lo = hi - 1;
+  const double h = log_omega_[hi] - log_omega_[lo];
+  const double a = (log_omega_[hi] - t) / h, bb = (t - log_omega_[lo]) / h;
+  for (std::size_t i = 0; i < n_sec; ++i) {
+    if (degenerate_[i] != 0) continue;
+    for (std::size_t c = 0; c < n_quantities; ++c) {
+      const auto& f = value_[i][c];
+      const auto& f2 = second_[i][c];
+      out[i][c] = a * f[lo] + bb * f[hi] + ((a * a * a - a) * f2[lo] + (bb * bb * bb - bb) * f2[hi]) * h * h / 6.0;
+    }
+  }
+  return out;
+}
+
+std::vector<SectionValues> SectionTable::at(double omega) const {
+  const std::size_t n_sec = degenerate_.size();
+  std::vector<SectionValues> out(n_sec);
+  // Surge [R815 ch.3.1]: Sargent-Kaplan M11' (frequency independent) with the Kaplan-Jacobs N11'
+  // at omega, or the longitudinal Lewis section's M11, N11 at omega; both distributed by |dA/dx|.
+  if (options_.surge == SurgeMethod::longitudinal_lewis) {
+    const SurgeTotals t = surge_longitudinal_lewis(lpp_, breadth_, draught_, cb_, omega, rho_, g_);
+    for (std::size_t i = 0; i < n_sec; ++i) {
+      out[i].m11 = t.added_mass * surge_weights_[i];
+      out[i].n11 = t.damping * surge_weights_[i];
+    }
+  } else {
+    const std::vector<double> n11 = surge_damping(x_, b_, d_, sigma_, omega, rho_, g_);
+    for (std::size_t i = 0; i < n_sec; ++i) {
+      out[i].m11 = m11_[i];
+      out[i].n11 = n11[i];
+    }
+  }
+  const std::vector<Quantities> q = interpolate(omega);
+  for (std::size_t i = 0; i < n_sec; ++i)
+    if (degenerate_[i] == 0) unpack(q[i], out[i]);
+  return out;
+}
+
+SectionCoefficients SectionTable::coefficients_at(const std::vector<double>& omegas) const {
+  SectionCoefficients out;
+  out.omegas = omegas;
+  out.methods = methods_;
+  const std::size_t n_sec = degenerate_.size();
+  out.values.assign(n_sec, std::vector<SectionHydrodynamics>(omegas.size()));
+  for (std::size_t j = 0; j < omegas.size(); ++j) {
+    const std::vector<Quantities> q = interpolate(omegas[j]);
+    for (std::size_t i = 0; i < n_sec; ++i) {
+      SectionHydrodynamics& h = out.values[i][j];
+      h.omega = omegas[j];
+      if (degenerate_[i] != 0) continue;
+      h.xi = options_.direct ? 0.5 * omegas[j] * omegas[j] * b_[i] / g_ : xi_per_omega2_[i] * omegas[j] * omegas[j];
+      unpack(q[i], h);
+    }
+  }
+  return out;
+}
+
+}  // namespace seastrip::ch03
