@@ -168,6 +168,26 @@ ch05::EncounterCoefficients equation_coefficients(const ch05::ShipCoefficients& 
                                                   std::size_t h, std::size_t w, double speed_ms,
                                                   const CourseKeeping& course_keeping);
 
+/// THE equations of motion of one case (s, h, w) with the viscous roll damping linearised at a given
+/// roll amplitude [R815 ch.2.5, ch.7.1]: K = -omega_e^2 (m + A) + i omega_e B + C with ch.5's A, B, C,
+/// the course keeping (equation_coefficients), ch.4's viscous surge damping b11, b15 = b51, b55
+/// [R815 ch.4.1] and its viscous roll damping b44(|omega_e|, phi_a) [R815 ch.4.2] (roll free only).
+/// Assembled here only: ch.7's motions (iterating phi_a per regular wave), ch.11's re-solve (phi_a
+/// per sea state, motions_at_roll_amplitude) and ch.8 (the viscous loads) all call it.
+struct CaseEquations {
+  double omega_e = 0.0;  ///< signed encounter frequency solved at: |omega_e| floored at ch.5's floor [rad/s]
+  double roll_amplitude = 0.0;         ///< phi_a the viscous roll damping is linearised at [rad] (0: roll held or no ch.4)
+  ch05::EncounterCoefficients coefficients;  ///< A, B, C as solved (ch.5 + course keeping + ch.4)
+  ch05::Matrix6d viscous = ch05::Matrix6d::Zero();  ///< the ch.4 part of B (surge-pitch and roll) [SI]
+};
+CaseEquations case_equations(const ch02::Ship& ship, const ch05::ShipCoefficients& coefficients,
+                             const MotionOptions& options, std::size_t s, std::size_t h, std::size_t w,
+                             double omega_e, double roll_amplitude);
+/// Solve a case's equations for the wave force F_w (per unit wave amplitude): solve_motion() with
+/// the ship's mass and free modes.
+Vector6cd solve_case(const ch02::Ship& ship, const ch05::ShipCoefficients& coefficients, const CaseEquations& eq,
+                     const Vector6cd& force, const seastrip::CalcContext& where, double* scaled_residual = nullptr);
+
 /// Solve the equations of motion for every speed, heading and frequency [R815 ch.7.1].
 Rao motions(const ch02::Ship& ship, const ch05::ShipCoefficients& coefficients, const ch06::WaveLoads& loads,
             const MotionOptions& options = {});

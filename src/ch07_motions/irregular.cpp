@@ -2,11 +2,9 @@
 // linearised at a GIVEN roll amplitude, for the statistical linearisation in irregular seas that
 // ch.11 drives [R815 ch.4.2 (equivalent linearisation), ch.7.1; theory ch04 4.2.4, ch11].
 //
-// The equations, the omega_e floor, the course keeping and the viscous surge terms are exactly those of motions(); only
-// the roll amplitude phi_a at which ch04::viscous_roll_damping() is evaluated differs: it is the
-// same phi_a at every frequency (a property of the sea state, not of the regular wave), and there
-// is no iteration here. With phi_a = MotionOptions' fixed amplitude (no WAVE_AMPLITUDE) the result
-// equals motions() entry by entry (tests/unit/ch11_statistics/test_irregular_responses.cpp).
+// The equations are those of motions(), assembled by the one case_equations(); only the roll
+// amplitude phi_a differs: it is the same phi_a at every frequency (a property of the sea state,
+// not of the regular wave), and there is no iteration here.
 #include <cmath>
 
 #include "ch07_motions/ch07_motions.hpp"
@@ -36,33 +34,17 @@ Rao motions_at_roll_amplitude(const ch02::Ship& ship, const ch05::ShipCoefficien
   rao.roll_amplitude.assign(n, roll_free && options.viscous != nullptr ? roll_amplitude : 0.0);
   rao.course_keeping = options.course_keeping;
   rao.band_limit = low_encounter_limit(coefficients.omega_e_floor);
-  const double floor = coefficients.omega_e_floor;
-  const ch04::ViscousDamping* viscous = options.viscous;
-  const int i1 = idx(Dof::surge), i4 = idx(Dof::roll), i5 = idx(Dof::pitch);
   for (std::size_t w = 0; w < n; ++w) {
     const std::size_t f = loads.flat(speed, heading, w);
     const double we = loads.omega_e[f];
-    const double we_eq = std::abs(we) < floor ? (we < 0.0 ? -floor : floor) : we;  // as motions()
     CalcContext where;
     where.chapter = "ch.7 (equations of motion, irregular-sea roll linearisation)";
     where.omega = rao.omegas[w];
     where.heading_deg = rad_to_deg(rao.headings_rad[0]);
     where.speed_ms = rao.speeds_ms[0];
     rao.omega_e[w] = we;
-    ch05::EncounterCoefficients c =  // with the course keeping, as motions()
-        equation_coefficients(coefficients, speed, heading, w, rao.speeds_ms[0], options.course_keeping);
-    if (viscous != nullptr) {
-      // Viscous surge damping (R815 ch.4.1) and its pitch coupling, as motions().
-      const ch04::SurgeDamping& sd = viscous->surge[speed];
-      c.B(i1, i1) += sd.n11;
-      c.B(i1, i5) += sd.n15;
-      c.B(i5, i1) += sd.n15;
-      c.B(i5, i5) += sd.n55;
-      // Viscous roll damping (R815 ch.4.2) linearised at the given amplitude, at |omega_e|.
-      if (roll_free) c.B(i4, i4) += ch04::viscous_roll_damping(*viscous, rao.speeds_ms[0], std::abs(we_eq), roll_amplitude);
-    }
-    rao.motion[w] = solve_motion(coefficients.mass, c, we_eq, loads.force[f], ship.loading.free_modes, where,
-                                 &rao.residual[w]);
+    const CaseEquations eq = case_equations(ship, coefficients, options, speed, heading, w, we, roll_amplitude);
+    rao.motion[w] = solve_case(ship, coefficients, eq, loads.force[f], where, &rao.residual[w]);
   }
   return rao;
 }

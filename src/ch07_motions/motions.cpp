@@ -52,6 +52,44 @@ ch05::EncounterCoefficients equation_coefficients(const ch05::ShipCoefficients& 
   return c;
 }
 
+CaseEquations case_equations(const ch02::Ship& ship, const ch05::ShipCoefficients& coefficients,
+                             const MotionOptions& options, std::size_t s, std::size_t h, std::size_t w,
+                             double omega_e, double roll_amplitude) {
+  const double floor = coefficients.omega_e_floor;
+  const double speed = coefficients.speeds_ms[s];
+  CaseEquations eq;
+  // In the floored band the equation is solved at the floor frequency with the sign of omega_e.
+  eq.omega_e = std::abs(omega_e) < floor ? (omega_e < 0.0 ? -floor : floor) : omega_e;
+  // ch.5 coefficients with the course keeping of the yaw autopilot (if any).
+  eq.coefficients = equation_coefficients(coefficients, s, h, w, speed, options.course_keeping);
+  const ch04::ViscousDamping* viscous = options.viscous;
+  if (viscous == nullptr) return eq;
+  const int i1 = idx(Dof::surge), i4 = idx(Dof::roll), i5 = idx(Dof::pitch);
+  ch05::Matrix6d& B = eq.coefficients.B;
+  // Viscous surge damping (R815 ch.4.1), linearised about the ship speed, and its pitch coupling.
+  const ch04::SurgeDamping& sd = viscous->surge[s];
+  eq.viscous(i1, i1) = sd.n11;
+  eq.viscous(i1, i5) = eq.viscous(i5, i1) = sd.n15;
+  eq.viscous(i5, i5) = sd.n55;
+  B(i1, i1) += sd.n11;
+  B(i1, i5) += sd.n15;
+  B(i5, i1) += sd.n15;
+  B(i5, i5) += sd.n55;
+  // Viscous roll damping (R815 ch.4.2) by equivalent linearisation at the roll amplitude phi_a, at |omega_e|.
+  if (ship.loading.free_modes[static_cast<std::size_t>(i4)]) {
+    eq.roll_amplitude = roll_amplitude;
+    eq.viscous(i4, i4) = ch04::viscous_roll_damping(*viscous, speed, std::abs(eq.omega_e), roll_amplitude);
+    B(i4, i4) += eq.viscous(i4, i4);
+  }
+  return eq;
+}
+
+Vector6cd solve_case(const ch02::Ship& ship, const ch05::ShipCoefficients& coefficients, const CaseEquations& eq,
+                     const Vector6cd& force, const CalcContext& where, double* scaled_residual) {
+  return solve_motion(coefficients.mass, eq.coefficients, eq.omega_e, force, ship.loading.free_modes, where,
+                      scaled_residual);
+}
+
 Vector6cd solve_motion(const ch05::Matrix6d& mass, const ch05::EncounterCoefficients& c, double omega_e,
                        const Vector6cd& force, const std::array<bool, 6>& free_modes, const CalcContext& where,
                        double* scaled_residual) {
@@ -123,54 +161,33 @@ Rao motions(const ch02::Ship& ship, const ch05::ShipCoefficients& coefficients, 
   rao.wave_amplitude = options.wave_amplitude;
   rao.course_keeping = options.course_keeping;
   rao.band_limit = low_encounter_limit(coefficients.omega_e_floor);
-  const double floor = coefficients.omega_e_floor;
   const ch04::ViscousDamping* viscous = options.viscous;
   const bool roll_free = ship.loading.free_modes[static_cast<std::size_t>(idx(Dof::roll))];
-  const int i1 = idx(Dof::surge), i4 = idx(Dof::roll), i5 = idx(Dof::pitch);
+  const int i4 = idx(Dof::roll);
   // Every (speed, heading, frequency) is independent and writes only its own slots.
   std::vector<char> not_converged(n, 0);
   const std::size_t nh = rao.n_headings(), nw = rao.n_frequencies();
   parallel_for(n, options.threads, [&](std::size_t f) {
         const std::size_t s = f / (nh * nw), h = (f / nw) % nh, w = f % nw;
         const double we = loads.omega_e[f];
-        // In the floored band the equation is solved at the floor frequency with the sign of omega_e.
-        const double we_eq = std::abs(we) < floor ? (we < 0.0 ? -floor : floor) : we;
         CalcContext where;
         where.chapter = "ch.7 (equations of motion)";
         where.omega = rao.omegas[w];
         where.heading_deg = rad_to_deg(rao.headings_rad[h]);
         where.speed_ms = rao.speeds_ms[s];
         rao.omega_e[f] = we;
-        // ch.5 coefficients with the course keeping of the yaw autopilot (if any).
-        ch05::EncounterCoefficients c =
-            equation_coefficients(coefficients, s, h, w, rao.speeds_ms[s], options.course_keeping);
-        if (viscous == nullptr) {
-          rao.motion[f] = solve_motion(coefficients.mass, c, we_eq, loads.force[f], ship.loading.free_modes, where,
-                                       &rao.residual[f]);
-          return;
-        }
-        // Viscous surge damping (R815 ch.4.1), linearised about the ship speed, and its pitch coupling.
-        const ch04::SurgeDamping& sd = viscous->surge[s];
-        c.B(i1, i1) += sd.n11;
-        c.B(i1, i5) += sd.n15;
-        c.B(i5, i1) += sd.n15;
-        c.B(i5, i5) += sd.n55;
         // Viscous roll damping (R815 ch.4.2) by equivalent linearisation: b44 depends on the roll
         // amplitude phi_a; with a wave amplitude zeta_a the amplitude is iterated to
         // phi_a = zeta_a |s_4|, with under-relaxation (the fixed point is stable and monotone for
         // damping that grows with amplitude).
-        const double b44_pot = c.B(i4, i4);
-        double phi_a = viscous->roll_amplitude;
-        const bool iterate = roll_free && options.wave_amplitude > 0.0;
+        double phi_a = viscous != nullptr ? viscous->roll_amplitude : 0.0;
+        const bool iterate = viscous != nullptr && roll_free && options.wave_amplitude > 0.0;
         int it = 0;
         double used = phi_a;  // the amplitude of the last solve (ch.8 must apply the same damping)
         for (;;) {
           used = phi_a;
-          c.B(i4, i4) = b44_pot + (roll_free ? ch04::viscous_roll_damping(*viscous, rao.speeds_ms[s],
-                                                                          std::abs(we_eq), phi_a)
-                                             : 0.0);
-          rao.motion[f] = solve_motion(coefficients.mass, c, we_eq, loads.force[f], ship.loading.free_modes, where,
-                                       &rao.residual[f]);
+          const CaseEquations eq = case_equations(ship, coefficients, options, s, h, w, we, phi_a);
+          rao.motion[f] = solve_case(ship, coefficients, eq, loads.force[f], where, &rao.residual[f]);
           if (!iterate) break;
           ++it;
           // A tiny floor keeps the Ikeda terms defined when roll is not excited (head seas).
@@ -183,7 +200,7 @@ Rao motions(const ch02::Ship& ship, const ch05::ShipCoefficients& coefficients, 
             break;
           }
         }
-        rao.roll_amplitude[f] = roll_free ? used : 0.0;
+        rao.roll_amplitude[f] = roll_free && viscous != nullptr ? used : 0.0;
         rao.roll_iterations[f] = it;
   });
   for (char c : not_converged) rao.n_not_converged += c != 0 ? 1u : 0u;

@@ -137,6 +137,9 @@ StructuralLoads structural_loads(const ch02::Ship& ship, const ch02::Conditions&
   out.values.assign(nflat * nc, Loads5{});
   out.closure.assign(nflat, Loads5{});
 
+  ch07::MotionOptions motion_options;  // the ch.4 damping and course keeping ch.7 solved with
+  motion_options.viscous = options.viscous;
+  motion_options.course_keeping = options.course_keeping;
   std::vector<double> M33(n), A22(n), A24(n), A42(n), A44(n);
   std::vector<cd> qz(n), qy(n), my(n), mx(n);
   for (std::size_t k = 0; k < cases.size(); ++k)
@@ -146,8 +149,11 @@ StructuralLoads structural_loads(const ch02::Ship& ship, const ch02::Conditions&
       const auto& co = coefficients.at(s, h, w);
       const double V = rao.speeds_ms[s];  // called V in [R815]
       const double we = rao.omega_e[rao.flat(s, h, w)];
-      const double fl = coefficients.omega_e_floor;
-      const double om = std::abs(we) < fl ? (we < 0.0 ? -fl : fl) : we;  // the omega_e ch.7 solved at
+      // The case's equations of motion as ch.7 solved them (one assembly, ch07::case_equations):
+      // the omega_e solved at and the ch.4 damping at the roll amplitude of those motions.
+      const ch07::CaseEquations eq = ch07::case_equations(ship, coefficients, motion_options, s, h, w, we,
+                                                          ch07::roll_amplitude_of(rao, options.only, s, h, w));
+      const double om = eq.omega_e;
       const double om2 = om * om;
       const auto& m = ch07::motion_of(rao, options.only, s, h, w);
       const cd sx = m(idx(Dof::surge)), sy = m(idx(Dof::sway)), sz = m(idx(Dof::heave));
@@ -158,12 +164,9 @@ StructuralLoads structural_loads(const ch02::Ship& ship, const ch02::Conditions&
       // ch.4 damping as ch.7 adds it: pitch moment of the viscous surge force, viscous roll moment.
       cd visc_pitch = 0.0, visc_roll = 0.0;
       if (options.viscous != nullptr && girth_total > 0.0) {
-        const ch04::SurgeDamping& sd = options.viscous->surge[s];
-        visc_pitch = -I * om * (sd.n15 * sx + sd.n55 * theta);
-        if (roll_free)
-          visc_roll = -I * om * phi *
-                      ch04::viscous_roll_damping(*options.viscous, V, std::abs(om),
-                                                     ch07::roll_amplitude_of(rao, options.only, s, h, w));
+        const ch05::Matrix6d& bv = eq.viscous;
+        visc_pitch = -I * om * (bv(idx(Dof::pitch), idx(Dof::surge)) * sx + bv(idx(Dof::pitch), idx(Dof::pitch)) * theta);
+        if (roll_free) visc_roll = -I * om * phi * bv(idx(Dof::roll), idx(Dof::roll));
         visc_pitch /= girth_total;
         visc_roll /= girth_total;
       }

@@ -107,26 +107,65 @@ TEST_CASE("ch07: COURSE_KEEPING: yaw at omega_e -> 0 is the static balance N_w /
   }
 }
 
-TEST_CASE("ch07/ch08/ch11: course keeping is applied alike by ch.7, its irregular-sea re-solve and ch.8") {
-  // (guards issue 26 item 2: the equations are assembled in three places)
+TEST_CASE("ch07: case_equations assembles the one system ch.7, ch.11's re-solve and ch.8 use") {
+  // (guards issue 19 item 2 and issue 26 item 2: the equations were assembled in three places,
+  // motions.cpp, irregular.cpp and structural_loads.cpp, kept in step by a test of their outputs)
+  // The one assembly is checked term by term against its definition [R815 ch.2.5, ch.4, ch.7.1]:
+  // A = ch.5's, C = ch.5's + C_R at (yaw, yaw), B = ch.5's + B_R at (yaw, yaw) + ch.4's surge terms
+  // b11, b15 = b51, b55 + b44_visc(|omega_e|, phi_a); omega_e floored with its sign; and its solve
+  // satisfies K s = F to round-off (1e-9 of |F|: K is equilibrated, condition ~1e4 here).
   const Results r = run_text(barge(quartering + autopilot + "OUTPUT loads\n"));
-  // ch.8: the rudder couple enters the lateral bending moment, so the loads still close at the
-  // bow to round-off (1e-10 of rho g nabla L, as tests/unit/ch08_structural_loads).
-  REQUIRE_FALSE(r.structural_loads.empty());
-  CHECK(r.structural_loads.max_closure_force() < 1e-10);
-  CHECK(r.structural_loads.max_closure_moment() < 1e-10);
-  // The irregular-sea re-solve at the fixed ROLL_AMPLITUDE gives ch.7's motions (same arithmetic: 1e-12).
   ch07::MotionOptions o;
   o.viscous = &r.viscous;
   o.course_keeping = r.rao.course_keeping;
-  const ch07::Rao s =
-      ch07::motions_at_roll_amplitude(r.ship, r.coefficients, r.wave_loads, o, 0, 0, r.viscous.roll_amplitude);
-  for (std::size_t w = 0; w < r.rao.n_frequencies(); ++w)
-    for (int j = 0; j < 6; ++j) {
-      const std::complex<double> a = r.rao.at(0, 0, w)(j), b = s.motion[w](j);
-      CHECK(std::abs(a - b) <= 1e-12 * std::max(1.0, std::abs(a)));
-    }
-  CHECK(s.course_keeping.stiffness == r.rao.course_keeping.stiffness);
+  REQUIRE(o.course_keeping.applies(r.rao.speeds_ms[0]));
+  const int i1 = idx(Dof::surge), i4 = idx(Dof::roll), i5 = idx(Dof::pitch), i6 = idx(Dof::yaw);
+  const double floor = r.coefficients.omega_e_floor;
+  for (std::size_t w = 0; w < r.rao.n_frequencies(); ++w) {
+    CAPTURE(w);
+    const double we = r.rao.omega_e[r.rao.flat(0, 0, w)], phi = deg_to_rad(7.0);
+    const ch07::CaseEquations eq = ch07::case_equations(r.ship, r.coefficients, o, 0, 0, w, we, phi);
+    const ch05::EncounterCoefficients& c5 = r.coefficients.at(0, 0, w);
+    CHECK(eq.omega_e == (std::abs(we) < floor ? std::copysign(floor, we) : we));
+    CHECK(eq.coefficients.A == c5.A);
+    ch05::Matrix6d C = c5.C, B = c5.B;
+    C(i6, i6) += o.course_keeping.stiffness;
+    B(i6, i6) += o.course_keeping.damping;
+    const ch04::SurgeDamping& sd = r.viscous.surge[0];
+    B(i1, i1) += sd.n11;
+    B(i1, i5) += sd.n15;
+    B(i5, i1) += sd.n15;
+    B(i5, i5) += sd.n55;
+    const double b44 = ch04::viscous_roll_damping(r.viscous, r.rao.speeds_ms[0], std::abs(eq.omega_e), phi);
+    CHECK(b44 > 0.0);
+    B(i4, i4) += b44;
+    CHECK(eq.coefficients.C == C);
+    CHECK((eq.coefficients.B - B).cwiseAbs().maxCoeff() <= 1e-12 * B.cwiseAbs().maxCoeff());
+    CHECK(eq.viscous(i4, i4) == b44);
+    CHECK(eq.viscous(i5, i1) == sd.n15);
+    CHECK(eq.roll_amplitude == phi);
+    // its solve: K s = F
+    const ch07::Vector6cd F = r.wave_loads.force[r.wave_loads.flat(0, 0, w)];
+    const ch07::Vector6cd s = ch07::solve_case(r.ship, r.coefficients, eq, F, {"test"});
+    const double wq = eq.omega_e;
+    ch07::Vector6cd Ks = ch07::Vector6cd::Zero();
+    for (int i = 0; i < 6; ++i)
+      for (int j = 0; j < 6; ++j)
+        Ks(i) += std::complex<double>(-wq * wq * (r.coefficients.mass(i, j) + eq.coefficients.A(i, j)) +
+                                          eq.coefficients.C(i, j),
+                                      wq * eq.coefficients.B(i, j)) * s(j);
+    CHECK((Ks - F).cwiseAbs().maxCoeff() <= 1e-9 * F.cwiseAbs().maxCoeff());
+    // ch.7's motions are this solve at the amplitude they were linearised at (exactly: one code path)
+    const double used = r.rao.roll_amplitude[r.rao.flat(0, 0, w)];
+    const ch07::Vector6cd m =
+        ch07::solve_case(r.ship, r.coefficients, ch07::case_equations(r.ship, r.coefficients, o, 0, 0, w, we, used), F, {"test"});
+    CHECK((m - r.rao.at(0, 0, w)).cwiseAbs().maxCoeff() == 0.0);
+  }
+  // ch.8 applies the same system: with the rudder couple in the lateral bending the loads still
+  // close at the bow to round-off (1e-10 of rho g nabla L, as tests/unit/ch08_structural_loads).
+  REQUIRE_FALSE(r.structural_loads.empty());
+  CHECK(r.structural_loads.max_closure_force() < 1e-10);
+  CHECK(r.structural_loads.max_closure_moment() < 1e-10);
 }
 
 TEST_CASE("ch07: the low-encounter band is marked in the report and rao.csv (guards issue 26 item 2)") {
