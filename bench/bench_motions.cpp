@@ -63,9 +63,12 @@ Times time_case(int n_stations, int n_omega, int reps) {
     const ch02::Conditions cond = ch02::build_conditions(d, ship, dg);
     const auto b = Clock::now();
     const auto lewis = ch03::lewis_forms(ship, dg);
-    const auto sec = ch03::section_coefficients(ship, lewis, cond.frequencies.omegas, dg);
+    ch03::FrequencyRange range = ch05::encounter_range(ship, cond, {});  // ch.3's table, as the pipeline's
+    for (double w : cond.frequencies.omegas) range.add(w);
+    const ch03::SectionTable table(ship, lewis, range, {}, dg);
+    const auto sec = table.coefficients_at(cond.frequencies.omegas);
     const auto c = Clock::now();
-    const auto co = ch05::ship_coefficients(ship, lewis, cond, {}, dg);
+    const auto co = ch05::ship_coefficients(ship, lewis, table, cond, {}, dg);
     const auto e = Clock::now();
     const auto wl = ch06::wave_loads(ship, lewis, cond, co, {});
     const auto f = Clock::now();

@@ -6,6 +6,7 @@ file(GLOB_RECURSE SEASTRIP_CORE_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/ch*/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/report/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/options_from_deck.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/pipeline.cpp)
 add_library(seastrip_core STATIC ${SEASTRIP_CORE_SOURCES})
 add_library(seastrip::core ALIAS seastrip_core)

@@ -1,39 +1,44 @@
 // pipeline.hpp — run_case(): the report's table of contents in code, one call per chapter.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "ch02_ship/ch02_ship.hpp"
 #include "ch03_potential_2d/ch03_potential_2d.hpp"
-#include "ch04_viscous_damping/ch04_viscous_damping.hpp"  // ch.4 (viscous damping)
-#include "ch05_hydromechanics/ch05_hydromechanics.hpp"  // ch.5-7 (motions engineer)
+#include "ch04_viscous_damping/ch04_viscous_damping.hpp"
+#include "ch05_hydromechanics/ch05_hydromechanics.hpp"
 #include "ch06_wave_loads/ch06_wave_loads.hpp"
 #include "ch07_motions/ch07_motions.hpp"
-#include "ch08_structural_loads/ch08_structural_loads.hpp"  // ch.8 (structural loads)
-#include "ch09_added_resistance/ch09_added_resistance.hpp"  // ch.9 (added resistance)
-#include "ch10_wave_spectra/ch10_wave_spectra.hpp"  // ch.10-11 (spectra and statistics)
+#include "ch08_structural_loads/ch08_structural_loads.hpp"
+#include "ch09_added_resistance/ch09_added_resistance.hpp"
+#include "ch10_wave_spectra/ch10_wave_spectra.hpp"
 #include "ch11_statistics/ch11_statistics.hpp"
 #include "core/diagnostics.hpp"
 #include "deck/deck.hpp"
 
 namespace seastrip {
 
+/// Everything a run computes, in chapter order.
 struct Results {
   ch02::Ship ship;                           // ch.2
   ch02::Conditions conditions;               // ch.2 (the loop axes)
   std::vector<ch03::LewisForm> lewis;        // ch.3 introduction
-  ch03::SectionCoefficients sections_2d;     // ch.3.2-3.4
+  /// ch.3.2-3.4: the run's one table of 2-D coefficients (read by ch.4, ch.5 and, through ch.5's
+  /// sectional values, ch.6, ch.8, ch.9); shared with ch.4's RollHull
+  std::shared_ptr<const ch03::SectionTable> section_table;
+  ch03::SectionCoefficients sections_2d;     // ch.3.2-3.4 at the wave frequencies (the report's rows, from the table)
   ch04::ViscousDamping viscous;              // ch.4
   ch05::ShipCoefficients coefficients;       // ch.5
   ch06::WaveLoads wave_loads;                // ch.6
   ch07::Rao rao;                             // ch.7.1
   ch07::PointMotions point_motions;          // ch.7.2-7.3
-  ch09::AddedResistance added_resistance;    // ch.9 (added resistance)
+  ch08::StructuralLoads structural_loads;    // ch.8 (empty unless OUTPUT loads or a ch.8 card)
+  ch09::AddedResistance added_resistance;    // ch.9
   std::vector<ch10::WaveSpectrum> spectra;   // ch.10 (one per SPECTRUM card)
   ch11::Statistics statistics;               // ch.11 (empty without SPECTRUM cards)
-  ch08::StructuralLoads structural_loads;    // ch.8 (empty unless OUTPUT loads or a ch.8 card)
 };
 
 /// Run the whole chain for a checked deck. Warnings go to diag; numerical failures throw CalcError.

@@ -58,7 +58,21 @@ struct BilgeKeel {
   double breadth = 0.0;   ///< breadth b_BK normal to the hull [m]
   double x_centre = 0.0;  ///< middle of the keel forward of the AP [m]
   std::string placed{};   ///< how x_centre was chosen, for the report (empty: given on the card)
+  /// false: x_centre not given (BILGE_KEEL without x): roll_hull() centres the keel on the largest
+  /// sections (default_keel_middle) and says so in `placed`
+  bool x_given = true;
 };
+
+/// The default middle of a bilge keel: the middle of the largest sections [R815 ch.4.2; deck
+/// BILGE_KEEL]. On a box, a barge or a hull with a parallel middle body several sections share the
+/// largest area (equal within 1e-6 of it, the round-off of the section integration); the keel is
+/// centred between the first and the last of them, i.e. on the parallel middle body, not at the
+/// first one (which put it at x = 0 on a box and outside the stations: guards issue 27 item 1).
+struct KeelMiddle {
+  double x = 0.0;       ///< forward of the AP [m]
+  std::string placed;   ///< how, for the report
+};
+KeelMiddle default_keel_middle(const ch02::Ship& ship);
 
 /// Extinction curve of a free-rolling test at one speed [R815 ch.4.2.2].
 struct DecayCurve {
@@ -90,7 +104,7 @@ QuadraticRollDamping decay_damping(const ExtinctionFit& fit, double inertia, dou
 std::vector<std::pair<double, double>> extinction_from_extremes(const std::vector<double>& extremes);
 
 struct Options {
-  RollDampingMethod method = RollDampingMethod::ikeda;
+  RollDampingMethod method = RollDampingMethod::ikeda;  ///< with the roll held (FREE_MODES): none
   std::vector<BilgeKeel> bilge_keels;
   std::vector<DecayCurve> decay;  ///< in increasing speed
   double roll_amplitude = 5.0 * 3.14159265358979323846 / 180.0;  ///< linearisation amplitude [rad]

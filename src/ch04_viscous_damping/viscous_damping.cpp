@@ -104,9 +104,34 @@ double bilge_radius_from_offsets(const ch02::Section& s) {
   return std::min(limit, t_best / (std::numbers::sqrt2 - 1.0));
 }
 
+KeelMiddle default_keel_middle(const ch02::Ship& ship) {
+  double largest = 0.0;
+  for (const auto& s : ship.sections) largest = std::max(largest, s.area);
+  double x_first = 0.0, x_last = 0.0;
+  int n_largest = 0;
+  for (const auto& s : ship.sections) {
+    if (s.area < largest * (1.0 - 1e-6)) continue;
+    if (n_largest++ == 0) x_first = s.x;
+    x_last = s.x;
+  }
+  KeelMiddle m;
+  m.x = 0.5 * (x_first + x_last);
+  m.placed = n_largest > 1 ? fmt::format("the middle of the {} largest sections, x = {:.3f} .. {:.3f} m", n_largest,
+                                         x_first, x_last)
+                           : std::string("the largest section");
+  return m;
+}
+
+namespace {
+/// The method in effect: none with the roll held (FREE_MODES without roll).
+RollDampingMethod method_used(const ch02::Ship& ship, const Options& options) {
+  return ship.loading.free_modes[3] ? options.method : RollDampingMethod::none;
+}
+}  // namespace
+
 ch03::FrequencyRange frequency_range(const ch02::Ship& ship, const Options& options) {
   ch03::FrequencyRange r;
-  if (options.method == RollDampingMethod::none) return r;
+  if (method_used(ship, options) == RollDampingMethod::none) return r;
   const double inertia = ship.loading.mass * ship.loading.kxx * ship.loading.kxx;
   const double c44 = ship.rho * ship.g * ship.hydrostatics.volume * ship.hydrostatics.gm_t;
   if (!(c44 > 0.0) || !(inertia > 0.0)) return r;
@@ -163,6 +188,12 @@ RollHull roll_hull(const ch02::Ship& ship, const std::vector<ch03::LewisForm>& l
                              std::abs(h.og), std::abs(h.og) / ship.draught));
   for (const BilgeKeel& k : options.bilge_keels) {
     BilgeKeel kk = k;
+    if (!kk.x_given) {
+      const KeelMiddle m = default_keel_middle(ship);
+      kk.x_centre = m.x;
+      kk.placed = m.placed;
+      kk.x_given = true;
+    }
     const double xa = kk.x_centre - 0.5 * kk.length, xb = kk.x_centre + 0.5 * kk.length;
     if (h.x.empty() || xa < h.x.front() - 1e-9 || xb > h.x.back() + 1e-9)
       throw CalcError({"ch.4 (viscous damping)"},
@@ -312,9 +343,9 @@ ViscousDamping viscous_damping(const ch02::Ship& ship, const std::vector<ch03::L
                                std::shared_ptr<const ch03::SectionTable> table, const SpeedGrid& speeds,
                                const Options& options, Diagnostics& diag) {
   ViscousDamping v;
-  v.method = options.method;
+  v.method = method_used(ship, options);
   v.roll_amplitude = options.roll_amplitude;
-  const bool none = options.method == RollDampingMethod::none;
+  const bool none = v.method == RollDampingMethod::none;
   v.hull = roll_hull(ship, lewis, none ? nullptr : std::move(table), options, diag);
   v.decay = options.decay;
   v.speeds = speeds.speeds_ms;

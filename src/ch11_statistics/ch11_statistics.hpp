@@ -56,6 +56,7 @@
 #include "ch08_structural_loads/ch08_structural_loads.hpp"
 #include "ch09_added_resistance/ch09_added_resistance.hpp"
 #include "ch10_wave_spectra/ch10_wave_spectra.hpp"
+#include "core/diagnostics.hpp"
 #include "core/dof.hpp"
 
 namespace seastrip::ch11 {
@@ -344,6 +345,16 @@ struct EventOptions {
   bool slam_speed_term = true;
 };
 
+/// The event options of a run: Tasaki's swell-up constants (SWELL_UP) with the entrance length L_E
+/// of the ship's sections (entrance_length) and the breadth, Ochi's critical velocity at
+/// SLAM_THRESHOLD (ochi_critical_velocity), SLAM_VELOCITY [R815 ch.11; manual ch.11].
+EventOptions event_options(const ch02::Ship& ship, const SwellUp& swell, double slam_threshold, bool slam_speed_term);
+/// The green water / slamming sites at the POINTs: a point above the still-water line counts green
+/// water (level: its freeboard z - T; Tasaki's swell-up where it lies in the entrance,
+/// x >= L_pp - L_E), one at or below it slamming (level: its depth T - z).
+std::vector<EventSite> event_sites(const ch02::Ship& ship, const std::vector<ch07::PointOfInterest>& points,
+                                   const EventOptions& options);
+
 /// Green water and slamming per sea state, speed and heading; `relative` holds the vertical
 /// relative motion s_P of every site (matched by name), one TransferFunction per site and speed.
 std::vector<EventEntry> events(const std::vector<TransferFunction>& relative, const std::vector<EventSite>& sites,
@@ -398,6 +409,10 @@ struct FrequencyPlan {
 FrequencyPlan frequency_plan(std::span<const double> deck, const std::vector<Resonance>& resonances,
                              double speed_ms, double heading_rad, const Water& water, double band_limit);
 
+/// ch.11's grid puts extra wave frequencies between the deck's, where |omega_e| may exceed the
+/// largest of the deck's points: ch.3's table must reach this factor beyond that largest |omega_e| [-].
+inline constexpr double encounter_margin = 1.05;
+
 /// Relative change of m0 between the grid and the check grid above which the run warns [-].
 inline constexpr double grid_warning_level = 0.01;
 
@@ -438,27 +453,25 @@ struct RunInputs {
   RollLinearisation roll;                                ///< irregular-sea roll linearisation
   double omega_e_floor = 0.0;                            ///< ch05 floor [rad/s] (see ch07::low_encounter_limit)
   std::vector<EventSite> sites;                          ///< green water / slamming at the points
-  /// With the roll iterated per sea state: the ch.8 loads and the ch.9 added resistance of the
-  /// re-solved motions (the run's Rao, with the selection's motions in place for its cases),
-  /// computed only for the selected cases.  Unset: the loads and R_aw of the regular-wave roll are used (loads /
-  /// added_resistance above).  Called from several threads at once: must be thread-safe.
-  std::function<ch08::StructuralLoads(const ch07::Rao&, const ch07::CaseSelection&)> loads_for;
-  std::function<ch09::AddedResistance(const ch07::Rao&, const ch07::CaseSelection&)> added_resistance_for;
   EventOptions event_options;
-  /// ch.5 and ch.6 at extra wave frequencies of one speed and heading (indices into the Rao's axes):
-  /// the motions are solved on the program's own grid (frequency_plan).  Unset: the deck's
-  /// frequencies alone (|H|^2 interpolated between them).  Called from several threads at once.
-  std::function<CaseData(std::size_t speed, std::size_t heading, const std::vector<double>& omegas)> solve_case;
 };
 
 // The low-encounter band (surge, sway and yaw displacements and velocities leave out |omega_e| <
 // ch07::low_encounter_limit(omega_e_floor), see manual/ch11_statistics.md) is ch.7's: one limit for
 // the flags of ch.7 and the moments here.
 
-/// The CaseGrid of one speed and heading: frequency_plan() with in.solve_case for the extra points
-/// (without it: the deck's points only). band_limit: the low-encounter band edge [rad/s].
-CaseGrid case_grid(const RunInputs& in, std::size_t speed, std::size_t heading, const Water& water,
-                   double band_limit);
+/// The frequency plan of one speed and heading: frequency_plan() on the deck's frequencies (the
+/// deck's alone with fewer than two). band_limit: the low-encounter band edge [rad/s].
+FrequencyPlan case_plan(const RunInputs& in, std::size_t speed, std::size_t heading, const Water& water,
+                        double band_limit);
+/// The deck's frequencies alone as a plan.
+FrequencyPlan deck_plan(const ch07::Rao& rao);
+/// The wave frequencies of a plan that are not the deck's, increasing (ch.5 and ch.6 give them).
+std::vector<double> extra_frequencies(const FrequencyPlan& plan);
+/// The CaseGrid of a plan: the run's ch.5/ch.6 values at the deck's points and `extra` (ch.5 and
+/// ch.6 of ONE speed and heading at extra_frequencies(plan)) at the others.
+CaseGrid case_grid(const RunInputs& in, std::size_t speed, std::size_t heading, FrequencyPlan plan,
+                   const CaseData& extra);
 
 /// True when the roll linearisation is iterated per sea state (see RollLinearisation).
 bool irregular_roll_active(const RunInputs& in);
@@ -506,9 +519,55 @@ std::vector<TransferFunction> load_transfer_functions(const ch08::StructuralLoad
 /// "65.0", "32.5", "65.125": x with at least one and at most three decimals (the load response names).
 std::string cut_label(double x);
 
-/// Everything of ch.11 for a run: per sea state, speed and main heading the statistics of every
-/// response above (motion-derived ones from the irregular-sea roll linearisation when active),
-/// green water / slamming, the mean added resistance of both methods and the roll iterations.
+// ---- the sea-state loop, in steps: the run's loop is in pipeline.cpp (statistics_of_run), which
+// calls ch.8 and ch.9 itself between sea_state_motions() and sea_state_statistics() -------------
+
+/// The sea-state-independent part of ch.11 for a run: which cases some sea state needs, their
+/// frequency grids (filled by the caller: case_plan, ch.5/ch.6 at extra_frequencies, case_grid) and,
+/// without the roll iteration, their motions on those grids (fixed_case_motions).
+struct RunPlan {
+  double band_limit = 0.0;  ///< ch07::low_encounter_limit of the run's ch.5 floor [rad/s]
+  bool solvable = false;    ///< ch.5 and ch.6 given: the motions can be solved again
+  bool iterate = false;     ///< irregular_roll_active()
+  std::vector<char> needed;          ///< [speed * n_headings + heading]: some sea state weights it
+  std::vector<CaseGrid> grids;       ///< [case], filled for the needed ones
+  std::vector<ch07::Rao> fixed;      ///< [case]: motions on the grid when not iterated
+  std::vector<TransferFunction> all_loads;  ///< the regular-wave loads of ch.8 (load_transfer_functions)
+};
+RunPlan plan_run(const RunInputs& in, const std::vector<ch10::WaveSpectrum>& seas);
+/// plan.fixed[c]: the motions of case c on its grid at the fixed ROLL_AMPLITUDE (not iterated only).
+void fixed_case_motions(const RunInputs& in, RunPlan& plan, std::size_t c);
+
+/// The motions of one sea state s, speed v and main heading h: the roll linearised for the sea
+/// state (iterate_irregular_roll) or the fixed ones, on the check grids of the weighted directions.
+struct SeaStateMotions {
+  std::size_t sea_state = 0, speed = 0, heading = 0;
+  std::vector<double> weights;                ///< spreading weight per heading of the run
+  std::vector<SpectralGrid> check_grid;       ///< per heading (weighted ones)
+  std::vector<ch07::Rao> case_rao;            ///< per heading: motions on its check grid (weighted ones)
+  std::optional<IrregularRoll> roll;          ///< the iteration record (iterated only)
+  ch07::Rao rao;                              ///< iterated: one speed on the deck's frequencies
+  std::vector<std::size_t> recompute;         ///< headings whose ch.8 / ch.9 must follow rao (iterated only)
+  /// The cases ch.8 and ch.9 recompute for these motions (valid while this object lives).
+  [[nodiscard]] ch07::CaseSelection selection() const;
+};
+SeaStateMotions sea_state_motions(const RunInputs& in, const RunPlan& plan, const std::vector<ch10::WaveSpectrum>& seas,
+                                  const Water& water, std::size_t s, std::size_t v, std::size_t h);
+/// The statistics of one sea state, speed and main heading: every response, events, mean added
+/// resistance. iterated_loads / iterated_added_resistance: ch.8 / ch.9 of motions.selection()
+/// (nullptr or empty: the regular-wave ones of RunInputs).
+Statistics sea_state_statistics(const RunInputs& in, const RunPlan& plan, const std::vector<ch10::WaveSpectrum>& seas,
+                                const Water& water, SeaStateMotions&& motions, const ch08::StructuralLoads* iterated_loads,
+                                const ch09::AddedResistance* iterated_added_resistance);
+/// The parts [sea state x speed x heading] in order, events sorted by sea state, site, speed.
+Statistics gather(const RunInputs& in, std::vector<Statistics>&& parts);
+
+/// The warning of the frequency grid check (issue 17): how many statistics change by more than
+/// grid_warning_level of m0 when the spacing near the resonances is halved, and the largest.
+void warn_grid_changes(const Statistics& statistics, const std::vector<ch10::WaveSpectrum>& seas, Diagnostics& diag);
+
+/// ch.11 of given results without recomputing ch.5-ch.9: the deck's frequencies, the loads and
+/// R_aw of the regular-wave motions (the steps above in sequence; for tests and plain data).
 Statistics run_statistics(const RunInputs& in, const std::vector<ch10::WaveSpectrum>& seas, const Water& water);
 
 }  // namespace seastrip::ch11

@@ -168,8 +168,25 @@ FrequencyPlan frequency_plan(std::span<const double> deck, const std::vector<Res
   return plan;
 }
 
-CaseGrid case_grid(const RunInputs& in, std::size_t speed, std::size_t heading, const Water& water,
-                   double band_limit) {
+FrequencyPlan case_plan(const RunInputs& in, std::size_t speed, std::size_t heading, const Water& water,
+                        double band_limit) {
+  SEASTRIP_ASSERT(in.ship != nullptr && in.rao != nullptr && in.roll.coefficients != nullptr,
+                  "case_plan: ship, Rao and ch.5 coefficients are required");
+  const ch07::Rao& rao = *in.rao;
+  if (rao.n_frequencies() < 2) return deck_plan(rao);
+  return frequency_plan(rao.omegas, resonances(*in.ship, *in.roll.coefficients, speed, in.roll.motion.viscous),
+                        rao.speeds_ms[speed], rao.headings_rad[heading], water, band_limit);
+}
+
+std::vector<double> extra_frequencies(const FrequencyPlan& plan) {
+  std::vector<double> extra;
+  for (std::size_t i = 0; i < plan.omegas.size(); ++i)
+    if (plan.deck_index[i] < 0) extra.push_back(plan.omegas[i]);
+  return extra;
+}
+
+CaseGrid case_grid(const RunInputs& in, std::size_t speed, std::size_t heading, FrequencyPlan plan,
+                   const CaseData& x) {
   SEASTRIP_ASSERT(in.ship != nullptr && in.rao != nullptr && in.roll.coefficients != nullptr && in.roll.loads != nullptr,
                   "case_grid: ship, Rao, ch.5 coefficients and ch.6 loads are required");
   const ch07::Rao& rao = *in.rao;
@@ -178,25 +195,12 @@ CaseGrid case_grid(const RunInputs& in, std::size_t speed, std::size_t heading, 
   CaseGrid g;
   g.speed = speed;
   g.heading = heading;
-  const double v = rao.speeds_ms[speed], mu = rao.headings_rad[heading];
-  if (in.solve_case && rao.n_frequencies() >= 2)
-    g.plan = frequency_plan(rao.omegas, resonances(*in.ship, co, speed, in.roll.motion.viscous), v, mu, water, band_limit);
-  else  // the deck's frequencies alone
-    for (std::size_t w = 0; w < rao.n_frequencies(); ++w) {
-      g.plan.omegas.push_back(rao.omegas[w]);
-      g.plan.in_base.push_back(true);
-      g.plan.deck_index.push_back(static_cast<long>(w));
-    }
+  const double mu = rao.headings_rad[heading];
+  g.plan = std::move(plan);
   const std::size_t n = g.plan.omegas.size(), ns = rao.n_speeds();
-  std::vector<double> extra;
-  for (std::size_t i = 0; i < n; ++i)
-    if (g.plan.deck_index[i] < 0) extra.push_back(g.plan.omegas[i]);
-  CaseData x;
-  if (!extra.empty()) {
-    x = in.solve_case(speed, heading, extra);
-    SEASTRIP_ASSERT(x.loads.n_frequencies() == extra.size() && x.coefficients.n_frequencies == extra.size(),
-                    "case_grid: solve_case gave other frequencies");
-  }
+  const std::size_t n_extra = extra_frequencies(g.plan).size();
+  SEASTRIP_ASSERT(x.loads.n_frequencies() == n_extra && x.coefficients.n_frequencies == n_extra,
+                  "case_grid: the ch.5/ch.6 data are not at the plan's extra frequencies");
   ch05::ShipCoefficients& c = g.coefficients;
   c.speeds_ms = co.speeds_ms;
   c.n_headings = 1;

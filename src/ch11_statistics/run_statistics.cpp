@@ -424,58 +424,131 @@ RollIterationResult iterate_irregular_roll(const RunInputs& in, std::size_t spee
   return out;
 }
 
-Statistics run_statistics(const RunInputs& in, const std::vector<ch10::WaveSpectrum>& seas, const Water& water) {
-  SEASTRIP_ASSERT(in.ship != nullptr && in.rao != nullptr, "run_statistics: ship and Rao are required");
+RunPlan plan_run(const RunInputs& in, const std::vector<ch10::WaveSpectrum>& seas) {
+  SEASTRIP_ASSERT(in.ship != nullptr && in.rao != nullptr, "plan_run: ship and Rao are required");
   const ch07::Rao& rao = *in.rao;
-  Statistics out;
-  if (seas.empty()) return out;
-  // Without ch.5 and ch.6 (plain data) the motions cannot be solved again: the Rao's own, on its
-  // frequencies.
-  const bool solvable = in.roll.coefficients != nullptr && in.roll.loads != nullptr;
-  const bool iterate = irregular_roll_active(in);
-  const double floor = ch07::low_encounter_limit(in.omega_e_floor);
-  const std::vector<TransferFunction> all_loads =
-      in.loads != nullptr ? load_transfer_functions(*in.loads, floor) : std::vector<TransferFunction>{};
-  const ch09::AddedResistance* ar =
-      in.added_resistance != nullptr && !in.added_resistance->empty() ? in.added_resistance : nullptr;
-  if (ar != nullptr)
+  RunPlan plan;
+  plan.band_limit = ch07::low_encounter_limit(in.omega_e_floor);
+  plan.solvable = in.roll.coefficients != nullptr && in.roll.loads != nullptr;
+  plan.iterate = irregular_roll_active(in);
+  if (in.loads != nullptr) plan.all_loads = load_transfer_functions(*in.loads, plan.band_limit);
+  if (in.added_resistance != nullptr && !in.added_resistance->empty()) {
+    const ch09::AddedResistance* ar = in.added_resistance;
     SEASTRIP_ASSERT(ar->n_speeds() == rao.n_speeds() && ar->n_headings() == rao.n_headings() &&
                         ar->n_frequencies() == rao.n_frequencies(),
-                    "run_statistics: added resistance and Rao on different axes");
+                    "plan_run: added resistance and Rao on different axes");
+  }
   const std::size_t nv = rao.n_speeds(), nh = rao.n_headings();
   // Which (speed, heading) cases some sea state needs (long-crested: every main heading itself).
-  std::vector<char> needed(nv * nh, 0);
+  plan.needed.assign(nv * nh, 0);
   for (const auto& sea : seas)
     for (std::size_t h = 0; h < nh; ++h) {
       const std::vector<double> w = ch10::spreading_weights(rao.headings_rad, rao.headings_rad[h], sea.spec.spreading_n);
       for (std::size_t j = 0; j < nh; ++j)
         if (w[j] > 0.0)
-          for (std::size_t v = 0; v < nv; ++v) needed[v * nh + j] = 1;
+          for (std::size_t v = 0; v < nv; ++v) plan.needed[v * nh + j] = 1;
     }
-  // The program's own frequency grid of every needed case (issue 17): sea-independent, built once.
-  std::vector<CaseGrid> grids(nv * nh);
-  parallel_for(grids.size(), in.roll.motion.threads, [&](std::size_t c) {
-    if (!needed[c]) return;
-    if (solvable) {
-      grids[c] = case_grid(in, c / nh, c % nh, water, floor);
-    } else {
-      for (std::size_t w = 0; w < rao.n_frequencies(); ++w) {
-        grids[c].plan.omegas.push_back(rao.omegas[w]);
-        grids[c].plan.in_base.push_back(true);
-        grids[c].plan.deck_index.push_back(static_cast<long>(w));
-      }
-    }
-  });
-  // Without the iteration the motions on those grids are sea-independent too.
-  std::vector<ch07::Rao> fixed(nv * nh);
-  if (!iterate)
-    parallel_for(grids.size(), in.roll.motion.threads, [&](std::size_t c) {
-      if (!needed[c]) return;
-      const std::size_t v = c / nh, j = c % nh;
-      fixed[c] = solvable ? case_motions(in, grids[c], fixed_roll_amplitude(in))
-                          : sub_rao(rao, rao.flat(v, j, 0), rao.n_frequencies(), {rao.speeds_ms[v]}, {rao.froude[v]},
-                                    {rao.headings_rad[j]});
-    });
+  plan.grids.resize(nv * nh);
+  plan.fixed.resize(nv * nh);
+  return plan;
+}
+
+FrequencyPlan deck_plan(const ch07::Rao& rao) {
+  FrequencyPlan p;
+  for (std::size_t w = 0; w < rao.n_frequencies(); ++w) {
+    p.omegas.push_back(rao.omegas[w]);
+    p.in_base.push_back(true);
+    p.deck_index.push_back(static_cast<long>(w));
+  }
+  return p;
+}
+
+void fixed_case_motions(const RunInputs& in, RunPlan& plan, std::size_t c) {
+  const ch07::Rao& rao = *in.rao;
+  const std::size_t nh = rao.n_headings(), v = c / nh, j = c % nh;
+  if (!plan.needed[c] || plan.iterate) return;
+  plan.fixed[c] = plan.solvable ? case_motions(in, plan.grids[c], fixed_roll_amplitude(in))
+                                : sub_rao(rao, rao.flat(v, j, 0), rao.n_frequencies(), {rao.speeds_ms[v]},
+                                          {rao.froude[v]}, {rao.headings_rad[j]});
+}
+
+ch07::CaseSelection SeaStateMotions::selection() const {
+  ch07::CaseSelection sel;
+  sel.speed = speed;
+  sel.headings = recompute;
+  sel.motions = &rao;  // one speed, all headings: the weighted ones re-solved
+  return sel;
+}
+
+SeaStateMotions sea_state_motions(const RunInputs& in, const RunPlan& plan, const std::vector<ch10::WaveSpectrum>& seas,
+                                  const Water& water, std::size_t s, std::size_t v, std::size_t h) {
+  const ch07::Rao& rao = *in.rao;
+  const std::size_t nh = rao.n_headings();
+  SeaStateMotions m;
+  m.sea_state = s;
+  m.speed = v;
+  m.heading = h;
+  m.weights = ch10::spreading_weights(rao.headings_rad, rao.headings_rad[h], seas[s].spec.spreading_n);
+  m.case_rao.resize(nh);
+  // The spectral grid of every weighted direction on its check frequencies (this sea state); the
+  // base grid's transfer functions use the same nodes (for_family).
+  m.check_grid.resize(nh);
+  std::vector<const SpectralGrid*> cg(nh, nullptr);
+  std::vector<const CaseGrid*> g(nh, nullptr);
+  for (std::size_t j = 0; j < nh; ++j) {
+    if (m.weights[j] <= 0.0) continue;
+    g[j] = &plan.grids[v * nh + j];
+    TransferFunction family;
+    family.speed_ms = rao.speeds_ms[v];
+    family.headings_rad = {rao.headings_rad[j]};
+    family.omegas = g[j]->plan.omegas;
+    family.amplitude.assign(family.omegas.size(), 0.0);
+    m.check_grid[j] = long_crested_grid(family, 0, seas[s], water);
+    cg[j] = &m.check_grid[j];
+  }
+  if (!plan.iterate) {
+    for (std::size_t j = 0; j < nh; ++j)
+      if (m.weights[j] > 0.0) m.case_rao[j] = plan.fixed[v * nh + j];
+    return m;
+  }
+  RollIterationResult r = iterate_irregular_roll(in, v, h, s, seas[s], g, cg);
+  m.roll = r.roll;
+  m.case_rao = std::move(r.case_rao);
+  m.rao = std::move(r.rao);
+  // ch.8 and ch.9 of the same motions (on the deck's frequencies): the cases of this speed with
+  // spreading weight, with the re-solved motions in place of the run's, for those cases only.
+  for (std::size_t j = 0; j < m.weights.size(); ++j)
+    if (m.weights[j] > 0.0) m.recompute.push_back(j);
+  return m;
+}
+
+Statistics sea_state_statistics(const RunInputs& in, const RunPlan& plan, const std::vector<ch10::WaveSpectrum>& seas,
+                                const Water& water, SeaStateMotions&& motions, const ch08::StructuralLoads* iterated_loads,
+                                const ch09::AddedResistance* iterated_added_resistance) {
+  const ch07::Rao& rao = *in.rao;
+  const std::size_t nh = rao.n_headings(), s = motions.sea_state, v = motions.speed, h = motions.heading;
+  const double floor = plan.band_limit;
+  const std::vector<double>& weights = motions.weights;
+  Statistics o;
+  if (motions.roll) o.roll.push_back(*motions.roll);
+  // The loads of the iterated motions (ch.8 of them): long-crested, heading h alone (index 0, as the
+  // motions); short-crested, put back on the Rao's headings (zero where the spreading weight is zero)
+  // for the grid of all headings.
+  std::vector<TransferFunction> iterated;
+  std::size_t loads_th = h;  // index of heading h in the loads' transfer functions
+  if (iterated_loads != nullptr && !iterated_loads->empty() && !plan.all_loads.empty()) {
+    iterated = load_transfer_functions(*iterated_loads, floor);
+    if (seas[s].spec.spreading_n > 0)
+      for (auto& tf : iterated) tf = on_headings(tf, rao.headings_rad);
+    loads_th = seas[s].spec.spreading_n > 0 ? h : 0;
+  }
+  const std::vector<TransferFunction>& loads_tfs = iterated.empty() ? plan.all_loads : iterated;
+  const ch09::AddedResistance* ar =
+      in.added_resistance != nullptr && !in.added_resistance->empty() ? in.added_resistance : nullptr;
+  const ch09::AddedResistance* ar_used =
+      ar != nullptr && iterated_added_resistance != nullptr && !iterated_added_resistance->empty()
+          ? iterated_added_resistance
+          : ar;
   // Motion-derived transfer functions of one case Rao (one speed, one heading): G, points, and the
   // relative motions for the events.
   struct CaseTfs {
@@ -492,155 +565,105 @@ Statistics run_statistics(const RunInputs& in, const std::vector<ch10::WaveSpect
     }
     return t;
   };
-  // Every (sea state, speed, heading) is independent: its own slot, concatenated in order below.
-  std::vector<Statistics> part(seas.size() * nv * nh);
-  parallel_for(part.size(), in.roll.motion.threads, [&](std::size_t item) {
-    const std::size_t s = item / (nv * nh), v = (item / nh) % nv, h = item % nh;
-    Statistics& o = part[item];
-    const std::vector<double> weights =
-        ch10::spreading_weights(rao.headings_rad, rao.headings_rad[h], seas[s].spec.spreading_n);
-    std::vector<TransferFunction> iterated_loads;  // the loads of the iterated motions (loads_for)
-    std::size_t loads_th = h;                      // index of heading h in the loads' transfer functions
-    ch09::AddedResistance iterated_ar;             // their added resistance (added_resistance_for)
-    std::vector<ch07::Rao> case_rao(nh);           // motions on the check grid per weighted direction
-    // The spectral grid of every weighted direction on its check frequencies (this sea state); the
-    // base grid's transfer functions use the same nodes (for_family).
-    std::vector<SpectralGrid> check_grid(nh);
-    std::vector<const SpectralGrid*> cg(nh, nullptr);
-    std::vector<const CaseGrid*> g(nh, nullptr);
-    for (std::size_t j = 0; j < nh; ++j) {
-      if (weights[j] <= 0.0) continue;
-      g[j] = &grids[v * nh + j];
-      TransferFunction family;
-      family.speed_ms = rao.speeds_ms[v];
-      family.headings_rad = {rao.headings_rad[j]};
-      family.omegas = g[j]->plan.omegas;
-      family.amplitude.assign(family.omegas.size(), 0.0);
-      check_grid[j] = long_crested_grid(family, 0, seas[s], water);
-      cg[j] = &check_grid[j];
+  // Per direction: the transfer functions on the base grid and on the check grid (half the
+  // spacing near the peaks), each with its spectral grid.
+  struct Direction {
+    double weight;
+    CaseTfs base, check;
+    SpectralGrid base_grid, check_grid;
+  };
+  bool checked = false;  // some check grid has points the base grid has not
+  std::vector<Direction> dirs;
+  for (std::size_t j = 0; j < nh; ++j) {
+    if (weights[j] <= 0.0) continue;
+    const ch07::Rao& cr = motions.case_rao[j];
+    Direction d{weights[j], {}, tfs_of(cr), {}, std::move(motions.check_grid[j])};
+    const FrequencyPlan& fp = plan.grids[v * nh + j].plan;
+    for (const auto& tf : d.check.motion) d.base.motion.push_back(base_rows(tf, fp));
+    for (const auto& tf : d.check.relative) d.base.relative.push_back(base_rows(tf, fp));
+    d.base_grid = for_family(d.check_grid, d.base.motion.front());
+    checked = checked || d.check.motion.front().omegas.size() > d.base.motion.front().omegas.size();
+    dirs.push_back(std::move(d));
+  }
+  // The statistics of response r of a family (motion or relative), with the grid check.
+  auto stats_of = [&](bool relative, std::size_t r) {
+    std::vector<DirectionalResponse> b, c;
+    for (const Direction& d : dirs) {
+      const auto& tb = relative ? d.base.relative : d.base.motion;
+      const auto& tc = relative ? d.check.relative : d.check.motion;
+      b.push_back({d.weight, &tb[r], &d.base_grid, 0});
+      c.push_back({d.weight, &tc[r], &d.check_grid, 0});
     }
-    if (iterate) {
-      RollIterationResult r = iterate_irregular_roll(in, v, h, s, seas[s], g, cg);
-      o.roll.push_back(r.roll);
-      case_rao = std::move(r.case_rao);
-      // ch.8 and ch.9 of the same motions (on the deck's frequencies): the cases of this speed with
-      // spreading weight, with the re-solved motions in place of the run's, for those cases only.
-      const bool want_loads = in.loads_for && !all_loads.empty();
-      const bool want_ar = in.added_resistance_for && ar != nullptr;
-      if (want_loads || want_ar) {
-        ch07::CaseSelection sel;
-        sel.speed = v;
-        for (std::size_t j = 0; j < weights.size(); ++j)
-          if (weights[j] > 0.0) sel.headings.push_back(j);
-        sel.motions = &r.rao;  // one speed, all headings: the weighted ones re-solved
-        if (want_loads) {
-          // ch.8 returns the selection's cases only (this speed, the weighted headings): long-crested,
-          // heading h alone (index 0, as the motions above); short-crested, put back on the Rao's
-          // headings (zero where the spreading weight is zero) for the grid of all headings.
-          iterated_loads = load_transfer_functions(in.loads_for(rao, sel), floor);
-          if (seas[s].spec.spreading_n > 0)
-            for (auto& tf : iterated_loads) tf = on_headings(tf, rao.headings_rad);
-          loads_th = seas[s].spec.spreading_n > 0 ? h : 0;
+    ResponseStatistics st = response_statistics(b);
+    const double m0c = response_statistics(c).moments.m0;
+    // Not for a response at round-off level (|H| ~ 1e-9 of its unit per metre or less, e.g. roll in
+    // head seas): the relative change of round-off says nothing about the grid.
+    const bool noise = st.moments.m0 <= noise_m0 * seas[s].moments.m0;
+    if (checked && !noise) st.grid_change = std::abs(m0c - st.moments.m0) / st.moments.m0;
+    return st;
+  };
+  if (!dirs.empty()) {
+    const CaseTfs& t0 = dirs.front().base;
+    for (std::size_t r = 0; r < t0.motion.size(); ++r) {
+      StatisticsEntry e;
+      e.sea_state = s;
+      e.speed_ms = rao.speeds_ms[v];
+      e.heading_rad = rao.headings_rad[h];
+      e.response = t0.motion[r].response;
+      e.unit = t0.motion[r].unit;
+      if (e.unit.size() > 2 && e.unit.ends_with("/m")) e.unit.resize(e.unit.size() - 2);
+      e.stats = stats_of(false, r);
+      o.responses.push_back(std::move(e));
+    }
+    for (const auto& site : in.sites)
+      for (std::size_t r = 0; r < t0.relative.size(); ++r)
+        if (t0.relative[r].response == site.name) {
+          // The re-entry velocity's own statistics (SLAM_VELOCITY SUBSTANTIAL: with -V theta).
+          std::optional<ResponseStatistics> vel;
+          for (std::size_t m = 0; m < t0.motion.size(); ++m)
+            if (t0.motion[m].response == site.name + ".relative_velocity") vel = stats_of(false, m);
+          o.events.push_back(event_entry(stats_of(true, r), t0.relative[r], rao.headings_rad[h], site, s,
+                                         in.event_options, water.g, vel ? &*vel : nullptr));
         }
-        if (want_ar) iterated_ar = in.added_resistance_for(rao, sel);
-      }
+    // The response spectra of the six motions of G, as integrated (report/plots.cpp).
+    SpectrumRecord rec{s, rao.speeds_ms[v], rao.headings_rad[h], {}, {}, {}};
+    for (const Direction& d : dirs) {
+      rec.weights.push_back(d.weight);
+      for (std::size_t m = 0; m < d.base.motion.size() && m < 18; m += 3) rec.motions.push_back(d.base.motion[m]);
+      rec.nodes.push_back(d.check.motion.front().omegas);
     }
-    const std::vector<TransferFunction>& loads_tfs = iterated_loads.empty() ? all_loads : iterated_loads;
-    const ch09::AddedResistance* ar_used = iterated_ar.empty() ? ar : &iterated_ar;
-    // Per direction: the transfer functions on the base grid and on the check grid (half the
-    // spacing near the peaks), each with its spectral grid.
-    struct Direction {
-      double weight;
-      CaseTfs base, check;
-      SpectralGrid base_grid, check_grid;
-    };
-    bool checked = false;  // some check grid has points the base grid has not
-    std::vector<Direction> dirs;
-    for (std::size_t j = 0; j < nh; ++j) {
-      if (weights[j] <= 0.0) continue;
-      const ch07::Rao& cr = iterate ? case_rao[j] : fixed[v * nh + j];
-      Direction d{weights[j], {}, tfs_of(cr), {}, std::move(check_grid[j])};
-      const FrequencyPlan& plan = grids[v * nh + j].plan;
-      for (const auto& tf : d.check.motion) d.base.motion.push_back(base_rows(tf, plan));
-      for (const auto& tf : d.check.relative) d.base.relative.push_back(base_rows(tf, plan));
-      d.base_grid = for_family(d.check_grid, d.base.motion.front());
-      checked = checked || d.check.motion.front().omegas.size() > d.base.motion.front().omegas.size();
-      dirs.push_back(std::move(d));
+    o.spectra.push_back(std::move(rec));
+  }
+  std::optional<SpectralGrid> loads_grid;
+  for (const auto& tf : loads_tfs) {
+    if (tf.speed_ms != rao.speeds_ms[v]) continue;
+    if (!loads_grid) loads_grid = spectral_grid(tf, loads_th, seas[s], water);
+    o.responses.push_back(entry(tf, *loads_grid, s));
+  }
+  if (ar_used == nullptr) return o;
+  // R_aw mean = 2 int (R_aw/zeta_a^2) S_zeta d omega, directions summed with the spreading weights.
+  TransferFunction ar_family;  // the axes of the added resistance (S_zeta and interpolation only)
+  ar_family.speed_ms = rao.speeds_ms[v];
+  ar_family.headings_rad = ar_used->headings_rad;
+  ar_family.omegas = ar_used->omegas;
+  ar_family.amplitude.assign(ar_used->n_headings() * ar_used->n_frequencies(), 0.0);
+  const SpectralGrid ar_grid = spectral_grid(ar_family, h, seas[s], water);
+  for (ch09::Method m : ch09::all_methods) {
+    double mean = 0.0;
+    for (std::size_t j = 0; j < ar_grid.weights.size(); ++j) {
+      if (ar_grid.weights[j] <= 0.0) continue;
+      std::vector<double> raw(ar_used->n_frequencies());
+      for (std::size_t w = 0; w < raw.size(); ++w) raw[w] = ar_used->per_za2(m, v, j, w);
+      mean += ar_grid.weights[j] * mean_added_resistance(raw, ar_grid);
     }
-    // The statistics of response r of a family (motion or relative), with the grid check.
-    auto stats_of = [&](bool relative, std::size_t r) {
-      std::vector<DirectionalResponse> b, c;
-      for (const Direction& d : dirs) {
-        const auto& tb = relative ? d.base.relative : d.base.motion;
-        const auto& tc = relative ? d.check.relative : d.check.motion;
-        b.push_back({d.weight, &tb[r], &d.base_grid, 0});
-        c.push_back({d.weight, &tc[r], &d.check_grid, 0});
-      }
-      ResponseStatistics st = response_statistics(b);
-      const double m0c = response_statistics(c).moments.m0;
-      // Not for a response at round-off level (|H| ~ 1e-9 of its unit per metre or less, e.g. roll in
-      // head seas): the relative change of round-off says nothing about the grid.
-      const bool noise = st.moments.m0 <= noise_m0 * seas[s].moments.m0;
-      if (checked && !noise) st.grid_change = std::abs(m0c - st.moments.m0) / st.moments.m0;
-      return st;
-    };
-    if (!dirs.empty()) {
-      const CaseTfs& t0 = dirs.front().base;
-      for (std::size_t r = 0; r < t0.motion.size(); ++r) {
-        StatisticsEntry e;
-        e.sea_state = s;
-        e.speed_ms = rao.speeds_ms[v];
-        e.heading_rad = rao.headings_rad[h];
-        e.response = t0.motion[r].response;
-        e.unit = t0.motion[r].unit;
-        if (e.unit.size() > 2 && e.unit.ends_with("/m")) e.unit.resize(e.unit.size() - 2);
-        e.stats = stats_of(false, r);
-        o.responses.push_back(std::move(e));
-      }
-      for (const auto& site : in.sites)
-        for (std::size_t r = 0; r < t0.relative.size(); ++r)
-          if (t0.relative[r].response == site.name) {
-            // The re-entry velocity's own statistics (SLAM_VELOCITY SUBSTANTIAL: with -V theta).
-            std::optional<ResponseStatistics> vel;
-            for (std::size_t m = 0; m < t0.motion.size(); ++m)
-              if (t0.motion[m].response == site.name + ".relative_velocity") vel = stats_of(false, m);
-            o.events.push_back(event_entry(stats_of(true, r), t0.relative[r], rao.headings_rad[h], site, s,
-                                           in.event_options, water.g, vel ? &*vel : nullptr));
-          }
-      // The response spectra of the six motions of G, as integrated (report/plots.cpp).
-      SpectrumRecord rec{s, rao.speeds_ms[v], rao.headings_rad[h], {}, {}, {}};
-      for (const Direction& d : dirs) {
-        rec.weights.push_back(d.weight);
-        for (std::size_t m = 0; m < d.base.motion.size() && m < 18; m += 3) rec.motions.push_back(d.base.motion[m]);
-        rec.nodes.push_back(d.check.motion.front().omegas);
-      }
-      o.spectra.push_back(std::move(rec));
-    }
-    std::optional<SpectralGrid> loads_grid;
-    for (const auto& tf : loads_tfs) {
-      if (tf.speed_ms != rao.speeds_ms[v]) continue;
-      if (!loads_grid) loads_grid = spectral_grid(tf, loads_th, seas[s], water);
-      o.responses.push_back(entry(tf, *loads_grid, s));
-    }
-    if (ar_used == nullptr) return;
-    // R_aw mean = 2 int (R_aw/zeta_a^2) S_zeta d omega, directions summed with the spreading weights.
-    TransferFunction ar_family;  // the axes of the added resistance (S_zeta and interpolation only)
-    ar_family.speed_ms = rao.speeds_ms[v];
-    ar_family.headings_rad = ar_used->headings_rad;
-    ar_family.omegas = ar_used->omegas;
-    ar_family.amplitude.assign(ar_used->n_headings() * ar_used->n_frequencies(), 0.0);
-    const SpectralGrid ar_grid = spectral_grid(ar_family, h, seas[s], water);
-    for (ch09::Method m : ch09::all_methods) {
-      double mean = 0.0;
-      for (std::size_t j = 0; j < ar_grid.weights.size(); ++j) {
-        if (ar_grid.weights[j] <= 0.0) continue;
-        std::vector<double> raw(ar_used->n_frequencies());
-        for (std::size_t w = 0; w < raw.size(); ++w) raw[w] = ar_used->per_za2(m, v, j, w);
-        mean += ar_grid.weights[j] * mean_added_resistance(raw, ar_grid);
-      }
-      o.added_resistance.push_back({s, rao.speeds_ms[v], rao.headings_rad[h], m, mean});
-    }
-  });
+    o.added_resistance.push_back({s, rao.speeds_ms[v], rao.headings_rad[h], m, mean});
+  }
+  return o;
+}
+
+Statistics gather(const RunInputs& in, std::vector<Statistics>&& part) {
+  const ch07::Rao& rao = *in.rao;
+  Statistics out;
   for (auto& p : part) {
     std::move(p.responses.begin(), p.responses.end(), std::back_inserter(out.responses));
     std::move(p.events.begin(), p.events.end(), std::back_inserter(out.events));
@@ -658,6 +681,69 @@ Statistics run_statistics(const RunInputs& in, const std::vector<ch10::WaveSpect
   std::stable_sort(out.events.begin(), out.events.end(),
                    [&](const EventEntry& a, const EventEntry& b) { return rank(a) < rank(b); });
   return out;
+}
+
+EventOptions event_options(const ch02::Ship& ship, const SwellUp& swell, double slam_threshold, bool slam_speed_term) {
+  std::vector<double> x, b;
+  for (const auto& s : ship.sections) {
+    x.push_back(s.x);
+    b.push_back(s.breadth);
+  }
+  EventOptions o;
+  o.swell = swell;
+  o.breadth = ship.breadth;
+  o.entrance_length = entrance_length(x, b, ship.lpp);
+  o.critical_velocity = ochi_critical_velocity(ship.lpp, ship.g, slam_threshold);
+  o.slam_speed_term = slam_speed_term;
+  return o;
+}
+
+std::vector<EventSite> event_sites(const ch02::Ship& ship, const std::vector<ch07::PointOfInterest>& points,
+                                   const EventOptions& options) {
+  std::vector<EventSite> sites;
+  for (const auto& p : points) {
+    const bool above = p.z > ship.draught;
+    sites.push_back({p.name, p.x, above ? p.z - ship.draught : ship.draught - p.z, above,
+                     above && p.x >= ship.lpp - options.entrance_length});
+  }
+  return sites;
+}
+
+void warn_grid_changes(const Statistics& statistics, const std::vector<ch10::WaveSpectrum>& seas, Diagnostics& diag) {
+  std::size_t n = 0;
+  const StatisticsEntry* worst = nullptr;
+  for (const auto& e : statistics.responses)
+    if (e.stats.grid_change > grid_warning_level) {
+      ++n;
+      if (worst == nullptr || e.stats.grid_change > worst->stats.grid_change) worst = &e;
+    }
+  if (worst != nullptr)
+    diag.warning(fmt::format("ch.11: {} statistics change by more than {:.0f} % of m0 when the spacing of the "
+                             "frequency grid near the resonances is halved; the largest, {:.2f} %, is {} in sea "
+                             "state {} at {:.3f} m/s, heading {:.1f} deg (see FREQUENCY GRID CHECK)",
+                             n, 100.0 * grid_warning_level, 100.0 * worst->stats.grid_change, worst->response,
+                             seas[worst->sea_state].spec.name, worst->speed_ms, rad_to_deg(worst->heading_rad)));
+}
+
+Statistics run_statistics(const RunInputs& in, const std::vector<ch10::WaveSpectrum>& seas, const Water& water) {
+  SEASTRIP_ASSERT(in.ship != nullptr && in.rao != nullptr, "run_statistics: ship and Rao are required");
+  if (seas.empty()) return {};
+  const ch07::Rao& rao = *in.rao;
+  RunPlan plan = plan_run(in, seas);
+  for (std::size_t c = 0; c < plan.grids.size(); ++c) {
+    if (!plan.needed[c]) continue;
+    const std::size_t v = c / rao.n_headings(), j = c % rao.n_headings();
+    plan.grids[c] = plan.solvable ? case_grid(in, v, j, deck_plan(rao), {}) : CaseGrid{v, j, deck_plan(rao), {}, {}};
+    fixed_case_motions(in, plan, c);
+  }
+  const std::size_t nv = rao.n_speeds(), nh = rao.n_headings();
+  std::vector<Statistics> part(seas.size() * nv * nh);
+  for (std::size_t item = 0; item < part.size(); ++item) {
+    const std::size_t s = item / (nv * nh), v = (item / nh) % nv, h = item % nh;
+    part[item] = sea_state_statistics(in, plan, seas, water, sea_state_motions(in, plan, seas, water, s, v, h),
+                                      nullptr, nullptr);
+  }
+  return gather(in, std::move(part));
 }
 
 }  // namespace seastrip::ch11

@@ -128,3 +128,33 @@ TEST_CASE("ch04 reads ch.3's table: omega0 and the wave part agree with direct s
   CHECK(vn.hull.table == nullptr);
   CHECK(vn.surge.size() == c.conditions.speeds.speeds_ms.size());
 }
+
+TEST_CASE("ch04 places a bilge keel given without x on the largest sections (moved from the pipeline)") {
+  // Guards issue 19 item 6 (the pipeline chose the keel position) and issue 27 item 1 (on a box the
+  // keel went to x = 0, outside the stations): the middle of the largest sections, between the first
+  // and the last of equal ones on a parallel middle body.
+  const test::Case box = test::make_case(test::box_deck(100, 20, 5, 11, "KG 5\nOMEGA 0.4\n"));
+  const ch04::KeelMiddle m = ch04::default_keel_middle(box.ship);
+  CHECK(m.x == doctest::Approx(50.0).epsilon(1e-12));
+  CHECK(m.placed.find("11 largest sections") != std::string::npos);
+  const test::Case w = wigley_case();  // one largest section, midships (x = L/2 of 21 stations)
+  CHECK(ch04::default_keel_middle(w.ship).x == doctest::Approx(1.5).epsilon(1e-12));
+  CHECK(ch04::default_keel_middle(w.ship).placed == "the largest section");
+  ch04::Options o;
+  ch04::BilgeKeel k;
+  k.length = 30.0;
+  k.breadth = 0.4;
+  k.x_given = false;
+  o.bilge_keels = {k};
+  Diagnostics diag;
+  const ch04::RollHull h = ch04::roll_hull(box.ship, box.lewis, nullptr, o, diag);
+  REQUIRE(h.bilge_keels.size() == 1);
+  CHECK(h.bilge_keels[0].x_centre == doctest::Approx(50.0).epsilon(1e-12));
+  CHECK(h.bilge_keels[0].placed == m.placed);
+  k.x_given = true;
+  k.x_centre = 40.0;
+  o.bilge_keels = {k};
+  const ch04::RollHull g = ch04::roll_hull(box.ship, box.lewis, nullptr, o, diag);
+  CHECK(g.bilge_keels[0].x_centre == 40.0);
+  CHECK(g.bilge_keels[0].placed.empty());
+}

@@ -268,3 +268,42 @@ TEST_CASE("ch11: the run table has one entry per sea state, response and heading
   CHECK(st.responses[2].stats.significant_amplitude ==
         doctest::Approx(2.0 * st.responses[0].stats.significant_amplitude).epsilon(1e-12));
 }
+
+TEST_CASE("ch11: the green-water and slamming sites of the POINTs (moved from the pipeline)") {
+  // Guards issue 19 item 6: the pipeline chose the sites and the entrance length. A point above the
+  // still-water line counts green water (level: freeboard z - T; Tasaki's swell-up in the entrance
+  // x >= L_pp - L_E), one at or below it slamming (level: depth T - z). Ship: 100 m, T = 5 m,
+  // B = 20 m; sections with a 30 m entrance (breadth 0 at the FP rising to 20 m at x = 70 m), so
+  // L_E = 30 m as entrance_length gives.
+  ch02::Ship ship;
+  ship.lpp = 100.0;
+  ship.breadth = 20.0;
+  ship.draught = 5.0;
+  ship.g = 9.81;
+  for (double x : {0.0, 35.0, 70.0, 85.0, 100.0}) {
+    ch02::Section s;
+    s.x = x;
+    s.breadth = x <= 70.0 ? 20.0 : 20.0 * (100.0 - x) / 30.0;
+    ship.sections.push_back(s);
+  }
+  const ch11::EventOptions o = ch11::event_options(ship, {0.375, 1.0}, 0.093, true);
+  CHECK(o.entrance_length == doctest::Approx(30.0));
+  CHECK(o.breadth == 20.0);
+  CHECK(o.critical_velocity == doctest::Approx(ch11::ochi_critical_velocity(100.0, 9.81, 0.093)));
+  const std::vector<ch07::PointOfInterest> points{{"bow_deck", 95.0, 0.0, 12.0},
+                                                  {"aft_deck", 10.0, 0.0, 8.0},
+                                                  {"forefoot", 90.0, 0.0, 1.0},
+                                                  {"waterline", 50.0, 0.0, 5.0}};
+  const std::vector<ch11::EventSite> sites = ch11::event_sites(ship, points, o);
+  REQUIRE(sites.size() == 4);
+  CHECK(sites[0].green_water);
+  CHECK(sites[0].level == doctest::Approx(7.0));
+  CHECK(sites[0].swell_applies);
+  CHECK(sites[1].green_water);
+  CHECK_FALSE(sites[1].swell_applies);  // aft of the entrance
+  CHECK_FALSE(sites[2].green_water);
+  CHECK(sites[2].level == doctest::Approx(4.0));
+  CHECK_FALSE(sites[3].green_water);    // on the still-water line: slamming, depth 0
+  CHECK(sites[3].level == 0.0);
+  CHECK(sites[0].name == "bow_deck");
+}
