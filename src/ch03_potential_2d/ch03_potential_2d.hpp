@@ -100,8 +100,9 @@ struct TableOptions {
 /// frequencies, ch.11 its own grid, the report the wave frequencies), and a natural cubic spline in
 /// ln(omega) goes through each coefficient. ch.4, ch.5 (and through ch.5's sectional values ch.6,
 /// ch.8 and ch.9) and the report read it; nobody else solves a 2-D problem.
-/// Interpolation error: below 0.1 % of each coefficient's range over the frequencies (measured
-/// 4e-4 on Wigley and box sections at 12 nodes per unit ln(omega), tests/unit/ch03_potential_2d).
+/// Interpolation error: below 0.1 % of each coefficient's range over the frequencies, at the ends
+/// of the range too (measured 2e-4 on Wigley and box sections at 12 nodes per unit ln(omega),
+/// tests/unit/ch03_potential_2d/test_section_table.cpp).
 class SectionTable {
  public:
   /// Prepare for frequencies in `range` (rad/s, > 0). A poor multipole fit at some node gives one
@@ -117,7 +118,7 @@ class SectionTable {
   [[nodiscard]] std::size_t n_nodes() const { return log_omega_.size(); }
   [[nodiscard]] const TableOptions& options() const { return options_; }
   [[nodiscard]] const std::vector<SectionMethod>& methods() const { return methods_; }
-  /// The prepared range (the nodes reach half a step beyond it) [rad/s].
+  /// The prepared range (the nodes reach 2.5 steps beyond it) [rad/s].
   [[nodiscard]] FrequencyRange range() const { return range_; }
 
  private:

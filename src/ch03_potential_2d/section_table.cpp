@@ -117,14 +117,19 @@ SectionTable::SectionTable(const ch02::Ship& ship, const std::vector<LewisForm>&
 
   const double omega_lo = range.lo, omega_hi = std::max(range.hi, range.lo);
   const double span = std::log(omega_hi / omega_lo);
-  // At least 6 nodes; the range is widened by half a step each side so that every wanted
-  // frequency lies well inside the table.
+  // At least 6 nodes over the range, and end_margin steps beyond each end: the natural spline's
+  // end condition (f'' = 0) is wrong for the coefficients, and its error decays by about 2 - sqrt 3
+  // per node inwards; with half a step (as ch.5's own table had) a frequency at the end of the range
+  // was off by up to 0.6 % of the coefficient's range (barge sway M22' at its highest omega_e),
+  // with 2.5 steps below 0.05 % (test "the table is as accurate at the ends of its range as inside").
+  constexpr double end_margin = 2.5;
   const auto n_int = static_cast<std::size_t>(std::ceil(span * options.nodes_per_log_unit));
   const std::size_t n_nodes = std::max<std::size_t>(6, n_int + 1);
   const double step = std::max(span, 1e-3) / static_cast<double>(n_nodes - 1);
-  const double t0 = std::log(omega_lo) - 0.5 * step;
-  log_omega_.resize(n_nodes + 1);
-  for (std::size_t j = 0; j <= n_nodes; ++j) log_omega_[j] = t0 + step * static_cast<double>(j);
+  const double t0 = std::log(omega_lo) - end_margin * step;
+  const auto n_total = n_nodes + static_cast<std::size_t>(2.0 * end_margin);
+  log_omega_.resize(n_total);
+  for (std::size_t j = 0; j < n_total; ++j) log_omega_[j] = t0 + step * static_cast<double>(j);
   const std::size_t nn = log_omega_.size();
 
   value_.assign(n_sec, std::vector<std::vector<double>>(n_quantities, std::vector<double>(nn)));

@@ -19,6 +19,12 @@ test::Case wigley_case() {
                                            "KG 0.17\nGYRADII 0.105 0.75 0.75\nSPEEDS FROUDE 0 0.3\n"
                                            "HEADINGS 180 90\nLAMBDA_L 0.5 1 2\n"));
 }
+/// The same hull with G low enough for a positive GM_T (KG 0.17 gives GM_T < 0: no roll frequency).
+test::Case stable_wigley_case() {
+  return test::make_case(test::wigley_deck(3.0, 0.3, 0.1875,
+                                           "KG 0.12\nGYRADII 0.105 0.75 0.75\nSPEEDS FROUDE 0 0.3\n"
+                                           "HEADINGS 180 90\nLAMBDA_L 0.5 1 2\n"));
+}
 test::Case box_case() { return test::make_case(test::box_deck(100, 20, 5, 5, "KG 5\nOMEGA 0.4\n")); }
 
 std::array<double, 10> fields(const ch03::SectionValues& v) {
@@ -29,8 +35,9 @@ std::array<double, 10> fields(const ch03::SectionValues& v) {
 TEST_CASE("ch03: the interpolated table agrees with direct solves within 0.1 % of each coefficient's range") {
   // Error of the spline in ln(omega) (12 nodes per unit ln omega) at frequencies between the nodes,
   // relative to the largest value of each coefficient over the range (so that zero crossings of the
-  // couplings do not inflate it). Measured: 4.2e-4 (Wigley III sections) and 3.1e-4 (box sections);
-  // the assertion allows 1e-3, i.e. 0.1 % of the coefficient's range. This bounds every number that
+  // couplings do not inflate it). Measured: 1.9e-4 (Wigley III sections) and 5.6e-5 (box sections)
+  // (4.2e-4 and 3.1e-4 with ch.5's old half-step end margin); the assertion allows 1e-3, i.e. 0.1 %
+  // of the coefficient's range. This bounds every number that
   // moved when ch.4 and the report began to read the table instead of solving at their own
   // frequencies (issue 19 item 1): well inside the 0.3 % the issue allows.
   for (const auto& c : {wigley_case(), box_case()}) {
@@ -78,6 +85,40 @@ TEST_CASE("ch03: the interpolated table agrees with direct solves within 0.1 % o
   }
 }
 
+TEST_CASE("ch03: the table is as accurate at the ends of its range as inside") {
+  // The natural spline's end condition f'' = 0 does not hold for the 2-D coefficients. ch.5's own
+  // table reached half a node step beyond the range it was built for, and a frequency at the end of
+  // that range was off by up to 6.3e-3 of the coefficient's largest value (the box sections of
+  // decks/barge, sway M22' at omega = 1.4 rad/s, its highest encounter frequency). With 2.5 steps
+  // the ends are as good as the inside: 1e-3 of the coefficient's largest value over the range,
+  // checked at both ends and the geometric middle against direct solves (guards issue 19 item 1:
+  // every chapter now reads this one table, at any frequency of its range).
+  for (const auto& c : {box_case(), wigley_case()}) {
+    const double lo = 0.2 * std::sqrt(100.0 / c.ship.lpp), hi = 7.0 * lo;  // box (L = 100 m): 0.2 .. 1.4 rad/s
+    ch03::FrequencyRange range;
+    range.add(lo);
+    range.add(hi);
+    ch03::TableOptions direct;
+    direct.direct = true;
+    Diagnostics diag;
+    const ch03::SectionTable ti(c.ship, c.lewis, range, {}, diag), td(c.ship, c.lewis, range, direct, diag);
+    std::vector<std::vector<ch03::SectionValues>> ref;
+    for (int j = 0; j <= 20; ++j) ref.push_back(td.at(lo * std::pow(hi / lo, j / 20.0)));
+    double worst = 0.0;
+    for (double w : {lo, std::sqrt(lo * hi), hi}) {
+      const auto a = ti.at(w), b = td.at(w);
+      for (std::size_t i = 0; i < a.size(); ++i)
+        for (int q = 0; q < 10; ++q) {
+          double mx = 0.0;
+          for (const auto& r : ref) mx = std::max(mx, std::abs(fields(r[i])[q]));
+          if (mx > 0.0) worst = std::max(worst, std::abs(fields(a[i])[q] - fields(b[i])[q]) / mx);
+        }
+    }
+    MESSAGE("largest error at the ends and the middle: " << worst);
+    CHECK(worst < 1e-3);
+  }
+}
+
 TEST_CASE("ch03: the table is bit-identical for 1 and 2 threads") {
   const test::Case c = wigley_case();
   ch03::FrequencyRange range;
@@ -102,7 +143,7 @@ TEST_CASE("ch04 reads ch.3's table: omega0 and the wave part agree with direct s
   // reads ch.3's table over ch04::frequency_range(); against a table in direct mode (the old
   // solves) omega0 moves by the interpolation error of a44 only (0.1 % of a44 moves omega0 by
   // < 0.05 %, a44 ~ 0.1 I_xx: 1e-4 relative is allowed) and b44 by 0.1 % of its range.
-  const test::Case c = wigley_case();
+  const test::Case c = stable_wigley_case();
   ch04::Options o;
   const ch03::FrequencyRange need = ch04::frequency_range(c.ship, o);
   REQUIRE_FALSE(need.empty());
