@@ -49,8 +49,8 @@ ch04::Options ch04_options(const deck::Deck& deck, const ch02::Ship& ship) {
   }
   const auto& r = deck.resistance.value;
   for (std::size_t i = 0; i + 1 < r.size(); i += 2) o.resistance.emplace_back(r[i], r[i + 1]);
-  o.form_factor = deck.form_factor.value;
-  o.section_method = deck.section_close_fit.value ? ch03::SectionMethod::close_fit : ch03::SectionMethod::lewis;
+  o.form_factor = deck.form_factor.value.value_or(-1.0);
+  o.section_method = deck.section_method.value == deck::SectionMethod::close_fit ? ch03::SectionMethod::close_fit : ch03::SectionMethod::lewis;
   return o;
 }
 
@@ -161,7 +161,7 @@ ch11::Statistics statistics_of_run(const deck::Deck& deck, const ch02::Ship& shi
   o.breadth = ship.breadth;
   o.entrance_length = ch11::entrance_length(x, b, ship.lpp);
   o.critical_velocity = ch11::ochi_critical_velocity(ship.lpp, ship.g, deck.slam_threshold.value);
-  o.slam_speed_term = deck.slam_speed_term.value;
+  o.slam_speed_term = deck.slam_velocity.value == deck::SlamVelocity::substantial;
   for (const auto& p : pm.points) {
     const bool above = p.z > ship.draught;
     in.sites.push_back({p.name, p.x, above ? p.z - ship.draught : ship.draught - p.z, above,
@@ -185,7 +185,7 @@ ch08::Options ch08_options(const deck::Deck& deck, const ch06::Options& wave, co
   o.cuts_loc = deck.cuts.loc;
   o.torsion_axis = deck.torsion_axis.value;
   o.torsion_axis_given = deck.torsion_axis.given;
-  o.end_terms = deck.end_terms.value;
+  o.end_terms = deck.end_terms.value == deck::EndTerms::on;
   o.wave = wave;
   o.viscous = viscous;
   return o;
@@ -213,15 +213,15 @@ Results run_case(const deck::Deck& deck, Diagnostics& diag, const RunOptions& op
   std::vector<ch03::LewisForm> lewis = ch03::lewis_forms(ship, diag);        // ch.3 intro
   ch03::SectionCoefficients sections_2d =                                    // ch.3.2-3.4
       ch03::section_coefficients(ship, lewis, conditions.frequencies.omegas, diag, options.threads,
-                                 deck.section_close_fit.value ? ch03::SectionMethod::close_fit
+                                 deck.section_method.value == deck::SectionMethod::close_fit ? ch03::SectionMethod::close_fit
                                                               : ch03::SectionMethod::lewis);
   clock.lap("ch.3 2-D coefficients");
   ch05::Options ch05_options;                                                // ch.5 (deck: END_TERMS)
-  ch05_options.end_terms = deck.end_terms.value;
+  ch05_options.end_terms = deck.end_terms.value == deck::EndTerms::on;
   ch05_options.threads = options.threads;
-  ch05_options.surge = deck.surge_longitudinal_lewis.value ? ch05::SurgeMethod::longitudinal_lewis
+  ch05_options.surge = deck.surge_method.value == deck::SurgeMethod::longitudinal_lewis ? ch05::SurgeMethod::longitudinal_lewis
                                                            : ch05::SurgeMethod::sargent_kaplan;
-  ch05_options.section_method = deck.section_close_fit.value ? ch03::SectionMethod::close_fit
+  ch05_options.section_method = deck.section_method.value == deck::SectionMethod::close_fit ? ch03::SectionMethod::close_fit
                                                               : ch03::SectionMethod::lewis;
   ch04::Options viscous_options = ch04_options(deck, ship);
   if (viscous_options.method == ch04::RollDampingMethod::decay) {
@@ -240,7 +240,7 @@ Results run_case(const deck::Deck& deck, Diagnostics& diag, const RunOptions& op
   ch05::ShipCoefficients coefficients = ch05::ship_coefficients(ship, lewis, conditions, ch05_options, diag);
   clock.lap("ch.5 hydromechanic coefficients");
   ch06::Options ch06_options;                                                // ch.6 (deck: ORBITAL_VELOCITY)
-  ch06_options.end_terms = deck.end_terms.value;
+  ch06_options.end_terms = deck.end_terms.value == deck::EndTerms::on;
   ch06_options.threads = options.threads;
   ch06_options.orbital = deck.orbital_velocity.value == deck::OrbitalVelocity::equivalent_elevation
                              ? ch06::OrbitalVelocity::equivalent_elevation
@@ -249,9 +249,9 @@ Results run_case(const deck::Deck& deck, Diagnostics& diag, const RunOptions& op
   clock.lap("ch.6 wave loads");
   ch07::MotionOptions ch07_options;                                          // ch.7.1 (+ ch.4 damping)
   ch07_options.viscous = &viscous;
-  ch07_options.wave_amplitude = deck.wave_amplitude.value;
+  ch07_options.wave_amplitude = deck.wave_amplitude.value.value_or(0.0);
   ch07_options.threads = options.threads;
-  ch07_options.course_keeping = {deck.course_keeping.value[0], deck.course_keeping.value[1]};
+  if (const auto& k = deck.course_keeping.value) ch07_options.course_keeping = {(*k)[0], (*k)[1]};
   ch07::Rao rao = ch07::motions(ship, coefficients, wave_loads, ch07_options);
   std::vector<ch07::PointOfInterest> points;                                // ch.7.2-7.3 (deck: POINT)
   for (const auto& p : deck.points) points.push_back({p.name, p.x, p.y, p.z});
@@ -270,7 +270,7 @@ Results run_case(const deck::Deck& deck, Diagnostics& diag, const RunOptions& op
                         : ch08::StructuralLoads{};
   clock.lap("ch.8 structural loads");
   ch09::Options ch09_options;                                                // ch.9 (deck: END_TERMS)
-  ch09_options.end_terms = deck.end_terms.value;
+  ch09_options.end_terms = deck.end_terms.value == deck::EndTerms::on;
   // its speed-independent part, computed once (ch.11 runs ch.9 again per sea state)
   const ch09::OrbitalVelocities orbital = ch09::orbital_velocities(ship, lewis, conditions, wave_loads, ch09_options);
   ch09_options.orbital = &orbital;

@@ -59,14 +59,11 @@ Ship build_ship(const deck::Deck& deck, Diagnostics& diag) {
                  fmt::format("LCG = {:.4f} m is {:.4f} m from the LCB ({:.4f} m); at even keel they coincide, "
                              "so the ship would trim. The calculation uses G at the given LCG",
                              deck.lcg.value, deck.lcg.value - h.lcb, h.lcb));
-  if (deck.gyradii.given) {
-    ld.kxx = deck.gyradii.value[0];
-    ld.kyy = deck.gyradii.value[1];
-    ld.kzz = deck.gyradii.value[2];
-  } else {
-    ld.kxx = 0.35 * ship.breadth;
-    ld.kyy = 0.25 * ship.lpp;
-    ld.kzz = 0.25 * ship.lpp;
+  // Radii of gyration: the deck's, or its declared default (0.35 B, 0.25 L_pp, 0.25 L_pp: deck/keywords.cpp).
+  ld.kxx = deck.gyradii.value[0];
+  ld.kyy = deck.gyradii.value[1];
+  ld.kzz = deck.gyradii.value[2];
+  if (!deck.gyradii.given) {
     ld.default_gyradii = true;
     diag.warning(SourceLoc{deck.path, 0, 0},
                  fmt::format("no GYRADII card: using k_xx = 0.35 B = {:.4g} m, k_yy = k_zz = 0.25 L_pp = {:.4g} m",
@@ -105,7 +102,7 @@ Conditions build_conditions(const deck::Deck& deck, const Ship& ship, Diagnostic
   const double g = ship.g;
   const double L = ship.lpp;
   // Speeds [R815 ch.5]: Froude number Fn = V / sqrt(g L_pp).
-  const std::vector<double> v = deck.speeds.given ? deck.speeds.value : std::vector<double>{0.0};
+  const std::vector<double>& v = deck.speeds.value;  // the deck's, or its declared default
   for (double s : v) {
     double ms = s;
     if (deck.speed_unit == deck::SpeedUnit::knots) ms = s * knot;
@@ -117,17 +114,14 @@ Conditions build_conditions(const deck::Deck& deck, const Ship& ship, Diagnostic
   c.speeds.given_unit = deck.speed_unit == deck::SpeedUnit::knots   ? "kn"
                         : deck.speed_unit == deck::SpeedUnit::froude ? "Fn"
                                                                      : "m/s";
-  const std::vector<double> mu = deck.headings_deg.given ? deck.headings_deg.value : std::vector<double>{180.0};
+  const std::vector<double>& mu = deck.headings_deg.value;
   for (double m : mu) c.headings.headings_rad.push_back(deg_to_rad(m));
 
+  // The deck's frequencies, or the declared OMEGA default (deck/keywords.cpp: 30 evenly spaced in omega
+  // from lambda/L_pp = 3 to 0.3).
   std::vector<double> w;
-  if (!deck.frequencies.given) {
-    // Default: 30 frequencies evenly spaced in omega from lambda/L = 3 to lambda/L = 0.3.
-    const double w0 = wave_frequency(2.0 * pi / (3.0 * L), g, c.water_depth);
-    const double w1 = wave_frequency(2.0 * pi / (0.3 * L), g, c.water_depth);
-    for (int i = 0; i < 30; ++i) w.push_back(w0 + (w1 - w0) * i / 29.0);
-    c.frequencies_defaulted = true;
-  } else if (deck.frequency_kind == deck::FrequencyKind::wave_length_ratio) {
+  c.frequencies_defaulted = !deck.frequencies.given;
+  if (deck.frequency_kind == deck::FrequencyKind::wave_length_ratio) {
     for (double r : deck.frequencies.value) w.push_back(wave_frequency(2.0 * pi / (r * L), g, c.water_depth));
   } else {
     w = deck.frequencies.value;

@@ -13,8 +13,7 @@ std::string starter_deck() {
       "# Axes: x forward of the aft perpendicular, y to port (half-breadths), z up from the base line.\n"
       "#\n# Keywords this version understands (see manual/deck_reference.md):\n";
   for (const auto& k : deck::keyword_table()) {
-    if (k.handler == nullptr && k.name != "INCLUDE") continue;
-    out += fmt::format("#   {:<44} [{}] default {}\n", k.syntax, k.units, k.default_text);
+    out += fmt::format("#   {:<44} [{}] default {}\n", k.syntax, k.units, deck::default_description(k));
   }
   out +=
       "#\n"

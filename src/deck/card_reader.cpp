@@ -37,8 +37,8 @@ int CardSet::token_width_at(const SourceLoc& at) const {
   return std::max(1, static_cast<int>(e) - at.column + 1);
 }
 
-bool parse_number(const std::string& text, double& value) {
-  if (text.empty() || text.size() > 64) return false;
+NumberRead read_number(const std::string& text, double& value) {
+  if (text.empty() || text.size() > 64) return NumberRead::not_a_number;
   std::string s = text;
   // Fortran double-precision exponents: 1.0D+00.
   for (char& c : s) {
@@ -48,9 +48,17 @@ bool parse_number(const std::string& text, double& value) {
   if (*first == '+') ++first;
   const char* last = s.data() + s.size();
   const auto [ptr, ec] = std::from_chars(first, last, value);
-  if (ec != std::errc() || ptr != last) return false;
-  return std::isfinite(value);
+  if (ptr != last) return NumberRead::not_a_number;
+  if (ec == std::errc::result_out_of_range) return NumberRead::out_of_range;
+  if (ec != std::errc()) return NumberRead::not_a_number;
+  if (!std::isfinite(value)) return NumberRead::not_a_number;  // "inf", "nan"
+  // Subnormal numbers (below 2.2e-308) lose precision and overflow when inverted (guards issue 22:
+  // OMEGA 1e-310 made lambda/L infinite).
+  if (value != 0.0 && !std::isnormal(value)) return NumberRead::out_of_range;
+  return NumberRead::ok;
 }
+
+bool parse_number(const std::string& text, double& value) { return read_number(text, value) == NumberRead::ok; }
 
 namespace {
 

@@ -45,7 +45,13 @@ CardSet read_cards(const std::string& path, Diagnostics& diag);
 /// Read cards from text already in memory (tests, fuzzing). `name` is used in diagnostics.
 CardSet read_cards_from_text(const std::string& name, const std::string& text, Diagnostics& diag);
 
-/// Is this token a number (as the deck accepts numbers: 1, -2.5, 1e3, 1.0D+00)?
+enum class NumberRead { ok, not_a_number, out_of_range };
+
+/// Read a token as a number (as the deck accepts numbers: 1, -2.5, 1e3, 1.0D+00). out_of_range: a
+/// number whose magnitude a double cannot hold (1e999), or a subnormal one (1e-310, 1e-400).
+NumberRead read_number(const std::string& text, double& value);
+
+/// Is this token a number that read_number reads?
 bool parse_number(const std::string& text, double& value);
 
 }  // namespace seastrip::deck

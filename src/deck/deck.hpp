@@ -36,10 +36,12 @@ struct StationCard {
   SourceLoc loc;                    ///< of the STATION keyword
 };
 
+// Choice cards are enums whose enumerators follow the card's choices in src/deck/keywords.cpp.
 enum class SpeedUnit { knots, metres_per_second, froude };
 enum class FrequencyKind { omega, omega_range, wave_length_ratio };
 // ---- ch.5-7 cards (motions engineer) ----
 enum class OrbitalVelocity { area_mean, equivalent_elevation };  ///< ORBITAL_VELOCITY choices
+enum class EndTerms { on, off };                                  ///< END_TERMS choices
 
 struct PointCard {
   std::string name;
@@ -51,6 +53,8 @@ struct PointCard {
 // ---- end ch.5-7 cards ----
 // ---- ch.4 cards (viscous damping) ----
 enum class RollDampingChoice { ikeda, decay, none };  ///< ROLL_DAMPING choices
+enum class SurgeMethod { sargent_kaplan, longitudinal_lewis };  ///< SURGE_METHOD choices
+enum class SectionMethod { lewis, close_fit };                  ///< SECTION_METHOD choices
 
 struct BilgeKeelCard {
   double length = 0.0;    ///< length of one keel (one of the port/starboard pair) [m]
@@ -70,6 +74,7 @@ struct RollDecayCard {
 // ---- ch.10-11 cards (spectra and statistics) ----
 enum class SpectrumType { neumann, bretschneider, jonswap, table };  ///< SPECTRUM types
 enum class SpectrumPeriod { t1, t2, tp };                            ///< which period is given
+enum class SlamVelocity { substantial, local };                      ///< SLAM_VELOCITY choices
 
 struct SpectrumCard {
   std::string name;                          ///< sea-state label
@@ -94,12 +99,15 @@ struct MassDistributionCard {
 };
 // ---- end ch.8 cards ----
 
+/// The deck's values. Defaults are not written here: every card's default is declared once in
+/// src/deck/keywords.cpp and put into the Deck by apply_defaults (given = false); a Deck is only
+/// meaningful as read_deck returns it. Cards without a default value are std::optional or not given.
 struct Deck {
   std::string path;                   ///< deck file as given
   std::vector<std::string> lines;     ///< the main file's lines (for the echo), line ends removed
   Given<std::string> title;
-  Given<double> rho{1025.0};          ///< water density [kg/m^3]
-  Given<double> g{9.81};              ///< acceleration of gravity [m/s^2]
+  Given<double> rho;                  ///< water density [kg/m^3]
+  Given<double> g;                     ///< acceleration of gravity [m/s^2]
   Given<double> lpp;                  ///< length between perpendiculars [m]
   Given<double> breadth;              ///< moulded breadth [m]
   Given<double> draught;              ///< draught [m] (even keel)
@@ -108,44 +116,44 @@ struct Deck {
   Given<double> kg;                   ///< centre of gravity above base [m]
   Given<double> gm;                   ///< transverse metacentric height [m] (alternative to KG)
   Given<double> lcg;                  ///< centre of gravity forward of AP [m]; default: LCB
-  Given<std::array<double, 3>> gyradii;  ///< k_xx, k_yy, k_zz [m]
+  Given<std::array<double, 3>> gyradii;  ///< k_xx, k_yy, k_zz [m] (default: scaled by B and L_pp)
   Given<double> mass;                 ///< ship mass [kg]; default rho * volume
   Given<std::vector<double>> speeds;  ///< as given, in speed_unit
   SpeedUnit speed_unit = SpeedUnit::knots;
   Given<std::vector<double>> headings_deg;  ///< wave headings [deg], 180 = head seas
-  Given<std::vector<double>> frequencies;   ///< values of frequency_kind
+  Given<std::vector<double>> frequencies;   ///< values of frequency_kind (default: OMEGA, computed)
   FrequencyKind frequency_kind = FrequencyKind::omega;
-  Given<double> water_depth{std::numeric_limits<double>::infinity()};  ///< [m]; inf = deep
-  Given<std::array<bool, 6>> free_modes{{true, true, true, true, true, true}};
+  Given<double> water_depth;  ///< [m]; inf = deep
+  Given<std::array<bool, 6>> free_modes;
   Given<std::vector<std::string>> output_parts;  ///< OUTPUT card words (lower case)
   // ---- ch.5-7 cards (motions engineer) ----
-  Given<bool> end_terms{true};                    ///< END_TERMS ON|OFF: transom terms of the strip integrals
-  Given<OrbitalVelocity> orbital_velocity{OrbitalVelocity::area_mean};  ///< ORBITAL_VELOCITY
+  Given<EndTerms> end_terms;                      ///< END_TERMS ON|OFF: transom terms of the strip integrals
+  Given<OrbitalVelocity> orbital_velocity;  ///< ORBITAL_VELOCITY
   std::vector<PointCard> points;                  ///< POINT cards, in deck order
-  Given<std::array<double, 2>> course_keeping{{0.0, 0.0}};  ///< COURSE_KEEPING C_R [N m/rad], B_R [N m s/rad]
+  Given<std::optional<std::array<double, 2>>> course_keeping;  ///< COURSE_KEEPING C_R [N m/rad], B_R [N m s/rad]
   // ---- end ch.5-7 cards ----
   // ---- ch.4 cards (viscous damping) ----
-  Given<RollDampingChoice> roll_damping{RollDampingChoice::ikeda};  ///< ROLL_DAMPING
+  Given<RollDampingChoice> roll_damping;  ///< ROLL_DAMPING
   std::vector<BilgeKeelCard> bilge_keels;                          ///< BILGE_KEEL cards (pairs)
   std::vector<RollDecayCard> roll_decays;                          ///< ROLL_DECAY cards
-  Given<double> roll_amplitude_deg{5.0};  ///< ROLL_AMPLITUDE: amplitude for the linearisation [deg]
-  Given<bool> surge_longitudinal_lewis{false};  ///< SURGE_METHOD LONGITUDINAL_LEWIS (default SARGENT_KAPLAN)
-  Given<bool> section_close_fit{false};  ///< SECTION_METHOD CLOSE_FIT (default LEWIS)
-  Given<double> wave_amplitude{0.0};  ///< WAVE_AMPLITUDE: regular-wave amplitude for the roll iteration [m]; 0: none
+  Given<double> roll_amplitude_deg;  ///< ROLL_AMPLITUDE: amplitude for the linearisation [deg]
+  Given<SurgeMethod> surge_method;      ///< SURGE_METHOD
+  Given<SectionMethod> section_method;  ///< SECTION_METHOD
+  Given<std::optional<double>> wave_amplitude;  ///< WAVE_AMPLITUDE: regular-wave amplitude for the roll iteration [m]
   Given<std::vector<double>> resistance;  ///< RESISTANCE pairs V [m/s], R [N] (converted from kN)
-  Given<double> form_factor{-1.0};        ///< RESISTANCE ITTC57 [k]: form factor; < 0: empirical
+  Given<std::optional<double>> form_factor;  ///< RESISTANCE ITTC57 [k]: form factor; none: empirical
   // ---- end ch.4 cards ----
   // ---- ch.10-11 cards (spectra and statistics) ----
   std::vector<SpectrumCard> spectra;           ///< SPECTRUM cards, in deck order
-  Given<double> spreading_n{0.0};              ///< SPREADING: cos^n exponent; 0 = long-crested
-  Given<std::array<double, 2>> swell_up{{0.375, 1.0}};  ///< SWELL_UP: C_static, C_dynamic [-]
-  Given<double> slam_threshold{0.093};         ///< SLAM_THRESHOLD: v_cr / sqrt(g L_pp) [-]
-  Given<bool> slam_speed_term{true};           ///< SLAM_VELOCITY SUBSTANTIAL (true, i omega_e s - V theta) | LOCAL
+  Given<double> spreading_n;                   ///< SPREADING: cos^n exponent; 0 = long-crested
+  Given<std::array<double, 2>> swell_up;  ///< SWELL_UP: C_static, C_dynamic [-]
+  Given<double> slam_threshold;         ///< SLAM_THRESHOLD: v_cr / sqrt(g L_pp) [-]
+  Given<SlamVelocity> slam_velocity;           ///< SLAM_VELOCITY SUBSTANTIAL (i omega_e s - V theta) | LOCAL
   // ---- end ch.10-11 cards ----
   // ---- ch.8 cards (structural loads) ----
   std::vector<MassDistributionCard> mass_distribution;  ///< MASS_DISTRIBUTION cards, in deck order
   Given<std::vector<double>> cuts;                      ///< CUTS: x forward of the AP [m]
-  Given<double> torsion_axis;                           ///< TORSION_AXIS: height above base [m]
+  Given<double> torsion_axis;                           ///< TORSION_AXIS: height above base [m] (default T)
   // ---- end ch.8 cards ----
 };
 

@@ -3,9 +3,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <fmt/format.h>
 
+#include "ch02_ship/ch02_ship.hpp"
+#include "core/constants.hpp"
 #include "deck/keywords.hpp"
 
 namespace seastrip::deck {
@@ -24,13 +27,6 @@ void dispatch(const Card& card, ParseContext& c) {
                  c.cards.text_of(card.keyword), width(card.keyword.text));
     return;
   }
-  if (spec->handler == nullptr) {
-    c.diag.error(card.keyword.loc,
-                 fmt::format("keyword {} is reserved for {} and not supported by this version of seastrip",
-                             spec->name, spec->chapter),
-                 c.cards.text_of(card.keyword), width(card.keyword.text));
-    return;
-  }
   if (!spec->repeatable) {
     auto it = c.first_seen.find(card.name);
     if (it != c.first_seen.end()) {
@@ -40,7 +36,7 @@ void dispatch(const Card& card, ParseContext& c) {
       return;
     }
   }
-  spec->handler(card, c);
+  parse_card(*spec, card, c);
   c.first_seen.emplace(card.name, card.keyword.loc);
 }
 
@@ -63,7 +59,9 @@ Deck finish(Deck deck, const CardSet& cards, Diagnostics& diag) {
                "", 0);
     diag.note(deck.kg.loc, "KG was given here");
   }
-  if (diag.n_errors() == 0) validate(deck, cards, diag);
+  if (diag.n_errors() != 0) return deck;
+  apply_defaults(deck, c.first_seen);
+  validate(deck, cards, diag);
   return deck;
 }
 
@@ -87,19 +85,208 @@ Deck read_deck_from_text(const std::string& name, const std::string& text, Diagn
 
 // ---- phase 2: meaning ----------------------------------------------------------------------
 
+namespace {
+
+// Errors of meaning show the card they point at, like errors of syntax.
+struct Sink {
+  const CardSet& cards;
+  Diagnostics& diag;
+  void error(const SourceLoc& at, std::string msg) {
+    diag.error(at, std::move(msg), cards.text_at(at), cards.token_width_at(at));
+  }
+  void warning(const SourceLoc& at, std::string msg) {
+    diag.warning(at, std::move(msg), cards.text_at(at), cards.token_width_at(at));
+  }
+  void note(const SourceLoc& at, std::string msg) { diag.note(at, std::move(msg)); }
+};
+
+/// The location of the i-th value of a list card whose first value is at `first` (same line only;
+/// otherwise the first value's).
+SourceLoc value_loc(const CardSet& cards, const SourceLoc& first, std::size_t i) {
+  const std::string& line = cards.text_at(first);
+  if (line.empty() || first.column < 1) return first;
+  std::size_t pos = static_cast<std::size_t>(first.column - 1);
+  for (std::size_t n = 0; n < i; ++n) {
+    while (pos < line.size() && line[pos] != ' ' && line[pos] != '\t' && line[pos] != ',') ++pos;
+    while (pos < line.size() && (line[pos] == ' ' || line[pos] == '\t' || line[pos] == ',')) ++pos;
+    if (pos >= line.size() || line[pos] == '#' || line[pos] == '!') return first;
+  }
+  SourceLoc at = first;
+  at.column = static_cast<int>(pos) + 1;
+  return at;
+}
+
+/// One rule for limits (issue 22): the omega and lambda/L limits and the number of frequencies apply
+/// to the frequencies whichever card gives them, and the Froude limit to the speeds in any unit.
+void frequency_and_speed_limits(const Deck& deck, Sink& out) {
+  const double L = deck.lpp.value, g = deck.g.value, h = deck.water_depth.value;
+  if (deck.frequencies.given) {
+    const auto& f = deck.frequencies.value;
+    const char* card = deck.frequency_kind == FrequencyKind::omega         ? "OMEGA"
+                       : deck.frequency_kind == FrequencyKind::omega_range ? "OMEGA_RANGE"
+                                                                           : "LAMBDA_L";
+    if (f.size() > max_frequencies)
+      out.error(deck.frequencies.loc, fmt::format("{}: {} wave frequencies given; at most {}", card, f.size(),
+                                                  max_frequencies));
+    for (std::size_t i = 0; i < f.size(); ++i) {
+      const bool is_ratio = deck.frequency_kind == FrequencyKind::wave_length_ratio;
+      const double omega = is_ratio ? ch02::wave_frequency(2.0 * pi / (f[i] * L), g, h) : f[i];
+      const double ratio = is_ratio ? f[i] : 2.0 * pi / (ch02::wave_number(omega, g, h) * L);
+      const SourceLoc at = deck.frequency_kind == FrequencyKind::omega_range ? deck.frequencies.loc
+                                                                            : value_loc(out.cards, deck.frequencies.loc, i);
+      if (!omega_limits.contains(omega)) {
+        out.error(at, fmt::format("{}: lambda/L_pp = {} gives omega = {:.6g} rad/s; the wave frequency must be {} "
+                                  "(the same limit as OMEGA)",
+                                  card, f[i], omega, omega_limits.text()));
+        break;
+      }
+      if (!(std::isfinite(ratio) && lambda_l_limits.contains(ratio))) {
+        out.error(at, fmt::format("{}: omega = {} rad/s gives a wave length lambda/L_pp = {:.6g}; it must be {} (the "
+                                  "same limit as LAMBDA_L)",
+                                  card, f[i], ratio, lambda_l_limits.text()));
+        break;
+      }
+    }
+  }
+  if (deck.speeds.given && deck.speed_unit != SpeedUnit::froude) {
+    const double to_ms = deck.speed_unit == SpeedUnit::knots ? knot : 1.0;
+    const char* unit = deck.speed_unit == SpeedUnit::knots ? "kn" : "m/s";
+    for (std::size_t i = 0; i < deck.speeds.value.size(); ++i) {
+      const double v = deck.speeds.value[i];
+      const double fn = v * to_ms / std::sqrt(g * L);
+      if (!froude_limits.contains(fn)) {
+        out.error(value_loc(out.cards, deck.speeds.loc, i + 1),
+                  fmt::format("SPEEDS: speed {} {} is a Froude number V/sqrt(g L_pp) = {:.4g}; it must be {} (the "
+                              "same limit as SPEEDS FROUDE)",
+                              v, unit, fn, froude_limits.text()));
+        break;
+      }
+    }
+  }
+}
+
+/// Cards that contradict or ignore each other.
+void card_combinations(const Deck& deck, const CardSet& cards, Sink& out) {
+  (void)cards;
+  if (!deck.roll_decays.empty() && deck.roll_damping.value != RollDampingChoice::decay)
+    out.warning(deck.roll_decays.front().loc,
+                fmt::format("ROLL_DECAY is not used: ROLL_DAMPING is {}{}; give ROLL_DAMPING DECAY to use the "
+                            "free-rolling test",
+                            deck.roll_damping.value == RollDampingChoice::ikeda ? "IKEDA" : "NONE",
+                            deck.roll_damping.given ? "" : " (the default)"));
+  if (deck.output_parts.given) {
+    const auto& w = deck.output_parts.value;
+    const bool none = std::find(w.begin(), w.end(), "none") != w.end();
+    if (none && w.size() > 1)
+      out.error(deck.output_parts.loc,
+                "OUTPUT: none (hydrostatics only) cannot be combined with other report parts; give none alone");
+  }
+  for (const auto& s : deck.spectra) {
+    if (s.type != SpectrumType::table || deck.frequencies.value.empty()) continue;
+    // The run's frequencies in omega (LAMBDA_L converted).
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (double f : deck.frequencies.value) {
+      const double w = deck.frequency_kind == FrequencyKind::wave_length_ratio
+                           ? ch02::wave_frequency(2.0 * pi / (f * deck.lpp.value), deck.g.value, deck.water_depth.value)
+                           : f;
+      lo = std::min(lo, w);
+      hi = std::max(hi, w);
+    }
+    if (s.table_omegas.back() < lo || s.table_omegas.front() > hi)
+      out.warning(s.loc, fmt::format("SPECTRUM {}: the table ({} .. {} rad/s) lies entirely outside the run's wave "
+                                     "frequencies ({:.4g} .. {:.4g} rad/s); every statistic of this sea state is 0",
+                                     s.name, s.table_omegas.front(), s.table_omegas.back(), lo, hi));
+  }
+}
+
+/// Checks that need the hull's hydrostatics (ch.2): offsets against BREADTH and DRAUGHT, the waterplane,
+/// G from GM, and sizes against the ship (guards issue 22).
+void hull_checks(const Deck& deck, Sink& out) {
+  Diagnostics scratch;  // build_ship's own warnings are given again when the run builds the ship
+  const ch02::Ship ship = ch02::build_ship(deck, scratch);
+  const ch02::Hydrostatics& h = ship.hydrostatics;
+  const double B = deck.breadth.value, T = deck.draught.value, L = deck.lpp.value;
+  // Tolerances: 10 % of B and of T. Real offsets agree with the main particulars far better (build_ship
+  // warns beyond 1 % of B); a difference beyond 10 % is a wrong card or wrong units, not a rounding.
+  if (h.waterplane_area <= 0.0) {
+    out.error(deck.stations.front().loc,
+              fmt::format("no station has breadth at the waterline z = T = {} m: the ship has no waterplane, so heave, "
+                          "roll and pitch have no restoring; give offsets up to the waterline",
+                          T));
+    return;
+  }
+  if (std::abs(h.max_breadth - B) > 0.1 * B) {
+    out.error(deck.breadth.loc,
+              fmt::format("BREADTH B = {} m contradicts the offsets: their largest waterline breadth is {:.6g} m "
+                          "(more than 10 % apart); check the half-breadths (port side only) and their units",
+                          B, h.max_breadth));
+    return;
+  }
+  double keel = std::numeric_limits<double>::infinity();
+  SourceLoc keel_at;
+  for (const auto& st : deck.stations)
+    for (const auto& p : st.points)
+      if (p.z < keel) {
+        keel = p.z;
+        keel_at = p.loc;
+      }
+  if (std::abs(keel) > 0.1 * T) {
+    out.error(keel_at, fmt::format("the deepest offset point is at z = {} m, but z is measured from the base line (the "
+                                   "keel, z = 0) and DRAUGHT T = {} m above it (more than 10 % of T apart); check "
+                                   "the heights of the offsets",
+                                   keel, T));
+    out.note(deck.draught.loc, "DRAUGHT was set here");
+    return;
+  }
+  const double kg = ship.loading.kg;
+  if (!deck.kg.given && kg < 0.0) {
+    out.error(deck.gm.loc, fmt::format("GM = {} m puts G below the keel: KG = KM_T - GM = {:.4f} - {} = {:.4f} m < 0 "
+                                       "(KM_T from the offsets); check GM",
+                                       deck.gm.value, h.km_t, deck.gm.value, kg));
+    return;
+  }
+  if (h.gm_l <= 0.0)
+    out.warning(deck.kg.given ? deck.kg.loc : deck.gm.loc,
+                fmt::format("GM_L = {:.4f} m <= 0 (KG = {:.4f} m, KM_L = {:.4f} m): the ship is unstable in pitch; "
+                            "pitch has no restoring force and its transfer function is meaningless",
+                            h.gm_l, kg, h.km_l));
+  // Points of interest far from the ship: more than L_pp/2 outside the box of the hull (x over the stations,
+  // |y| <= B/2, z from the keel to the deck or the highest offset).
+  double top = deck.depth.given ? deck.depth.value : 0.0;
+  for (const auto& st : deck.stations) top = std::max(top, st.points.back().z);
+  const double x0 = deck.stations.front().x, x1 = deck.stations.back().x;
+  for (const auto& p : deck.points) {
+    const double dx = std::max({x0 - p.x, p.x - x1, 0.0});
+    const double dy = std::max(std::abs(p.y) - 0.5 * B, 0.0);
+    const double dz = std::max({keel - p.z, p.z - top, 0.0});
+    const double d = std::sqrt(dx * dx + dy * dy + dz * dz);
+    if (d > 0.5 * L)
+      out.warning(p.loc, fmt::format("POINT {} at ({}, {}, {}) m is {:.4g} m outside the hull (more than L_pp/2); x is "
+                                     "forward of the AP, y to port, z above the base line",
+                                     p.name, p.x, p.y, p.z, d));
+  }
+  // A regular wave is at most H/lambda = 1/7 steep (Michell 1893): an amplitude that even the longest wave of
+  // the run cannot have is no sea state.
+  if (deck.wave_amplitude.given && deck.wave_amplitude.value) {
+    double w_min = std::numeric_limits<double>::infinity();
+    for (double f : deck.frequencies.value)
+      w_min = std::min(w_min, deck.frequency_kind == FrequencyKind::wave_length_ratio
+                                  ? ch02::wave_frequency(2.0 * pi / (f * L), deck.g.value, deck.water_depth.value)
+                                  : f);
+    const double lambda = 2.0 * pi / ch02::wave_number(w_min, deck.g.value, deck.water_depth.value);
+    const double za = *deck.wave_amplitude.value;
+    if (2.0 * za > lambda / 7.0)
+      out.error(deck.wave_amplitude.loc,
+                fmt::format("WAVE_AMPLITUDE zeta_a = {} m: no wave of the run is that high; the longest (lambda = "
+                            "{:.4g} m at omega = {:.4g} rad/s) breaks at H = lambda/7 = {:.4g} m, zeta_a = {:.4g} m",
+                            za, lambda, w_min, lambda / 7.0, lambda / 14.0));
+  }
+}
+
+}  // namespace
+
 void validate(const Deck& deck, const CardSet& cards, Diagnostics& diag) {
-  // Errors of meaning show the card they point at, like errors of syntax.
-  struct Sink {
-    const CardSet& cards;
-    Diagnostics& diag;
-    void error(const SourceLoc& at, std::string msg) {
-      diag.error(at, std::move(msg), cards.text_at(at), cards.token_width_at(at));
-    }
-    void warning(const SourceLoc& at, std::string msg) {
-      diag.warning(at, std::move(msg), cards.text_at(at), cards.token_width_at(at));
-    }
-    void note(const SourceLoc& at, std::string msg) { diag.note(at, std::move(msg)); }
-  } out{cards, diag};
+  Sink out{cards, diag};
   const double T = deck.draught.value;
   const double L = deck.lpp.value;
   if (deck.stations.size() < 3) {
@@ -129,6 +316,27 @@ void validate(const Deck& deck, const CardSet& cards, Diagnostics& diag) {
                                       "(DEPTH D = {} m)",
                                       i + 1, s.x, k + 1, p.z, deck.depth.value));
         out.note(deck.depth.loc, "DEPTH was set here");
+      }
+    }
+    // One body, one contour (guards issue 22): a section that comes back to the centre line and leaves it
+    // again is two bodies (catamaran, twin skeg), and a contour that runs back over itself at one height
+    // is re-entrant; strip theory's 2-D sections (Lewis or close-fit) are single simply-connected bodies.
+    for (std::size_t k = 1; k + 1 < s.points.size(); ++k) {
+      const OffsetPoint& a = s.points[k - 1];
+      const OffsetPoint& p = s.points[k];
+      const OffsetPoint& b = s.points[k + 1];
+      if (p.y == 0.0 && a.y > 0.0 && b.y > 0.0 && p.z < T) {
+        out.error(p.loc, fmt::format("station {} (x = {} m): point {} at z = {} m returns to the centre line and the "
+                                     "contour leaves it again: two bodies in one section, which strip theory cannot "
+                                     "take; give one body (e.g. one hull of a catamaran)",
+                                     i + 1, s.x, k + 1, p.z));
+        break;
+      }
+      if (a.z == p.z && p.z == b.z && (p.y - a.y) * (b.y - p.y) < 0.0) {
+        out.error(p.loc, fmt::format("station {} (x = {} m): the contour runs back over itself at z = {} m (points {} "
+                                     "to {}): a re-entrant section; give each height once, from the keel upwards",
+                                     i + 1, s.x, p.z, k, k + 2));
+        break;
       }
     }
     if (lowest < T && s.points.back().z < T) {
@@ -170,6 +378,9 @@ void validate(const Deck& deck, const CardSet& cards, Diagnostics& diag) {
                                h, 100.0 * (h - T) / T));
     }
   }
+  frequency_and_speed_limits(deck, out);
+  card_combinations(deck, cards, out);
+  if (diag.n_errors() == 0) hull_checks(deck, out);
   if (deck.gyradii.given) {
     const auto& k = deck.gyradii.value;
     if (k[0] > deck.breadth.value || k[1] > L || k[2] > L)

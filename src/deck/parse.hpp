@@ -16,6 +16,7 @@ struct ParseContext {
   Diagnostics& diag;
   const CardSet& cards;
   std::map<std::string, SourceLoc> first_seen;  ///< keyword -> where it was first given
+  bool defaulting = false;                      ///< parsing a declared default: values are not `given`
 };
 
 /// Read and check a deck file. Throws IoError if the file cannot be read; all deck problems

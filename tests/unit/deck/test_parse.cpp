@@ -65,8 +65,8 @@ TEST_CASE("deck: unknown keyword gets a did-you-mean and all errors are reported
 TEST_CASE("deck: SECTION_METHOD takes LEWIS or CLOSE_FIT") {
   // SECTION_METHOD was the last reserved keyword (implemented with close_fit.cpp, ch.3).
   Diagnostics diag;
-  CHECK_FALSE(parse(with("SECTION_METHOD LEWIS\n"), diag).section_close_fit.value);
-  CHECK(parse(with("SECTION_METHOD close_fit\n"), diag).section_close_fit.value);
+  CHECK(parse(with("SECTION_METHOD LEWIS\n"), diag).section_method.value == deck::SectionMethod::lewis);
+  CHECK(parse(with("SECTION_METHOD close_fit\n"), diag).section_method.value == deck::SectionMethod::close_fit);
   CHECK(diag.n_errors() == 0);
   parse(with("SECTION_METHOD FRANK\n"), diag);
   CHECK(diag.render().find("SECTION_METHOD: expected LEWIS or CLOSE_FIT; found \"FRANK\"") != std::string::npos);
