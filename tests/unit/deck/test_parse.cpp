@@ -122,3 +122,81 @@ TEST_CASE("deck: numbers accept Fortran exponents and reject junk") {
   CHECK_FALSE(deck::parse_number("inf", v));
   CHECK_FALSE(deck::parse_number("", v));
 }
+
+TEST_CASE("deck: numbers a double cannot hold are out of range, not 'not a number'") {
+  // guards issue 22 ("1e999 must be a number"; OMEGA 1e-310 made lambda/L infinite)
+  double v = 0;
+  CHECK(deck::read_number("1e999", v) == deck::NumberRead::out_of_range);
+  CHECK(deck::read_number("-1e999", v) == deck::NumberRead::out_of_range);
+  CHECK(deck::read_number("1e-310", v) == deck::NumberRead::out_of_range);
+  CHECK(deck::read_number("1e-400", v) == deck::NumberRead::out_of_range);
+  CHECK(deck::read_number("0", v) == deck::NumberRead::ok);
+  CHECK(deck::read_number("2.3e-308", v) == deck::NumberRead::ok);
+  CHECK(deck::read_number("1e9x", v) == deck::NumberRead::not_a_number);
+}
+
+TEST_CASE("deck: OMEGA_RANGE never goes beyond its end value") {
+  // guards issue 22: OMEGA_RANGE 1 100 66 computed omega = 133 (the count was rounded to the nearest)
+  Diagnostics diag;
+  const auto d = parse(with("OMEGA_RANGE 1 100 66\n"), diag);
+  REQUIRE(diag.n_errors() == 0);
+  REQUIRE(d.frequencies.value.size() == 2);
+  CHECK(d.frequencies.value[1] == 67.0);
+}
+
+TEST_CASE("deck: one limit on the number of frequencies, whichever card gives them") {
+  // guards issue 22: OMEGA took 100,000 values while OMEGA_RANGE stopped at 5,000 (and let 5,001 pass)
+  auto omegas = [](int n) {
+    std::string s = "OMEGA";
+    for (int i = 0; i < n; ++i) {
+      s += ' ';
+      s += std::to_string(0.5 + 0.001 * i);
+    }
+    s += '\n';
+    return s;
+  };
+  Diagnostics ok;
+  CHECK(parse(with(omegas(5000).c_str()), ok).frequencies.value.size() == 5000);
+  CHECK(ok.n_errors() == 0);
+  Diagnostics too_many;
+  parse(with(omegas(5001).c_str()), too_many);
+  CHECK(too_many.render().find("OMEGA: 5001 wave frequencies given; at most 5000") != std::string::npos);
+  Diagnostics range_ok, range_too_many;
+  CHECK(parse(with("OMEGA_RANGE 0.5 5.499 0.001\n"), range_ok).frequencies.value.size() == 5000);
+  CHECK(range_ok.n_errors() == 0);
+  parse(with("OMEGA_RANGE 0.5 5.5 0.001\n"), range_too_many);
+  CHECK(range_too_many.render().find("gives 5001 frequencies; at most 5000") != std::string::npos);
+}
+
+TEST_CASE("deck: the Froude limit applies to SPEEDS in any unit") {
+  // guards issue 22: SPEEDS MS 1000 or KNOTS 1e6 passed while FROUDE was limited to 1
+  for (const char* card : {"SPEEDS KNOTS 0 1e6\n", "SPEEDS MS 1000\n", "SPEEDS FROUDE 1.5\n"}) {
+    CAPTURE(card);
+    Diagnostics diag;
+    parse(with(card), diag);
+    CHECK(diag.n_errors() == 1);
+  }
+  Diagnostics diag;  // L = 10 m: Fn = 1 is 9.9 m/s = 19.2 kn
+  parse(with("SPEEDS KNOTS 0 19\n"), diag);
+  CHECK(diag.n_errors() == 0);
+}
+
+TEST_CASE("deck: two-choice cards are enums and 'not given' is std::optional") {
+  Diagnostics diag;
+  const auto d = parse(minimal, diag);
+  REQUIRE(diag.n_errors() == 0);
+  CHECK(d.end_terms.value == deck::EndTerms::on);
+  CHECK(d.surge_method.value == deck::SurgeMethod::sargent_kaplan);
+  CHECK(d.slam_velocity.value == deck::SlamVelocity::substantial);
+  CHECK_FALSE(d.wave_amplitude.value.has_value());
+  CHECK_FALSE(d.form_factor.value.has_value());
+  CHECK_FALSE(d.course_keeping.value.has_value());
+  const auto e = parse(with("END_TERMS OFF\nWAVE_AMPLITUDE 0.1\nRESISTANCE ITTC57\nCOURSE_KEEPING 1e6 0\n"), diag);
+  REQUIRE(diag.n_errors() == 0);
+  CHECK(e.end_terms.value == deck::EndTerms::off);
+  CHECK(e.wave_amplitude.value == 0.1);
+  CHECK(e.form_factor.given);
+  CHECK_FALSE(e.form_factor.value.has_value());  // ITTC57 without k: the empirical form factor
+  REQUIRE(e.course_keeping.value.has_value());
+  CHECK((*e.course_keeping.value)[0] == 1e6);
+}
