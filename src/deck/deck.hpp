@@ -105,6 +105,8 @@ struct MassDistributionCard {
 struct Deck {
   std::string path;                   ///< deck file as given
   std::vector<std::string> lines;     ///< the main file's lines (for the echo), line ends removed
+  /// The cards not given whose declared default applies: (KEYWORD, the default as the echo shows it).
+  std::vector<std::pair<std::string, std::string>> defaults_used;
   Given<std::string> title;
   Given<double> rho;                  ///< water density [kg/m^3]
   Given<double> g;                     ///< acceleration of gravity [m/s^2]

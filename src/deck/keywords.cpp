@@ -1060,6 +1060,18 @@ void apply_defaults(Deck& deck, const std::map<std::string, SourceLoc>& given) {
     if (scratch.n_errors() != 0 || set.cards.size() != 1)
       throw std::logic_error("keyword table: the declared default of " + std::string(k.name) + " (" + text +
                              ") does not parse:\n" + scratch.render());
+    // For the input echo: the values (6 significant digits), or what a computed default is.
+    std::string shown;
+    if (k.computed_default != nullptr) {
+      shown = std::string(k.without);
+    } else {
+      for (const std::string& w : words_of(default_text_for(k, deck))) {
+        double v = 0.0;
+        if (!shown.empty()) shown += ' ';
+        shown += parse_number(w, v) ? fmt::format("{:.6g}", v) : w;
+      }
+    }
+    deck.defaults_used.emplace_back(std::string(k.name), shown);
   }
 }
 

@@ -70,6 +70,9 @@ std::string echo_part(const deck::Deck& deck) {
   std::string out = "\n" + double_rule + " 0. INPUT ECHO (" + deck.path + ")\n" + double_rule;
   int n = 0;
   for (const auto& line : deck.lines) out += fmt::format(" {:5d} | {}\n", ++n, line);
+  // Generated from the keyword declarations (src/deck/keywords.cpp), like the deck reference.
+  if (!deck.defaults_used.empty()) out += "\n Cards not given, with the defaults used:\n";
+  for (const auto& [keyword, value] : deck.defaults_used) out += fmt::format("       | {:<16} {}\n", keyword, value);
   return out;
 }
 
