@@ -1038,7 +1038,7 @@ std::string default_description(const KeywordSpec& k) {
   return out;
 }
 
-void apply_defaults(Deck& deck, const std::map<std::string, SourceLoc>& given) {
+void apply_defaults(Deck& deck, const std::map<std::string, SourceLoc>& given, Diagnostics& diag) {
   // Plain and scaled defaults first; computed ones (OMEGA) need the others (GRAVITY, WATER_DEPTH).
   for (const bool computed : {false, true})
   for (const auto& k : table) {
@@ -1057,9 +1057,17 @@ void apply_defaults(Deck& deck, const std::map<std::string, SourceLoc>& given) {
     ParseContext c{deck, scratch, set, {}};
     c.defaulting = true;
     for (const Card& card : set.cards) parse_card(k, card, c);
-    if (scratch.n_errors() != 0 || set.cards.size() != 1)
-      throw std::logic_error("keyword table: the declared default of " + std::string(k.name) + " (" + text +
-                             ") does not parse:\n" + scratch.render());
+    if (set.cards.size() != 1)
+      throw std::logic_error("keyword table: the declared default of " + std::string(k.name) + " is not one card");
+    if (scratch.n_errors() != 0) {
+      // A default scaled by this deck's main particulars can leave its limits (e.g. OMEGA for an
+      // L_pp of a few millimetres): the deck must give the card.
+      const auto& first = scratch.all().front();
+      diag.error(SourceLoc{deck.path, 0, 0},
+                 fmt::format("the default of {} ({}) does not fit this deck: {}; give the {} card",
+                             k.name, default_description(k), first.message, k.name));
+      continue;
+    }
     // For the input echo: the values (6 significant digits), or what a computed default is.
     std::string shown;
     if (k.computed_default != nullptr) {

@@ -102,8 +102,9 @@ std::string default_description(const KeywordSpec& k);
 void parse_card(const KeywordSpec& k, const Card& card, ParseContext& c);
 
 /// Put the declared default of every card not in `given` into `deck` (given = false). Called after the
-/// cards are read (scaled defaults need B, L_pp and T). A default that does not parse is a program error.
-void apply_defaults(Deck& deck, const std::map<std::string, SourceLoc>& given);
+/// cards are read (scaled defaults need B, L_pp and T). A default that leaves its limits for this deck
+/// (a deck error in diag) asks for the card.
+void apply_defaults(Deck& deck, const std::map<std::string, SourceLoc>& given, Diagnostics& diag);
 
 // ---- the limits that several cards share (issue 22: one rule for limits) ------------------
 /// Wave frequency omega, whichever card gives it (OMEGA, OMEGA_RANGE, LAMBDA_L, SPECTRUM TABLE).

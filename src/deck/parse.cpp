@@ -60,7 +60,8 @@ Deck finish(Deck deck, const CardSet& cards, Diagnostics& diag) {
     diag.note(deck.kg.loc, "KG was given here");
   }
   if (diag.n_errors() != 0) return deck;
-  apply_defaults(deck, c.first_seen);
+  apply_defaults(deck, c.first_seen, diag);
+  if (diag.n_errors() != 0) return deck;
   validate(deck, cards, diag);
   return deck;
 }
