@@ -30,7 +30,7 @@ ch04::Options viscous_options(const deck::Deck& deck) {
   }
   const auto& r = deck.resistance.value;
   for (std::size_t i = 0; i + 1 < r.size(); i += 2) o.resistance.emplace_back(r[i], r[i + 1]);
-  o.form_factor = deck.form_factor.value;
+  o.form_factor = deck.form_factor.value.value_or(-1.0);  // -1: the empirical form factor (ch04::Options)
   return o;
 }
 
@@ -69,21 +69,21 @@ bool wants_loads(const deck::Deck& deck) {
 
 ChapterOptions from_deck(const deck::Deck& deck, unsigned threads) {
   ChapterOptions o;
-  o.table.method = deck.section_close_fit.value ? ch03::SectionMethod::close_fit : ch03::SectionMethod::lewis;
-  o.table.surge = deck.surge_longitudinal_lewis.value ? ch03::SurgeMethod::longitudinal_lewis
+  o.table.method = deck.section_method.value == deck::SectionMethod::close_fit ? ch03::SectionMethod::close_fit : ch03::SectionMethod::lewis;
+  o.table.surge = deck.surge_method.value == deck::SurgeMethod::longitudinal_lewis ? ch03::SurgeMethod::longitudinal_lewis
                                                       : ch03::SurgeMethod::sargent_kaplan;
   o.table.threads = threads;
   o.viscous = viscous_options(deck);
-  o.coefficients.end_terms = deck.end_terms.value;
+  o.coefficients.end_terms = deck.end_terms.value == deck::EndTerms::on;
   o.coefficients.threads = threads;
-  o.wave.end_terms = deck.end_terms.value;
+  o.wave.end_terms = deck.end_terms.value == deck::EndTerms::on;
   o.wave.threads = threads;
   o.wave.orbital = deck.orbital_velocity.value == deck::OrbitalVelocity::equivalent_elevation
                        ? ch06::OrbitalVelocity::equivalent_elevation
                        : ch06::OrbitalVelocity::area_mean;
-  o.motion.wave_amplitude = deck.wave_amplitude.value;
+  o.motion.wave_amplitude = deck.wave_amplitude.value.value_or(0.0);  // 0: no WAVE_AMPLITUDE
   o.motion.threads = threads;
-  o.motion.course_keeping = {deck.course_keeping.value[0], deck.course_keeping.value[1]};
+  if (const auto& k = deck.course_keeping.value) o.motion.course_keeping = {(*k)[0], (*k)[1]};
   for (const auto& p : deck.points) o.points.push_back({p.name, p.x, p.y, p.z});
   if (wants_loads(deck)) {
     ch08::Options l;
@@ -93,16 +93,16 @@ ChapterOptions from_deck(const deck::Deck& deck, unsigned threads) {
     l.cuts_loc = deck.cuts.loc;
     l.torsion_axis = deck.torsion_axis.value;
     l.torsion_axis_given = deck.torsion_axis.given;
-    l.end_terms = deck.end_terms.value;
+    l.end_terms = deck.end_terms.value == deck::EndTerms::on;
     l.wave = o.wave;
     l.course_keeping = o.motion.course_keeping;  // the same rudder moment as ch.7
     o.loads = std::move(l);
   }
-  o.added_resistance.end_terms = deck.end_terms.value;
+  o.added_resistance.end_terms = deck.end_terms.value == deck::EndTerms::on;
   o.sea_states = sea_states(deck);
   o.swell = {deck.swell_up.value[0], deck.swell_up.value[1]};
   o.slam_threshold = deck.slam_threshold.value;
-  o.slam_speed_term = deck.slam_speed_term.value;
+  o.slam_speed_term = deck.slam_velocity.value == deck::SlamVelocity::substantial;
   return o;
 }
 
