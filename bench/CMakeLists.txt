@@ -3,5 +3,5 @@ file(GLOB SEASTRIP_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*
 foreach(src ${SEASTRIP_BENCH_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE seastrip::core seastrip_warnings)
+  target_link_libraries(${name} PRIVATE seastrip::all seastrip_warnings)
 endforeach()

@@ -1,21 +1,63 @@
-# seastrip_core: all physics, the deck reader and the report writers (one folder per report chapter).
-# seastrip: the command-line program (main.cpp only).
-file(GLOB_RECURSE SEASTRIP_CORE_SOURCES CONFIGURE_DEPENDS
-     ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/deck/*.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/ch*/*.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/report/*.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/pipeline.cpp)
-add_library(seastrip_core STATIC ${SEASTRIP_CORE_SOURCES})
-add_library(seastrip::core ALIAS seastrip_core)
-target_include_directories(seastrip_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# One static library per folder of src/ (one per report chapter, plus core, deck, pipeline, report
+# and cli), linked as src/link_graph.cmake says; seastrip: the command-line program (main.cpp).
+# Each library's headers are reachable only through an include root of its own in the build tree
+# (a symbolic link named like the folder), so that "ch08_structural_loads/x.hpp" cannot be found
+# from a library that does not use ch.8: a wrong #include fails to compile (issue 19 item 7).
+include(${CMAKE_CURRENT_SOURCE_DIR}/link_graph.cmake)
 find_package(Threads REQUIRED)
-target_link_libraries(seastrip_core PUBLIC Eigen3::Eigen fmt::fmt Threads::Threads PRIVATE seastrip_warnings)
+
+set(SEASTRIP_INCLUDE_ROOTS ${CMAKE_CURRENT_BINARY_DIR}/include_roots)
+foreach(lib ${SEASTRIP_LIBRARIES})
+  if(lib STREQUAL "pipeline")
+    # the files directly in src/ (pipeline.cpp and any file it is split into), except main.cpp
+    file(GLOB headers RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.hpp)
+    file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+    list(REMOVE_ITEM sources ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
+  else()
+    if(lib MATCHES "^ch[0-9][0-9]$")
+      file(GLOB folder RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/${lib}_*)
+    else()
+      set(folder ${lib})
+    endif()
+    list(LENGTH folder n)
+    if(NOT n EQUAL 1 OR NOT IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${folder})
+      message(FATAL_ERROR "src/link_graph.cmake names ${lib}, but src/ has folder(s) '${folder}' for it")
+    endif()
+    set(headers ${folder})
+    file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
+  endif()
+  set(root ${SEASTRIP_INCLUDE_ROOTS}/${lib})
+  file(MAKE_DIRECTORY ${root})
+  foreach(h ${headers})
+    file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/${h} ${root}/${h} SYMBOLIC)
+  endforeach()
+
+  add_library(seastrip_${lib} STATIC ${sources})
+  target_include_directories(seastrip_${lib} PUBLIC ${root})
+  target_link_libraries(seastrip_${lib} PRIVATE seastrip_warnings)
+  foreach(dep ${seastrip_uses_${lib}})
+    if(NOT TARGET seastrip_${dep})
+      message(FATAL_ERROR "src/link_graph.cmake: ${lib} uses ${dep}, which is not listed before it")
+    endif()
+    if(dep IN_LIST seastrip_private_${lib})
+      target_link_libraries(seastrip_${lib} PRIVATE seastrip_${dep})
+    else()
+      target_link_libraries(seastrip_${lib} PUBLIC seastrip_${dep})
+    endif()
+  endforeach()
+  if(SEASTRIP_SANITIZE)
+    target_link_libraries(seastrip_${lib} PUBLIC seastrip_warnings)
+  endif()
+endforeach()
+target_link_libraries(seastrip_core PUBLIC Eigen3::Eigen fmt::fmt Threads::Threads)
 target_compile_definitions(seastrip_core PUBLIC SEASTRIP_VERSION="${PROJECT_VERSION}")
-if(SEASTRIP_SANITIZE)
-  target_link_libraries(seastrip_core PUBLIC seastrip_warnings)
-endif()
+
+# Everything, for the program, the tests, the fuzzer and the benchmarks.
+add_library(seastrip_all INTERFACE)
+add_library(seastrip::all ALIAS seastrip_all)
+foreach(lib ${SEASTRIP_LIBRARIES})
+  target_link_libraries(seastrip_all INTERFACE seastrip_${lib})
+endforeach()
 
 add_executable(seastrip main.cpp)
-target_link_libraries(seastrip PRIVATE seastrip_core seastrip_warnings)
+target_link_libraries(seastrip PRIVATE seastrip_all seastrip_warnings)

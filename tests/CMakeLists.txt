@@ -5,7 +5,7 @@ include(${doctest_DIR}/doctest.cmake)
 file(GLOB_RECURSE SEASTRIP_UNIT_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/identities/*.cpp)
 add_executable(unit_tests doctest_main.cpp ${SEASTRIP_UNIT_SOURCES})
-target_link_libraries(unit_tests PRIVATE seastrip::core doctest::doctest seastrip_warnings)
+target_link_libraries(unit_tests PRIVATE seastrip::all doctest::doctest seastrip_warnings)
 target_compile_definitions(unit_tests PRIVATE
   SEASTRIP_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   SEASTRIP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -75,11 +75,24 @@ foreach(deck ${SEASTRIP_BAD_DECKS})
   set_tests_properties(deck_errors.${name} PROPERTIES LABELS "deck-errors;quick")
 endforeach()
 
-# Architecture rule: a chapter folder includes only core/ and earlier chapters.
+# Architecture rules (manual/architecture.md): the includes follow src/link_graph.cmake, and the
+# manual's table of it is true.
 add_test(NAME architecture.include_rules
-         COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR}/src
+         COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR}/src -DMANUAL=${PROJECT_SOURCE_DIR}/manual/architecture.md
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_includes.cmake)
 set_tests_properties(architecture.include_rules PROPERTIES LABELS "architecture;quick")
+# The build's include isolation: probes that must (not) compile with one library's usage
+# requirements (tests/architecture/run_include_probes.cmake). Not part of `all`; the test builds them.
+foreach(probe allowed:seastrip_ch05 later_chapter:seastrip_ch05 deck:seastrip_ch07)
+  string(REPLACE ":" ";" probe ${probe})
+  list(GET probe 0 name)
+  list(GET probe 1 lib)
+  add_library(include_probe_${name} OBJECT EXCLUDE_FROM_ALL architecture/probe_${name}.cpp)
+  target_link_libraries(include_probe_${name} PRIVATE ${lib})
+endforeach()
+add_test(NAME architecture.include_isolation
+         COMMAND ${CMAKE_COMMAND} -DBIN=${PROJECT_BINARY_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/architecture/run_include_probes.cmake)
+set_tests_properties(architecture.include_isolation PROPERTIES LABELS "architecture;quick")
 add_test(NAME architecture.stands_alone
          COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_standalone.cmake)
 set_tests_properties(architecture.stands_alone PROPERTIES LABELS "architecture;quick")
@@ -87,7 +100,7 @@ set_tests_properties(architecture.stands_alone PROPERTIES LABELS "architecture;q
 # Fuzzing (clang + libFuzzer): the deck reader and validator, seeded from decks/ and tests/bad_decks/.
 if(SEASTRIP_FUZZ)
   add_executable(fuzz_deck fuzz/fuzz_deck.cpp)
-  target_link_libraries(fuzz_deck PRIVATE seastrip::core seastrip_warnings)
+  target_link_libraries(fuzz_deck PRIVATE seastrip::all seastrip_warnings)
   target_compile_options(fuzz_deck PRIVATE -fsanitize=fuzzer)
   target_link_options(fuzz_deck PRIVATE -fsanitize=fuzzer)
   add_test(NAME fuzz.deck_reader

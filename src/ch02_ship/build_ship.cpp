@@ -8,6 +8,7 @@
 #include "ch02_ship/ch02_ship.hpp"
 #include "core/constants.hpp"
 #include "core/dof.hpp"
+#include "deck/deck.hpp"
 
 namespace seastrip::ch02 {
 

@@ -19,7 +19,12 @@
 
 #include "core/diagnostics.hpp"
 #include "core/grid.hpp"
-#include "deck/deck.hpp"
+
+// The deck is read only by build_ship and build_conditions (build_ship.cpp); the chapters after
+// ch.2 see the Ship and the Conditions, not the deck (issue 19 item 7, manual/architecture.md).
+namespace seastrip::deck {
+struct Deck;
+}
 
 namespace seastrip::ch02 {
 
