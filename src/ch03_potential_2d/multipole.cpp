@@ -34,8 +34,6 @@ namespace seastrip::ch03 {
 
 namespace {
 
-using detail::Cx;
-
 constexpr int max_multipoles = 64;    // upper limit of options.n_multipoles
 constexpr int max_collocation = 160;  // upper limit of options.n_collocation
 constexpr double xi_min = 1e-6;       // xi_b is clamped to this (header contract)
@@ -344,12 +342,6 @@ double fit(const Augmented& m, int c_b, int c_v, double& p0, double* p) {
   back_substitute(m, p);
   return b2 > 0.0 ? std::sqrt(res2 / b2) : 0.0;
 }
-
-// Radiation result of one mode from (P0, Q0, M0, N0) [R815 ch.3.2-3.4]:
-//   added mass ~ (M0 Q0 + N0 P0)/(P0^2 + Q0^2), damping ~ (M0 P0 - N0 Q0)/(P0^2 + Q0^2).
-struct Pq {
-  double p0, q0;  // P0, Q0
-};
 
 double energy_error(double p0, double q0, double m0, double n0) {
   // R815 ch.3.2: energy balance M0 P0 - N0 Q0 = pi^2/2.

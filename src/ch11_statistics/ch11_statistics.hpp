@@ -19,7 +19,8 @@
 // per sea state at the significant roll amplitude (ch07::motions_at_roll_amplitude); surge, sway
 // and yaw without the band |omega_e| < max(ch05 floor, 2 pi/60 s) (following seas; the share of m0
 // in that band is reported for every response).
-// Method [theory ch11.1, recommended there]: every moment is integrated over the WAVE frequency,
+// Method [manual/theory/ch11_statistics.md §11.1]: every moment is integrated over the WAVE
+// frequency,
 //   m_n = int |omega_e(omega)|^n |H(omega)|^2 S_zeta(omega) d omega,
 // which is exact for following and quartering seas where omega_e(omega) is not monotonic (no
 // Jacobian, no singularity at omega_e,max). |H|^2 is interpolated linearly between the
@@ -31,7 +32,8 @@
 // the wave energy inside it is reported (energy_fraction) so that a truncated result is visible.
 // Short-crested seas: sum over the run's headings with ch10::spreading_weights.
 // Validity: linear responses, Gaussian sea, narrow-band (Rayleigh) amplitude statistics.
-// Divergences / choices ([R] items of the theory file, see manual/ch11_statistics.md):
+// Divergences / choices (the "choice" items of manual/theory/ch11_statistics.md, see
+// manual/ch11_statistics.md):
 //  * Tasaki swell-up constants were not recovered: static swell-up
 //    Delta f = C_static (B/L_E) V^2/g with C_static = 0.375 (= 0.75 (B/L_E) V^2/(2g); flagged), dynamic swell-up
 //    factor C_dynamic on the relative-motion amplitude, default 1.0 (= no dynamic swell-up);
@@ -340,35 +342,20 @@ struct EventOptions {
   double entrance_length = 0.0;              ///< L_E [m]
   double critical_velocity = 0.0;            ///< Ochi's v_cr [m/s] (deck SLAM_THRESHOLD x sqrt(g L))
   /// deck SLAM_VELOCITY: true (SUBSTANTIAL) the relative velocity is i omega_e s_P - V theta, false
-  /// (LOCAL) i omega_e s_P [theory ch11.6, manual ch.11]
+  /// (LOCAL) i omega_e s_P [manual/theory/ch11_statistics.md §11.6, manual ch.11]
   bool slam_speed_term = true;
 };
 
-/// Green water and slamming per sea state, speed and heading; `relative` holds the vertical
-/// relative motion s_P of every site (matched by name), one TransferFunction per site and speed.
-std::vector<EventEntry> events(const std::vector<TransferFunction>& relative, const std::vector<EventSite>& sites,
-                               const std::vector<ch10::WaveSpectrum>& seas, const Water& water,
-                               const EventOptions& options);
-/// One entry of events(): site `site` in sea `sea` (index sea_index) at main heading index `heading`.
-EventEntry event_entry(const TransferFunction& relative, std::size_t heading, const EventSite& site,
-                       std::size_t sea_index, const ch10::WaveSpectrum& sea, const Water& water,
-                       const EventOptions& options);
-/// The same from the relative motion's statistics already computed (main heading heading_rad).
+/// Green water or slamming at site `site` in sea state `sea_index` (one entry of
+/// Statistics::events), from the relative motion's statistics already computed (main heading
+/// heading_rad).
 /// relative_velocity: the statistics of the relative velocity's own transfer function (slamming
 /// with SLAM_VELOCITY SUBSTANTIAL); nullptr: m2 of the relative motion.
 EventEntry event_entry(const ResponseStatistics& relative_stats, const TransferFunction& relative, double heading_rad,
                        const EventSite& site, std::size_t sea_index, const EventOptions& options, double g,
                        const ResponseStatistics* relative_velocity = nullptr);
-/// The same on a prepared grid of the relative motion's family (main heading = grid.heading).
-EventEntry event_entry(const TransferFunction& relative, const SpectralGrid& grid, const EventSite& site,
-                       std::size_t sea_index, const EventOptions& options, double g,
-                       const TransferFunction* relative_velocity = nullptr);
 
 // ---- adapters from ch.7 (thin: |complex| onto the plain TransferFunction) -------------------
-
-/// The six motions of G, one TransferFunction per mode and speed (mode-major order); units
-/// m/m for surge, sway, heave and rad/m for roll, pitch, yaw.
-std::vector<TransferFunction> motion_transfer_functions(const ch07::Rao& rao);
 
 /// The vertical relative motion s_P at every point of interest, one per point and speed;
 /// response = point name, unit m/m.
