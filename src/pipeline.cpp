@@ -54,7 +54,6 @@ ch04::Options ch04_options(const deck::Deck& deck, const ch02::Ship& ship) {
   return o;
 }
 
-// ---- ch.10-11 (spectra and statistics) ----
 /// SPECTRUM and SPREADING cards as ch.10 sea states.
 std::vector<ch10::SeaStateSpec> sea_states(const deck::Deck& deck) {
   std::vector<ch10::SeaStateSpec> out;
@@ -169,8 +168,6 @@ ch11::Statistics statistics_of_run(const deck::Deck& deck, const ch02::Ship& shi
   }
   return ch11::run_statistics(in, spectra, water);
 }
-// ---- end ch.10-11 ----
-// ---- ch.8 (structural loads) ----
 /// Loads are computed for OUTPUT loads (or all) or when any ch.8 card is given.
 bool wants_loads(const deck::Deck& deck) {
   bool out = !deck.mass_distribution.empty() || deck.cuts.given || deck.torsion_axis.given;
@@ -190,7 +187,6 @@ ch08::Options ch08_options(const deck::Deck& deck, const ch06::Options& wave, co
   o.viscous = viscous;
   return o;
 }
-// ---- end ch.8 ----
 /// Wall time of each chapter, for `--timing` and the benchmark (bookkeeping only).
 struct ChapterClock {
   std::vector<std::pair<std::string, double>>* out;

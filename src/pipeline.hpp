@@ -7,13 +7,13 @@
 
 #include "ch02_ship/ch02_ship.hpp"
 #include "ch03_potential_2d/ch03_potential_2d.hpp"
-#include "ch04_viscous_damping/ch04_viscous_damping.hpp"  // ch.4 (viscous damping)
-#include "ch05_hydromechanics/ch05_hydromechanics.hpp"  // ch.5-7 (motions engineer)
+#include "ch04_viscous_damping/ch04_viscous_damping.hpp"
+#include "ch05_hydromechanics/ch05_hydromechanics.hpp"
 #include "ch06_wave_loads/ch06_wave_loads.hpp"
 #include "ch07_motions/ch07_motions.hpp"
-#include "ch08_structural_loads/ch08_structural_loads.hpp"  // ch.8 (structural loads)
-#include "ch09_added_resistance/ch09_added_resistance.hpp"  // ch.9 (added resistance)
-#include "ch10_wave_spectra/ch10_wave_spectra.hpp"  // ch.10-11 (spectra and statistics)
+#include "ch08_structural_loads/ch08_structural_loads.hpp"
+#include "ch09_added_resistance/ch09_added_resistance.hpp"
+#include "ch10_wave_spectra/ch10_wave_spectra.hpp"
 #include "ch11_statistics/ch11_statistics.hpp"
 #include "core/diagnostics.hpp"
 #include "deck/deck.hpp"

@@ -38,7 +38,7 @@ struct StationCard {
 
 enum class SpeedUnit { knots, metres_per_second, froude };
 enum class FrequencyKind { omega, omega_range, wave_length_ratio };
-// ---- ch.5-7 cards (motions engineer) ----
+// ch.5-7 cards
 enum class OrbitalVelocity { area_mean, equivalent_elevation };  ///< ORBITAL_VELOCITY choices
 
 struct PointCard {
@@ -48,8 +48,7 @@ struct PointCard {
   double z = 0.0;  ///< above the base line [m]
   SourceLoc loc;   ///< of the POINT keyword
 };
-// ---- end ch.5-7 cards ----
-// ---- ch.4 cards (viscous damping) ----
+// ch.4 cards
 enum class RollDampingChoice { ikeda, decay, none };  ///< ROLL_DAMPING choices
 
 struct BilgeKeelCard {
@@ -65,9 +64,8 @@ struct RollDecayCard {
   std::vector<std::pair<double, double>> points;  ///< (mean amplitude [deg], extinction kappa [-])
   SourceLoc loc;          ///< of the ROLL_DECAY keyword
 };
-// ---- end ch.4 cards ----
 
-// ---- ch.10-11 cards (spectra and statistics) ----
+// ch.10-11 cards
 enum class SpectrumType { neumann, bretschneider, jonswap, table };  ///< SPECTRUM types
 enum class SpectrumPeriod { t1, t2, tp };                            ///< which period is given
 
@@ -82,8 +80,7 @@ struct SpectrumCard {
   std::vector<double> table_density;         ///< TABLE S_zeta [m^2 s/rad]
   SourceLoc loc;                             ///< of the SPECTRUM keyword
 };
-// ---- end ch.10-11 cards ----
-// ---- ch.8 cards (structural loads) ----
+// ch.8 cards
 struct MassDistributionCard {
   double x_aft = 0.0, x_fore = 0.0;  ///< interval, forward of the AP [m]
   double mass = 0.0;                 ///< [kg] (card: t)
@@ -92,7 +89,6 @@ struct MassDistributionCard {
   double kxx = 0.0;                  ///< own roll radius of gyration [m]
   SourceLoc loc;                     ///< of the MASS_DISTRIBUTION keyword
 };
-// ---- end ch.8 cards ----
 
 struct Deck {
   std::string path;                   ///< deck file as given
@@ -118,13 +114,12 @@ struct Deck {
   Given<double> water_depth{std::numeric_limits<double>::infinity()};  ///< [m]; inf = deep
   Given<std::array<bool, 6>> free_modes{{true, true, true, true, true, true}};
   Given<std::vector<std::string>> output_parts;  ///< OUTPUT card words (lower case)
-  // ---- ch.5-7 cards (motions engineer) ----
+  // ch.5-7 cards
   Given<bool> end_terms{true};                    ///< END_TERMS ON|OFF: transom terms of the strip integrals
   Given<OrbitalVelocity> orbital_velocity{OrbitalVelocity::area_mean};  ///< ORBITAL_VELOCITY
   std::vector<PointCard> points;                  ///< POINT cards, in deck order
   Given<std::array<double, 2>> course_keeping{{0.0, 0.0}};  ///< COURSE_KEEPING C_R [N m/rad], B_R [N m s/rad]
-  // ---- end ch.5-7 cards ----
-  // ---- ch.4 cards (viscous damping) ----
+  // ch.4 cards
   Given<RollDampingChoice> roll_damping{RollDampingChoice::ikeda};  ///< ROLL_DAMPING
   std::vector<BilgeKeelCard> bilge_keels;                          ///< BILGE_KEEL cards (pairs)
   std::vector<RollDecayCard> roll_decays;                          ///< ROLL_DECAY cards
@@ -134,19 +129,16 @@ struct Deck {
   Given<double> wave_amplitude{0.0};  ///< WAVE_AMPLITUDE: regular-wave amplitude for the roll iteration [m]; 0: none
   Given<std::vector<double>> resistance;  ///< RESISTANCE pairs V [m/s], R [N] (converted from kN)
   Given<double> form_factor{-1.0};        ///< RESISTANCE ITTC57 [k]: form factor; < 0: empirical
-  // ---- end ch.4 cards ----
-  // ---- ch.10-11 cards (spectra and statistics) ----
+  // ch.10-11 cards
   std::vector<SpectrumCard> spectra;           ///< SPECTRUM cards, in deck order
   Given<double> spreading_n{0.0};              ///< SPREADING: cos^n exponent; 0 = long-crested
   Given<std::array<double, 2>> swell_up{{0.375, 1.0}};  ///< SWELL_UP: C_static, C_dynamic [-]
   Given<double> slam_threshold{0.093};         ///< SLAM_THRESHOLD: v_cr / sqrt(g L_pp) [-]
   Given<bool> slam_speed_term{true};           ///< SLAM_VELOCITY SUBSTANTIAL (true, i omega_e s - V theta) | LOCAL
-  // ---- end ch.10-11 cards ----
-  // ---- ch.8 cards (structural loads) ----
+  // ch.8 cards
   std::vector<MassDistributionCard> mass_distribution;  ///< MASS_DISTRIBUTION cards, in deck order
   Given<std::vector<double>> cuts;                      ///< CUTS: x forward of the AP [m]
   Given<double> torsion_axis;                           ///< TORSION_AXIS: height above base [m]
-  // ---- end ch.8 cards ----
 };
 
 }  // namespace seastrip::deck

@@ -375,7 +375,7 @@ void on_output(const Card& card, ParseContext& c) {
   c.deck.output_parts = {words, card.keyword.loc, true};
 }
 
-// ---- ch.5-7 cards (motions engineer) ----
+// ch.5-7 cards
 void on_end_terms(const Card& card, ParseContext& c) {
   if (!expect_count(c, card, 1, "ON or OFF")) return;
   const std::string w = lower(card.values[0].text);
@@ -427,9 +427,8 @@ void on_course_keeping(const Card& card, ParseContext& c) {
   }
   c.deck.course_keeping = {v, card.values[0].loc, true};
 }
-// ---- end ch.5-7 cards ----
 
-// ---- ch.4 cards (viscous damping) ----
+// ch.4 cards
 void on_roll_damping(const Card& card, ParseContext& c) {
   if (!expect_count(c, card, 1, "IKEDA, DECAY or NONE")) return;
   const std::string w = lower(card.values[0].text);
@@ -559,9 +558,8 @@ void on_resistance(const Card& card, ParseContext& c) {
   }
   if (ok) c.deck.resistance = {v, card.values[0].loc, true};
 }
-// ---- end ch.4 cards ----
 
-// ---- ch.10-11 cards (spectra and statistics) ----
+// ch.10-11 cards
 bool spectrum_number(ParseContext& c, const Card& card, std::size_t i, std::string_view what, std::string_view unit,
                      double hi, double& v) {
   if (i >= card.values.size()) {
@@ -698,9 +696,8 @@ void on_slam_velocity(const Card& card, ParseContext& c) {
 void on_slam_threshold(const Card& card, ParseContext& c) {
   set_scalar(c, card, c.deck.slam_threshold, "slamming velocity coefficient v_cr/sqrt(g L_pp)", "-", 0.0, false, 1.0);
 }
-// ---- end ch.10-11 cards ----
 
-// ---- ch.8 cards (structural loads) ----
+// ch.8 cards
 void on_mass_distribution(const Card& card, ParseContext& c) {
   if (!expect_count(c, card, 6,
                     "x_aft [m], x_fore [m], mass [t], x_g [m] forward of the AP, z_g [m] above base, k_xx [m]"))
@@ -745,8 +742,7 @@ void on_cuts(const Card& card, ParseContext& c) {
 void on_torsion_axis(const Card& card, ParseContext& c) {
   set_scalar(c, card, c.deck.torsion_axis, "height of the torsion axis above the base line", "m", -inf, false, inf);
 }
-// ---- end ch.8 cards ----
-// ---- HULL_FILE (hull import, deck/hull_import.hpp) ----
+// HULL_FILE (hull import, deck/hull_import.hpp)
 void on_hull_file(const Card& card, ParseContext& c) {
   if (card.values.size() < 2 || card.values.size() > 3) {
     c.diag.error(card.keyword.loc,
@@ -792,7 +788,6 @@ void on_hull_file(const Card& card, ParseContext& c) {
   auto stations = import_hull(p.string(), text.str(), f == "xyz" ? HullFormat::xyz : HullFormat::pdstrip, z, c.diag);
   for (auto& st : stations) c.deck.stations.push_back(std::move(st));
 }
-// ---- end HULL_FILE ----
 
 // clang-format off
 constexpr std::array<KeywordSpec, 43> table{{

@@ -123,7 +123,7 @@ std::vector<OutputFile> render_outputs(const Results& results, const deck::Deck&
   files.push_back({"sections.csv", sections_csv(results)});
   files.push_back({"section_coefficients.csv", section_coefficients_csv(results)});
   files.push_back({"roll_damping.csv", roll_damping_csv(results)});  // ch.4
-  files.push_back({"coefficients.csv", coefficients_csv(results)});  // ch.5-7 (motions engineer)
+  files.push_back({"coefficients.csv", coefficients_csv(results)});  // ch.5-7
   files.push_back({"wave_loads.csv", wave_loads_csv(results)});
   files.push_back({"rao.csv", rao_csv(results)});
   if (!results.point_motions.points.empty()) {

@@ -58,7 +58,7 @@ std::string section_coefficients_csv(const Results& r);
 std::string ch04_part(const Results& r);         // ch.4 (viscous damping)
 std::string roll_damping_csv(const Results& r);  // ch.4
 
-// ch.5-7 (motions engineer)
+// ch.5-7
 std::string ch05_part(const Results& r);
 std::string ch06_part(const Results& r);
 std::string ch07_part(const Results& r);
