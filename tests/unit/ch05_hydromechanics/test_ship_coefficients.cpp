@@ -55,7 +55,8 @@ TEST_CASE("ch05: speed relations b35 - b53 = 2V a33 and b26 - b62 = -2V a22 (end
     const double sa = scale(c.ship, 2, 2) * e.omega_e;  // damping scale rho nabla omega_e
     CHECK(std::abs((e.B(i3, i5) - e.B(i5, i3)) - 2.0 * V * e.A(i3, i3)) <= 1e-10 * sa * c.ship.lpp);
     CHECK(std::abs((e.B(i2, i6) - e.B(i6, i2)) + 2.0 * V * e.A(i2, i2)) <= 1e-10 * sa * c.ship.lpp);
-    // Wigley ends are points (M' = 0), so the simplified forms of the theory table hold in the
+    // Wigley ends are points (M' = 0), so the simplified forms of the table of
+    // manual/theory/ch05_hydromechanic_loads.md §5.2 hold in the
     // continuous theory: b33 = int N33' (no speed term), b35 = -int N33' x + V a33, c55 speed part =
     // -V int N33' x - V^2 a33. Since session 3 int x^p M'_x uses the station derivative that ch.6 uses
     // (issue 16 item 4), not integration by parts, so they hold to its discretisation error: measured
@@ -148,8 +149,8 @@ TEST_CASE("ch05: interpolated 2-D coefficients agree with direct solves") {
   }
 }
 
-TEST_CASE("ch05: surge placeholder (Sargent-Kaplan added mass) integrates to alpha rho nabla") {
-  // Lamb's factor at L/B = 5 is 0.059 (theory ch03.1 check value).
+TEST_CASE("ch05: surge (Sargent-Kaplan added mass) integrates to alpha rho nabla") {
+  // Lamb's factor at L/B = 5 is 0.059 (manual/theory/ch03_potential_coefficients.md, check 11).
   CHECK(ch03::surge_added_mass_factor(5.0, 1.0) == doctest::Approx(0.0591).epsilon(0.01));
   const auto c = wigley_case("0");
   Diagnostics diag;
