@@ -21,7 +21,8 @@
 //  * Negative omega_e (following and quartering seas): the section coefficients are evaluated at
 //    |omega_e|; A, B, C are the real time-domain coefficients and do not depend on the sign; ch07
 //    keeps the signed omega_e in -omega_e^2 (m + A) + i omega_e B + C.
-//  * |omega_e| is floored at floor_factor * sqrt(g/L) (default 0.05, theory ch05 notes), because the
+//  * |omega_e| is floored at floor_factor * sqrt(g/L) (default 0.05; manual/theory/ch05_hydromechanic_loads.md,
+//    "Notes"), because the
 //    heave added mass grows like ln(omega_e) and surge/sway/yaw have no restoring; floored cases are
 //    reported (diagnostic warning) and flagged in the entry.
 //  * Restoring: exact hydrostatics, c33 = rho g A_w, c35 = c53 = -rho g A_w (x_F - x_G),

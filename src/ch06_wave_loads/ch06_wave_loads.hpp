@@ -27,7 +27,8 @@
 //    (radiation), ch.8 and ch.9 use for V M'_x, so that the large speed terms of radiation and
 //    diffraction cancel in long waves [R815 ch.5/ch.6; Korvin-Kroukovsky & Jacobs 1957]; end terms
 //    as in ch05 (Options::end_terms false adds the jumps of M' to zero, -[g M' zeta_dot*]_A^F).
-//  * Roll diffraction through the sway-roll coupling M42'^O (theory ch06.3); no rotational term.
+//  * Roll diffraction through the sway-roll coupling M42'^O
+//    (manual/theory/ch06_wave_loads.md §6.3); no rotational term.
 #pragma once
 
 #include <complex>
@@ -56,7 +57,8 @@ struct Options {
 };
 
 /// Froude-Krylov loads and equivalent orbital accelerations of one section, per unit wave
-/// amplitude, WITHOUT the factor E(x) = exp(-i k x_b cos mu) [theory ch06.1/6.2].
+/// amplitude, WITHOUT the factor E(x) = exp(-i k x_b cos mu) [manual/theory/ch06_wave_loads.md
+/// §6.1-6.2].
 struct SectionExcitation {
   std::complex<double> x_fk, y_fk, z_fk, k_fk_o;  ///< X_FK', Y_FK', Z_FK', K_FK' about O [N/m, N]
   std::complex<double> acc_x, acc_y, acc_z;        ///< equivalent orbital accelerations [m/s^2]
@@ -100,7 +102,7 @@ WaveLoads wave_loads(const ch02::Ship& ship, const std::vector<ch03::LewisForm>&
 /// Per section (ch.8, sectional.cpp): X_w', Y_w', Z_w', K_w,O' [N/m, N], zeta_dot*_y, zeta_dot*_z [m/s].
 std::vector<Vector6cd> sectional_wave_loads(const ch02::Ship& ship, const std::vector<ch03::LewisForm>& forms, double depth, const ch05::EncounterCoefficients& co, double speed, double heading_rad, double omega, const Options& options);
 /// The same from the speed-independent part, which wave_loads() computes once for all speeds:
-/// exc and E(x) = e^{-i k x_b cos mu} per section, x = x_b [m] [theory ch06.3]:
+/// exc and E(x) = e^{-i k x_b cos mu} per section, x = x_b [m] [manual/theory/ch06_wave_loads.md §6.3]:
 ///   F_w' = F_FK' E + M' zeta_ddot* + (N' - V M'_x) zeta_dot*,  zeta_dot* = zeta_ddot*/(i omega).
 std::vector<Vector6cd> sectional_loads(const std::vector<SectionExcitation>& exc, const std::vector<std::complex<double>>& E,
                                        const ch05::EncounterCoefficients& co, const std::vector<double>& x, double speed,

@@ -1,6 +1,6 @@
 // ch06_wave_loads/sectional.cpp — the sectional wave loads of one speed, heading and frequency,
 // before the strip integration: used by wave_loads() (which integrates them) and by ch.8 for the
-// loads along the length [theory ch06.3].
+// loads along the length [manual/theory/ch06_wave_loads.md §6.3].
 #include <cmath>
 
 #include "ch06_wave_loads/ch06_wave_loads.hpp"

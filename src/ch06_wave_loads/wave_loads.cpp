@@ -1,5 +1,6 @@
 // ch06_wave_loads/wave_loads.cpp — Froude-Krylov and diffraction loads by the relative-motion
-// concept [R815 ch.6; theory ch06.1-6.3]. Local names follow the report: X_FK', Y_FK', Z_FK',
+// concept [R815 ch.6; manual/theory/ch06_wave_loads.md §6.1-6.3]. Local names follow the report:
+// X_FK', Y_FK', Z_FK',
 // K_FK' (about O), zeta_ddot* (equivalent orbital acceleration), E(x) = exp(-i k x_b cos mu).
 #include <cmath>
 #include <map>
@@ -51,7 +52,8 @@ namespace {
 
 using ContourNode = ch02::ContourNode;  // z: height above the still waterline here
 
-/// The Froude-Krylov integrals and the orbital accelerations on a contour [theory ch06.1/6.2].
+/// The Froude-Krylov integrals and the orbital accelerations on a contour
+/// [manual/theory/ch06_wave_loads.md §6.1-6.2].
 SectionExcitation excitation_on(const std::vector<ContourNode>& nodes, double breadth, double k, double omega,
                                 double heading_rad, double depth, double rho, double g, const Options& options) {
   SectionExcitation out{};
@@ -82,7 +84,8 @@ SectionExcitation excitation_on(const std::vector<ContourNode>& nodes, double br
   out.z_fk = 2.0 * rg * I_Z;         // Z_FK' = 2 rho g int F_p cos(k y_b sin mu) dy_b
   out.k_fk_o = -2.0 * I * rg * I_K;  // K_FK,O' = -2 i rho g int F_p sin(..)(y_b dy_b + z dz)
   if (area <= 0.0) return point_limit(k, heading_rad, depth, g);
-  // Equivalent orbital accelerations [theory ch06.2]: area means of the undisturbed motion.
+  // Equivalent orbital accelerations [manual/theory/ch06_wave_loads.md §6.2]: area means of the
+  // undisturbed motion.
   out.acc_x = out.x_fk / (rho * area);
   out.acc_y = out.y_fk / (rho * area);
   if (options.orbital == OrbitalVelocity::area_mean) {
@@ -117,7 +120,8 @@ SectionExcitation section_excitation(const ch02::Section& section, double draugh
                                      double heading_rad, double depth, double rho, double g, const Options& options) {
   // The wet contour of the offsets on the curve ch.2 integrates A_s, its centroid and hence the
   // restoring on (ch02::contour_rule), 6 Gauss points per piece: the area and its moments exactly as
-  // ch.2, and the integrands e^{kz}, sin(k y sin mu) well resolved [theory ch06.1].
+  // ch.2, and the integrands e^{kz}, sin(k y sin mu) well resolved
+  // [manual/theory/ch06_wave_loads.md §6.1].
   if (section.wet_contour.size() < 2 || section.breadth <= 0.0 || section.area <= 0.0)
     return point_limit(k, heading_rad, depth, g);
   std::vector<ContourNode> nodes = ch02::contour_rule(section.wet_contour, 6);
@@ -169,7 +173,8 @@ WaveLoads wave_loads(const ch02::Ship& ship, const std::vector<ch03::LewisForm>&
       for (std::size_t s = 0; s < ns; ++s) {
         const double V = out.speeds_ms[s];
         const auto& co = coefficients.at(s, h, j);
-        // Sectional loads [theory ch06.3]: F_w' = F_FK' + M' zeta_ddot* + (N' - V M'_x) zeta_dot*.
+        // Sectional loads [manual/theory/ch06_wave_loads.md §6.3]:
+        // F_w' = F_FK' + M' zeta_ddot* + (N' - V M'_x) zeta_dot*.
         const std::vector<Vector6cd> sec = sectional_loads(exc, E, co, x, V, omega);
         Vector6cd F = Vector6cd::Zero();
         std::vector<cd> vy(n), vz(n);  // zeta_dot*_y, zeta_dot*_z

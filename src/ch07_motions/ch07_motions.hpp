@@ -26,7 +26,8 @@
 //    depends on the roll amplitude: with a wave amplitude (WAVE_AMPLITUDE) it is iterated at every
 //    speed, heading and frequency until the amplitude it was linearised at equals the computed roll
 //    amplitude (equivalent linearisation); otherwise it is evaluated at ROLL_AMPLITUDE.
-//  * Felt accelerations include the gravity component of the tilted ship axes (theory ch07.2):
+//  * Felt accelerations include the gravity component of the tilted ship axes
+//    (manual/theory/ch07_motions.md §7.2):
 //    a_x = -omega_e^2 x_P - g theta, a_y = -omega_e^2 y_P + g phi.
 //  * Course keeping (deck COURSE_KEEPING, off by default; not in report 815): a proportional-
 //    derivative autopilot acting through a rudder yaw moment N_R = -(C_R psi + B_R psi_dot) adds
@@ -194,7 +195,7 @@ struct PointOfInterest {
 
 /// Local motions at one point, per unit wave amplitude [flat index of the Rao].
 struct PointResponse {
-  Vector3cd displacement;       ///< x_P, y_P, z_P [m/m] (theory ch07.2)
+  Vector3cd displacement;       ///< x_P, y_P, z_P [m/m] (manual/theory/ch07_motions.md §7.2)
   Vector3cd acceleration;       ///< kinematic -omega_e^2 (x_P, y_P, z_P) [m/s^2/m]
   Vector3cd felt_acceleration;  ///< with the gravity component: x - g theta, y + g phi, z [m/s^2/m]
   std::complex<double> relative_motion;  ///< s_P = zeta(x_P, y_P) - z_P, water up = + [m/m] (ch07.3)

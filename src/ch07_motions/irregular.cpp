@@ -1,6 +1,7 @@
 // ch07_motions/irregular.cpp — the motions of one speed and heading with the viscous roll damping
 // linearised at a GIVEN roll amplitude, for the statistical linearisation in irregular seas that
-// ch.11 drives [R815 ch.4.2 (equivalent linearisation), ch.7.1; theory ch04 4.2.4, ch11].
+// ch.11 drives [R815 ch.4.2 (equivalent linearisation), ch.7.1;
+// manual/theory/ch04_viscous_damping.md §4.2.4, manual/theory/ch11_statistics.md].
 //
 // The equations, the omega_e floor, the course keeping and the viscous surge terms are exactly those of motions(); only
 // the roll amplitude phi_a at which ch04::viscous_roll_damping() is evaluated differs: it is the

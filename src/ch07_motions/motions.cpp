@@ -1,5 +1,6 @@
 // ch07_motions/motions.cpp — equations of motion, transfer functions, local and relative motions
-// [R815 ch.7; ch.2.5 equations; theory ch07]. Local names: omega_e, s (motions), F (wave loads),
+// [R815 ch.7; ch.2.5 equations; manual/theory/ch07_motions.md]. Local names: omega_e, s (motions),
+// F (wave loads),
 // K = -omega_e^2 (m + a) + i omega_e b + c (called the coefficient matrix of ch.2.5).
 #include <algorithm>
 #include <cmath>
@@ -213,7 +214,8 @@ PointMotions point_motions(const ch02::Ship& ship, const Rao& rao, const std::ve
           PointResponse r;
           r.displacement = local_displacement(m, xb, yb, zb);
           r.acceleration = (-we * we) * r.displacement;
-          // Specific force in ship axes, gravity (g theta, -g phi, -g) in the tilted axes [theory ch07.2].
+          // Specific force in ship axes, gravity (g theta, -g phi, -g) in the tilted axes
+          // [manual/theory/ch07_motions.md §7.2].
           r.felt_acceleration = r.acceleration;
           r.felt_acceleration(0) -= g * m(idx(Dof::pitch));
           r.felt_acceleration(1) += g * m(idx(Dof::roll));

@@ -29,7 +29,8 @@
 // Assumptions and divergences:
 //  * The longitudinal loads (surge hydromechanic x lever as in ch.5 a51/b51, wave X_w' at the
 //    section centroid, weight/buoyancy components, surge inertia) ARE included in the vertical
-//    bending moment about the height of G: the theory file (8.3) calls them second order, but
+//    bending moment about the height of G: Fukuda's approach (§8.3 of
+//    manual/theory/ch08_structural_loads.md) calls them second order, but
 //    without them the moment does not close at the bow (c55 contains rho g nabla (KB - KG), a51).
 //    The hydrostatic pressure on the cut face is counted with the slice (tilted slice buoyancy).
 //  * The inertia of each slice comes from the mass distribution; the part of I_xx, I_yy, I_zz of

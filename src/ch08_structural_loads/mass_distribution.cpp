@@ -1,7 +1,8 @@
 // ch08_structural_loads/mass_distribution.cpp — the mass distribution m'(x), z_g'(x), i_xx'(x),
 // its check against the loading, and the still-water loads [R815 ch.8 input, 8.1].
 // Local names: m' (mass per metre), z_g' (its centre height, here above the still-water line),
-// z_G (G above the still-water line), x = x_b (forward of G), as in the theory file ch08.
+// z_G (G above the still-water line), x = x_b (forward of G), as in
+// manual/theory/ch08_structural_loads.md.
 #include <cmath>
 #include <limits>
 

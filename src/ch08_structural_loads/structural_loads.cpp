@@ -21,7 +21,8 @@ namespace {
 constexpr cd I{0.0, 1.0};
 constexpr double inf = std::numeric_limits<double>::infinity();
 
-/// A speed term V A_x(x) G(x), G = g0 + g1 x, integrated by parts as in ch.5 [theory ch05 "End terms"].
+/// A speed term V A_x(x) G(x), G = g0 + g1 x, integrated by parts as in ch.5
+/// [manual/theory/ch05_hydromechanic_loads.md, "End terms"].
 struct SpeedTerm {
   const std::vector<double>* A;
   double factor;
@@ -54,7 +55,8 @@ StructuralLoads structural_loads(const ch02::Ship& ship, const ch02::Conditions&
   const double zG = ship.loading.kg - T;  // called z_G in [R815 ch.5]
   const double rg = ship.rho * ship.g, grav = ship.g;
   out.torsion_axis = options.torsion_axis_given ? options.torsion_axis : T;
-  const double zt = out.torsion_axis - T;  // torsion axis above the still-water line, z_ref in theory ch08.4
+  const double zt = out.torsion_axis - T;  // torsion axis above the still-water line, z_ref in
+                                           // manual/theory/ch08_structural_loads.md §8.4
   out.force_scale = rg * ship.hydrostatics.volume;
   out.moment_scale = out.force_scale * ship.lpp;
   out.mass = mass_distribution(ship, options.mass, diag);
@@ -177,7 +179,8 @@ StructuralLoads structural_loads(const ch02::Ship& ship, const ch02::Conditions&
         A42[i] = sv.m42;
         A44[i] = sv.m44;
         const double xi = x[i];
-        // 8.3 vertical [theory ch05.2]: Z_h' = -M33'(z'' - x theta'' + 2V theta') - (N33' - V M33'_x) w
+        // 8.3 vertical [manual/theory/ch05_hydromechanic_loads.md §5.2]:
+        // Z_h' = -M33'(z'' - x theta'' + 2V theta') - (N33' - V M33'_x) w
         //   - 2 rho g y_w (z - x theta), w = z' - x theta' + V theta; the V M33'_x w part is a SpeedTerm.
         const cd zrel = sz - xi * theta;
         qz[i] = om2 * sv.m33 * zrel - 2.0 * V * I * om * sv.m33 * theta - sv.n33 * (I * om * zrel + V * theta) -
@@ -186,7 +189,8 @@ StructuralLoads structural_loads(const ch02::Ship& ship, const ch02::Conditions&
         // wave X_w', tilted slice buoyancy -rho g A_s theta.
         my[i] = zb[i] * ((om2 * sv.m11 - I * om * sv.n11) * sx + wave[i](0)) - rg * A[i] * zb[i] * theta +
                 girth[i] * visc_pitch;
-        // 8.2 lateral [theory ch05 sway/roll]: Y_h' = -A22 beta - A24 phi'' - B22 v - B24 phi' (+ V A_x terms),
+        // 8.2 lateral [manual/theory/ch05_hydromechanic_loads.md §5.3]:
+        // Y_h' = -A22 beta - A24 phi'' - B22 v - B24 phi' (+ V A_x terms),
         // beta = y'' + x psi'' - 2V psi' + z_G phi'', v = y' + x psi' - V psi + z_G phi'.
         const cd beta = -om2 * (sy + xi * psi + zG * phi) - 2.0 * V * I * om * psi;
         const cd v = I * om * (sy + xi * psi + zG * phi) - V * psi;
@@ -261,7 +265,8 @@ StructuralLoads structural_loads(const ch02::Ship& ship, const ch02::Conditions&
           }
         }
         // Inertia (minus mass x acceleration of the slice's centre of gravity), weight components
-        // in ship axes, and the local rotary inertia [theory ch08.2-8.4].
+        // in ship axes, and the local rotary inertia [manual/theory/ch08_structural_loads.md
+        // §8.2-8.4].
         const double upto = total ? inf : t;
         using detail::mass_integral;
         Fz += mass_integral(md, upto, [&](double xx, double mm, const MassSegment&) {

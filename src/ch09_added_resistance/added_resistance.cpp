@@ -1,6 +1,7 @@
 // ch09_added_resistance/added_resistance.cpp — mean added resistance in regular waves by the
 // radiated energy method (Gerritsma & Beukelman 1972; oblique extension of Journee, SEAWAY) and the
-// integrated pressure method (Boese 1970) [R815 ch.9; theory ch09.1-9.2].
+// integrated pressure method (Boese 1970) [R815 ch.9;
+// manual/theory/ch09_added_resistance.md §9.1-9.2].
 // Local names follow the report: b_zz', b_yy' (sectional damping with the speed term), V_z, V_y
 // (velocities of the water relative to the section), s (vertical relative motion at the waterline),
 // y_w (waterline half-breadth), zeta_dot* (equivalent orbital velocity of ch06).
@@ -90,7 +91,8 @@ AddedResistance added_resistance(const ch02::Ship& ship, const std::vector<ch03:
   out.short_wave_ratio = options.short_wave_ratio;
   out.lateral = options.lateral;
   const double rho = ship.rho, g = ship.g;
-  out.scale = rho * g * ship.breadth * ship.breadth / ship.lpp;  // rho g B^2/L [theory ch09, check 5]
+  // rho g B^2/L [manual/theory/ch09_added_resistance.md, check 5]
+  out.scale = rho * g * ship.breadth * ship.breadth / ship.lpp;
   const std::size_t ns = out.n_speeds(), nh = out.n_headings(), nw = out.n_frequencies();
   const std::size_t n = ship.n_sections();
   out.entries.assign(ns * nh * nw, Entry{});
@@ -107,7 +109,8 @@ AddedResistance added_resistance(const ch02::Ship& ship, const std::vector<ch03:
   const std::vector<double> wt = ch05::length_weights(x);
   const std::vector<double> yw_x = ch05::length_derivative(x, yw);  // dy_w/dx_b
 
-  // Speed-independent: equivalent orbital velocities zeta_dot* = zeta_ddot*/(i omega) [theory ch06.2].
+  // Speed-independent: equivalent orbital velocities zeta_dot* = zeta_ddot*/(i omega)
+  // [manual/theory/ch06_wave_loads.md §6.2].
   const OrbitalVelocities own =
       options.orbital != nullptr ? OrbitalVelocities{} : orbital_velocities(ship, forms, conditions, loads, options, options.only);
   const OrbitalVelocities& ov = options.orbital != nullptr ? *options.orbital : own;
@@ -167,13 +170,15 @@ AddedResistance added_resistance(const ch02::Ship& ship, const std::vector<ch03:
           // Displacement of the section's waterline point (x_b, 0, -z_G) [ch02.1]: z - x theta, y + x psi + z_G phi.
           const cd dz = z - x[i] * th;
           const cd dy = y + x[i] * ps + zG * ph;
-          // V = (D/Dt)(displacement) - zeta_dot*, D/Dt = i omega_e - V d/dx_b [R815 ch.2.6; theory 9.1]
+          // V = (D/Dt)(displacement) - zeta_dot*, D/Dt = i omega_e - V d/dx_b [R815 ch.2.6;
+          // manual/theory/ch09_added_resistance.md §9.1]
           const cd Vz = I * we * dz + V * th - vz_star[i];
           const cd Vy = I * we * dy - V * ps - vy_star[i];
           qz[i] = std::norm(Vz);
           qy[i] = std::norm(Vy);
           const double bzz = sv.n33 - V * m33x[i];  // b_zz' = N33' - V dM33'/dx_b [Gerritsma & Beukelman 1972]
-          const double byy = sv.n22 - V * m22x[i];  // b_yy' = N22' - V dM22'/dx_b [Journee, SEAWAY; theory 9.1 R]
+          const double byy = sv.n22 - V * m22x[i];  // b_yy' = N22' - V dM22'/dx_b [Journee, SEAWAY;
+                                                    // manual/theory/ch09_added_resistance.md §9.1]
           sum_z += wt[i] * bzz * qz[i];
           sum_y += wt[i] * byy * qy[i];
         }
@@ -203,10 +208,12 @@ AddedResistance added_resistance(const ch02::Ship& ship, const std::vector<ch03:
         for (std::size_t i = 0; i < n; ++i) wl += wt[i] * s2[i] * yw_x[i];
         if (closed) wl -= s2[n - 1] * yw[n - 1] - s2[0] * yw[0];  // jumps of y_w to 0 behind the ends
         // Mean hydrostatic force on the strip between still and instantaneous waterline, 2 sides x (1/4) rho g s_a^2,
-        // projected on -x by the waterline slope [Boese 1970; R815 ch.9; theory 9.2]
+        // projected on -x by the waterline slope [Boese 1970; R815 ch.9;
+        // manual/theory/ch09_added_resistance.md §9.2]
         e.pressure_waterline = -0.5 * rho * g * wl;
         // Longitudinal component of the vertical hull force m z_ddot tilted by the pitch theta:
-        // -<theta m z_ddot> = (1/2) rho nabla w_e^2 z_a theta_a cos(eps_z - eps_theta) [Boese 1970; theory 9.2 R]
+        // -<theta m z_ddot> = (1/2) rho nabla w_e^2 z_a theta_a cos(eps_z - eps_theta)
+        // [Boese 1970; manual/theory/ch09_added_resistance.md §9.2]
         e.pressure_pitch = 0.5 * displacement * we * we * std::real(z * std::conj(th));
 
         if (!std::isfinite(e.radiated_energy()) || !std::isfinite(e.integrated_pressure())) {

@@ -1,10 +1,11 @@
 // ch09_added_resistance/ch09_added_resistance.hpp — Report 815 ch.9: the mean added resistance of
 // the ship in regular waves, by two methods, as transfer functions R_aw/zeta_a^2.
 //
-// Report chapter: 9 (theory file ch09: 9.1 radiated energy, 9.2 integrated pressure; 9.3, the mean
-// in irregular waves, belongs to ch.11).
+// Report chapter: 9 (manual/theory/ch09_added_resistance.md: 9.1 radiated energy, 9.2 integrated
+// pressure; 9.3, the mean in irregular waves, belongs to ch.11).
 //  * Radiated energy method, Gerritsma & Beukelman (1972), with Journee's extension to oblique
-//    waves and lateral motions (SEAWAY practice, theory [R]):
+//    waves and lateral motions (SEAWAY practice; a choice,
+//    manual/theory/ch09_added_resistance.md §9.1):
 //      R_aw = -(k cos mu / (2 omega_e)) int_L [ b_zz' V_za^2 + b_yy' V_ya^2 ] dx_b,
 //      b_zz' = N33' - V dM33'/dx_b,  b_yy' = N22' - V dM22'/dx_b,
 //      V_z = iw_e(z - x theta) + V theta - zeta_dot*_z,  V_y = iw_e(y + x psi + z_G phi) - V psi - zeta_dot*_y.
@@ -26,7 +27,8 @@
 //    terms (quadratic through neighbouring stations). A transom is "dry" (no jump of M' or y_w to zero behind it,
 //    consistent with ch05's end terms) for V > 0 with END_TERMS on; at V = 0 or with END_TERMS off
 //    the jump is included, i.e. the waterline is closed (transom face term +(rho g/2)[s_a^2 y_w]_A^F).
-//  * b_zz' and b_yy' are kept as they are where they are negative (method definition, theory 9.1).
+//  * b_zz' and b_yy' are kept as they are where they are negative (method definition,
+//    manual/theory/ch09_added_resistance.md §9.1).
 //  * Near omega_e = 0 (following seas) the factor 1/omega_e of the radiated energy method uses
 //    sign(omega_e) max(|omega_e|, floor), the ch05 floor; such entries are flagged.
 //  * Following and stern-quartering seas at speed (cos mu > 0): the radiated energy method lets the
@@ -55,8 +57,8 @@
 namespace seastrip::ch09 {
 
 enum class Method {
-  radiated_energy,      ///< Gerritsma & Beukelman (1972) [R815 ch.9; theory 9.1]
-  integrated_pressure,  ///< Boese (1970) [R815 ch.9; theory 9.2]
+  radiated_energy,      ///< Gerritsma & Beukelman (1972) [R815 ch.9; manual/theory/ch09_added_resistance.md §9.1]
+  integrated_pressure,  ///< Boese (1970) [R815 ch.9; manual/theory/ch09_added_resistance.md §9.2]
 };
 inline constexpr std::array<Method, 2> all_methods{Method::radiated_energy, Method::integrated_pressure};
 /// "radiated_energy" / "integrated_pressure" (the CSV spelling).
@@ -86,8 +88,8 @@ struct Options {
 
 /// The speed-independent part of ch.9: the equivalent orbital velocities zeta_dot* = zeta_ddot*/(i omega)
 /// of ch.6's relative-motion excitation, with E(x) = e^{-i k x_b cos mu}, of every heading, wave
-/// frequency and section [theory ch06.2].  The same for every speed and every set of motions, so a
-/// caller that runs ch.9 many times (ch.11, per sea state) computes it once.
+/// frequency and section [manual/theory/ch06_wave_loads.md §6.2]. The same for every speed and every set of
+/// motions, so a caller that runs ch.9 many times (ch.11, per sea state) computes it once.
 struct OrbitalVelocities {
   std::size_t n_headings = 0, n_frequencies = 0, n_sections = 0;
   std::vector<std::complex<double>> vz, vy;  ///< zeta_dot*_z, zeta_dot*_y [(h n_w + w) n_s + i] [m/s per m]

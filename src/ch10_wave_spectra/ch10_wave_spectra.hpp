@@ -14,8 +14,8 @@
 // analytically for m0, m1, m2 (m4 of an omega^-5 spectrum diverges: it is printed for the
 // truncated range). Relative error of m0 < 1e-7 (tests check 1e-5).
 // Validity: deep or finite water alike (the spectra are functions of the wave frequency only).
-// Divergences from the report (constants not recovered, theory file [R]):
-//  * Neumann and Bretschneider use the exact normalisations derived in the theory file.
+// Divergences from the report (constants not recovered; manual/theory/ch10_wave_spectra.md):
+//  * Neumann and Bretschneider use the exact normalisations derived there.
 //  * JONSWAP is normalised numerically (alpha chosen so that m0 = H_1/3^2/16 for any gamma)
 //    with omega_p = 2 pi/T_p exactly, instead of the printed 320/1950 constants (which give
 //    4 sqrt(m0) = 1.0004 H_1/3). The DNV/Goda approximation A_gamma = 1 - 0.287 ln gamma is

@@ -39,8 +39,8 @@ double jonswap_peak_exponent(double omega, double omega_p) {
 /// The shape (without the table case) with the form's constants A (scale) and B (shape_b).
 double parametric_density(const WaveSpectrum& w, double omega) {
   if (omega <= 0.0) return 0.0;
-  const double A = w.scale;    // called A in [theory ch10]
-  const double B = w.shape_b;  // called B in [theory ch10]
+  const double A = w.scale;    // called A in [manual/theory/ch10_wave_spectra.md, "Definitions"]
+  const double B = w.shape_b;  // called B there
   switch (w.spec.kind) {
     case SpectrumKind::neumann: {
       const double om2 = omega * omega;
@@ -58,7 +58,7 @@ double parametric_density(const WaveSpectrum& w, double omega) {
       const double om4 = omega * omega * omega * omega;
       const double e = B / om4;
       if (e > 700.0) return 0.0;
-      const double gamma = w.spec.gamma;  // called gamma in [theory ch10.3]
+      const double gamma = w.spec.gamma;  // called gamma in [manual/theory/ch10_wave_spectra.md §10.3]
       return A / (om4 * omega) * std::exp(-e) *
              std::pow(gamma, jonswap_peak_exponent(omega, w.omega_p_formula));  // [10.3]
     }
@@ -214,7 +214,7 @@ WaveSpectrum wave_spectrum(const SeaStateSpec& spec, const std::vector<double>& 
       if (spec.period_kind != PeriodKind::tp) fail(spec, "JONSWAP is defined by its peak period T_p");
       if (!(spec.gamma >= 1.0) || spec.gamma > 20.0)
         fail(spec, fmt::format("JONSWAP gamma must be between 1 and 20; found {}", spec.gamma));
-      const double wp = two_pi / T;  // called omega_p in [theory ch10.3]
+      const double wp = two_pi / T;  // called omega_p in [manual/theory/ch10_wave_spectra.md §10.3]
       w.omega_p_formula = wp;
       w.shape_b = 1.25 * wp * wp * wp * wp;
       if (spec.normalisation == JonswapNormalisation::dnv) {

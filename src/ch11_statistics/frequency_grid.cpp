@@ -1,6 +1,7 @@
 // ch11_statistics/frequency_grid.cpp — the program's own wave-frequency grid of one speed and
 // heading for the irregular-sea statistics (issue 17) [R815 ch.2.2 (encounter frequency), ch.7.1
-// (equations of motion), ch.11.1 (response spectra); theory ch11.1; manual/ch11_statistics.md].
+// (equations of motion), ch.11.1 (response spectra);
+// manual/theory/ch11_statistics.md §11.1; manual/ch11_statistics.md].
 //
 // The deck's frequencies are those of the printed RAO tables; a lightly damped resonance (roll,
 // damping ratio zeta of a few per cent, half-power half-width zeta omega_n) is narrower than a usual

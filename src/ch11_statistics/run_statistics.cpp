@@ -2,7 +2,8 @@
 // their velocities and accelerations, of the local motions, felt accelerations and relative motion
 // at the POINTs, of the structural loads at the cuts, the mean added resistance of both ch.9
 // methods, green water / slamming, and the roll damping linearised per sea state [R815 ch.4.2,
-// ch.11; theory ch04 4.2.4, ch11.1-11.8; manual/ch11_statistics.md].
+// ch.11; manual/theory/ch04_viscous_damping.md §4.2.4,
+// manual/theory/ch11_statistics.md §11.1-11.8; manual/ch11_statistics.md].
 //
 // Irregular-sea roll linearisation (choice, see the manual): the amplitude phi_a at which the
 // amplitude-dependent viscous roll damping of ch.4 is evaluated (at every omega_e, as for a
@@ -162,7 +163,8 @@ std::vector<TransferFunction> point_transfer_functions(const ch07::Rao& rao, con
       TransferFunction rel = empty_transfer_function(rao, s, pn + ".relative_motion", "m/m", omega_e_floor);
       fill(rel, rao, s, [&](std::size_t f) { return resp[f].relative_motion; });
       out.push_back(rel);
-      // Relative vertical velocity [theory ch11.6; manual ch.11 "Slamming"]: SUBSTANTIAL is the rate
+      // Relative vertical velocity [manual/theory/ch11_statistics.md §11.6; manual ch.11 "Slamming"]:
+      // SUBSTANTIAL is the rate
       // of s_P = zeta - z + x_b theta - y_b phi following the water that passes the hull at -V,
       // D/Dt = d/dt - V d/dx_b, i.e. i omega_e s_P - V theta (Journee & Adegeest 2003); LOCAL is
       // i omega_e s_P (Ochi 1964). With the signed omega_e (same convention as "_velocity").
@@ -648,7 +650,7 @@ Statistics run_statistics(const RunInputs& in, const std::vector<ch10::WaveSpect
     std::move(p.roll.begin(), p.roll.end(), std::back_inserter(out.roll));
     std::move(p.spectra.begin(), p.spectra.end(), std::back_inserter(out.spectra));
   }
-  // events(): sea state, site, speed, heading (the order of events.csv before the run table).
+  // Events in the order sea state, site, speed, heading (the order of events.csv).
   auto rank = [&](const EventEntry& e) {
     std::size_t site = 0, speed = 0;
     while (site < in.sites.size() && in.sites[site].name != e.point) ++site;

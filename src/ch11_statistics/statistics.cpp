@@ -1,6 +1,7 @@
 // ch11_statistics/statistics.cpp — response spectra integrated over the wave frequency,
 // folding into the encounter domain, Rayleigh statistics, green water, slamming and the mean
-// added resistance [R815 ch.11; theory ch11; manual/ch11_statistics.md].
+// added resistance [R815 ch.11; manual/theory/ch11_statistics.md;
+// manual/ch11_statistics.md].
 #include <algorithm>
 #include <cmath>
 
@@ -404,7 +405,7 @@ double entrance_length(std::span<const double> x, std::span<const double> breadt
 }
 
 EventStatistics green_water(const ResponseMoments& s, double freeboard, double static_swell, double dynamic_factor) {
-  const double c2 = dynamic_factor * dynamic_factor;  // m0_s* = C_sw^2 m0_s [theory ch11.5]
+  const double c2 = dynamic_factor * dynamic_factor;  // m0_s* = C_sw^2 m0_s [manual/theory/ch11_statistics.md §11.5]
   const double f_e = freeboard - static_swell;        // effective freeboard
   EventStatistics e;
   e.probability = exceedance_probability(f_e, c2 * s.m0);

@@ -1,5 +1,6 @@
 // tests/unit/ch03_potential_2d/test_multipole.cpp — the 2-D Ursell–Tasai multipole solver
-// (R815 ch.3.2-3.4) against identities, limits, the theory notes' check values and published
+// (R815 ch.3.2-3.4) against identities, limits, the check values of
+// manual/theory/ch03_potential_coefficients.md and published
 // semicircle data.  Tolerances are stated in the scale of each problem, with the reason.
 #include <doctest/doctest.h>
 
@@ -115,7 +116,7 @@ TEST_CASE("ch03: energy balance and fit residual, sway heave roll") {
 }
 
 TEST_CASE("ch03: sway-roll reciprocity M24' = M42', N24' = N42'") {
-  // Zero-speed symmetry of the radiation problem (theory notes: verified to 5 digits).  Both are
+  // Zero-speed symmetry of the radiation problem (theory note check 4: to 5 digits).  Both are
   // computed from different problems (sway potential with the roll weight, roll potential with
   // the sway weight), so their agreement measures the fit; achieved ~1e-7 relative.  Required:
   // 1e-5 relative to rho B^3 |M42'|-scale (= 5 digits).
@@ -293,7 +294,7 @@ TEST_CASE("ch03: limits of high and low frequency") {
 }
 
 TEST_CASE("ch03: convergence with the number of multipoles") {
-  // N = 10 and 20 agree to >= 4 digits for xi_b <= 2 (theory notes, Check 10): relative
+  // N = 10 and 20 agree to >= 4 digits for xi_b <= 2 (theory note check 10): relative
   // difference <= 1e-4 of each coefficient, or 1e-6 of the mode scale rho B^k where the
   // coefficient itself passes through zero (sway added mass changes sign for some forms).
   for (const auto& pair_ : {std::pair{1.0, 0.7}, std::pair{0.6, 0.8}, std::pair{1.6, 0.95},

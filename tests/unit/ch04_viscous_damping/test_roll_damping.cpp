@@ -122,7 +122,7 @@ TEST_CASE("ch04: friction grows with amplitude only through Kato's turbulent ter
 
 TEST_CASE("ch04: eddy making of a semicircle, r_max and the functions f1..f3") {
   // Semicircle of radius 1 about its waterline point: a1 = a3 = 0, M = 1, d = 1, B = 2, sigma = pi/4,
-  // H0 = 1, R_b = 1 (= d), OG = 0. r_max = 1 at psi = 0 (theory check 5); A = B = 0, H = 1;
+  // H0 = 1, R_b = 1 (= d), OG = 0. r_max = 1 at psi = 0 (manual/theory/ch04_viscous_damping.md, check 5); A = B = 0, H = 1;
   // H0' = 1, sigma' = pi/4; f3 = 1 + 4 exp(-1.65e5 * 0.2146^2) = 1;
   // gamma = sqrt(pi) * 1 * 1/(2 * 1 * sqrt(pi/4)) = 1 exactly;
   // C_P(1) = (0.87/e - 4 e^-0.187 + 3)/2 = (0.320057 - 3.317683 + 3)/2 = 0.0011401;
@@ -142,7 +142,7 @@ TEST_CASE("ch04: eddy making of a semicircle, r_max and the functions f1..f3") {
   CHECK(mb.r_max > 1.0);
   CHECK(mb.psi > 0.3);
   CHECK(mb.psi < 1.3);
-  // fine sections: f1 ~ 0, f3 ~ 1 (theory check 7) show as C_R independent of R_b
+  // fine sections: f1 ~ 0, f3 ~ 1 (theory note check 7) show as C_R independent of R_b
   // (sigma = 0.5: f1 = (1 + tanh(-4))/2 = 3.4e-4)
   const ch03::LewisForm fine = ch03::lewis_form(1.0, 1.0, 0.5);
   ch04::EddySection e1{1.0, 1.0, 0.5, fine.a1, fine.a3, fine.scale, 0.1};
@@ -169,7 +169,7 @@ TEST_CASE("ch04: hull lift, hand case and the sign of the 0.045") {
   const Fluid fl{1025.0, 9.81, 1.19e-6};
   CHECK(ch04::lift_slope(100.0, 15.0, 5.0, 0.98) == doctest::Approx(0.485159).epsilon(1e-6));
   CHECK(ch04::lift_damping(fl, 5.0, 100.0, 15.0, 5.0, 0.98, 1.0) == doctest::Approx(1.460784e6).epsilon(1e-6));
-  // B_L = 0 at V = 0 and proportional to V (theory check 6)
+  // B_L = 0 at V = 0 and proportional to V (theory note check 6)
   CHECK(ch04::lift_damping(fl, 0.0, 100.0, 15.0, 5.0, 0.98, 1.0) == 0.0);
   CHECK(ch04::lift_damping(fl, 10.0, 100.0, 15.0, 5.0, 0.98, 1.0) ==
         doctest::Approx(2.0 * ch04::lift_damping(fl, 5.0, 100.0, 15.0, 5.0, 0.98, 1.0)));
@@ -263,7 +263,7 @@ TEST_CASE("ch04: Ikeda's trends on the Series 60 hull") {
   const double bw = ch04::roll_potential(c.hull, w0).b44;
   auto at = [&](double v, double amp_deg) { return ch04::ikeda_roll_damping(c.hull, v, w0, deg_to_rad(amp_deg), bw); };
   const auto a5 = at(0.0, 5.0), a10 = at(0.0, 10.0), a20 = at(0.0, 20.0);
-  // friction and eddy grow with amplitude; B_E is proportional to phi_a (theory check 4)
+  // friction and eddy grow with amplitude; B_E is proportional to phi_a (theory note check 4)
   CHECK(a10.friction > a5.friction);
   CHECK(a10.eddy == doctest::Approx(2.0 * a5.eddy).epsilon(1e-12));
   // lift: zero at rest, grows with speed, proportional to V
@@ -271,7 +271,7 @@ TEST_CASE("ch04: Ikeda's trends on the Series 60 hull") {
   CHECK(a5.lift == 0.0);
   CHECK(v10.lift == doctest::Approx(2.0 * v5.lift));
   CHECK(v5.lift > 0.0);
-  // eddy decreases with speed, B_E -> B_E0 as V -> 0 and -> 0 as V -> infinity (theory check 4)
+  // eddy decreases with speed, B_E -> B_E0 as V -> 0 and -> 0 as V -> infinity (check 4)
   CHECK(v5.eddy < a5.eddy);
   CHECK(v10.eddy < v5.eddy);
   CHECK(at(1e-4, 5.0).eddy == doctest::Approx(a5.eddy).epsilon(1e-6));
@@ -413,7 +413,7 @@ TEST_CASE("ch04: equivalent linear damping equals the energy dissipated per cycl
 TEST_CASE("ch04: decay route recovers b1 and b2 of a synthetic free-rolling test") {
   // I phi'' + b1 phi' + b2 phi'|phi'| + c phi = 0 integrated with RK4 (dt = T/2000) from 20 deg at rest;
   // extremes found by parabolic interpolation of phi at the sign changes of phi'; extinction pairs
-  // (theory 4.2.2), a least-squares line, then b1, b2. The linearisation error is O(kappa^2).
+  // (manual/theory/ch04_viscous_damping.md §4.2.2), a least-squares line, then b1, b2. The linearisation error is O(kappa^2).
   const double I = 9.7e8, c = 1.95e8, w0 = std::sqrt(c / I);
   const double b1 = 2.0 * 0.01 * I * w0;                   // kappa1 = 0.01
   const double b2 = 3.0 * pi / 8.0 * 2.0 * 0.08 * I;       // kappa2 = 0.08 /rad

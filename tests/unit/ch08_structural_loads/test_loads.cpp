@@ -1,4 +1,5 @@
-// ch08: shear forces, bending and torsional moments [R815 ch.8; theory ch08 "Checks for tests"].
+// ch08: shear forces, bending and torsional moments [R815 ch.8;
+// manual/theory/ch08_structural_loads.md, "Checks"].
 #include <doctest/doctest.h>
 
 #include <cmath>
@@ -90,7 +91,7 @@ TEST_CASE("ch08: still water hand calculation: weight at the ends hogs the barge
   // Barge 100 x 20 x 5 m, buoyancy rho g A per metre (A = 100 m^2); half the mass on 0..10 m, half
   // on 90..100 m: q = rho g A (1 - 5) on the end intervals, rho g A between.
   // M(50) = rho g A [int_0^50 (50 - x) dx - 5 int_0^10 (50 - x) dx] = rho g A (1250 - 2250)
-  //       = -1000 rho g A (hogging, theory ch08 check 5); D(50) = 0 by symmetry.
+  //       = -1000 rho g A (hogging, theory note check 5); D(50) = 0 by symmetry.
   const double half_t = 0.5 * 1.025 * 100 * 20 * 5;
   const auto r = run_text(barge(100, 20, 5, 21, fmt::format("KG 4\nGYRADII 7 45 45\nHEADINGS 180\nOMEGA 0.5\n"
                                                             "MASS_DISTRIBUTION 0 10 {0} 5 4 7\n"

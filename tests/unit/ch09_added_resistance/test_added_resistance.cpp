@@ -1,4 +1,4 @@
-// ch09: mean added resistance in regular waves [R815 ch.9; theory ch09].
+// ch09: mean added resistance in regular waves [R815 ch.9; manual/theory/ch09_added_resistance.md].
 #include <doctest/doctest.h>
 
 #include <cmath>
@@ -98,7 +98,7 @@ TEST_CASE("ch09: the two methods agree in magnitude near the peak (Wigley III, h
   // the peak values differ by 22 % (Fn 0.2, IP/RE = 1.22) and 6 % (Fn 0.3, IP/RE = 1.06). The methods are
   // different approximations of the same mean force (energy balance versus pressure integration), so only
   // agreement in magnitude is asserted: the same peak position and a peak ratio within [0.75, 1.33]; the
-  // peaks are O(1)-O(10) of rho g B^2/L (theory check 5) and lie at lambda/L 0.75-1.3 (check 4).
+  // peaks are O(1)-O(10) of rho g B^2/L (theory note check 5) and lie at lambda/L 0.75-1.3 (check 4).
   const auto r = run(wigley3 + "SPEEDS FROUDE 0.2 0.3\nHEADINGS 180\n" + wigley3_grid);
   for (std::size_t s = 0; s < 2; ++s) {
     std::size_t w_re = 0, w_ip = 0;
@@ -136,7 +136,7 @@ TEST_CASE("ch09: a symmetric hull at zero speed in beam seas gives no longitudin
 }
 
 TEST_CASE("ch09: hand check of Boese's waterline term on a restrained wedge with a transom stern") {
-  // Hand check [Boese 1970; theory 9.2]: held in all modes but surge, the vertical relative motion at the
+  // Hand check [Boese 1970; theory note §9.2]: held in all modes but surge, the vertical relative motion at the
   // waterline is the undisturbed wave, s_a = 1 per unit amplitude in head seas. y_w = (B/2)(1 - x/L) gives
   // dy_w/dx = -B/(2L) (exact for the station derivative and Simpson's rule), so
   //   R_aw/zeta_a^2 = -(rho g/2) int_0^L 1 (-B/(2L)) dx = rho g B/4 = 1025 x 9.81 x 20/4 = 50276.25 N/m^2
@@ -154,7 +154,7 @@ TEST_CASE("ch09: hand check of Boese's waterline term on a restrained wedge with
 }
 
 TEST_CASE("ch09: hand check of the radiated energy integral on a restrained box at zero speed") {
-  // Hand check [Gerritsma & Beukelman 1972; theory 9.1]: a box barge held in all modes but surge, V = 0, head
+  // Hand check [Gerritsma & Beukelman 1972; theory note §9.1]: a box barge held in all modes but surge, V = 0, head
   // seas: V_z = -zeta_dot*_z has the same modulus at every section (|E(x)| = 1, equal sections) and
   // b_zz' = N33', so R_aw/zeta_a^2 = (k/(2 omega)) L N33' |zeta_ddot*_z/omega|^2 with N33' of ch05 and the
   // orbital acceleration of ch06 for one section. Equal up to round-off (1e-10).

@@ -4,8 +4,8 @@
 // Tolerances: the moments come from Simpson on 4001 points over [0, 10 omega_p] plus an
 // analytic tail, whose error is below 1e-7 relative (the integrand is smooth and vanishes with
 // all derivatives at omega = 0); the tests allow 1e-5, i.e. 5e-6 relative on H_1/3 (0.05 mm on
-// 10 m), far below anything a sea-state description carries. The theory file's period ratios
-// are printed to 4 digits, so they are checked to 5e-4 relative.
+// 10 m), far below anything a sea-state description carries. The printed period ratios
+// (manual/theory/ch10_wave_spectra.md, check 3) have 4 digits, so they are checked to 5e-4 relative.
 #include <doctest/doctest.h>
 
 #include <cmath>
@@ -78,18 +78,18 @@ TEST_CASE("ch10: peaks lie where the definitions put them") {
   }
 }
 
-TEST_CASE("ch10: period ratios agree with the theory file") {
+TEST_CASE("ch10: period ratios agree with the printed values of the theory note") {
   const auto n = ch10::wave_spectrum(make(SpectrumKind::neumann, 3.0, PeriodKind::t2, 8.0), no_grid);
   CHECK(n.t1 / n.t2 == doctest::Approx(1.0855).epsilon(5e-4));
   CHECK(n.tp / n.t2 == doctest::Approx(1.4142).epsilon(5e-4));
   const auto b = ch10::wave_spectrum(make(SpectrumKind::bretschneider, 3.0, PeriodKind::t1, 8.0), no_grid);
-  // Exact: T2/T1 = Gamma(3/4)/pi^(1/4) = 0.92044 (the theory file's 0.924 is a rounded 3-digit value).
+  // Exact: T2/T1 = Gamma(3/4)/pi^(1/4) = 0.92044 (the printed 0.924 is rounded to 3 digits).
   CHECK(b.t2 / b.t1 == doctest::Approx(std::tgamma(0.75) / std::pow(pi, 0.25)).epsilon(1e-5));
   CHECK(b.t2 / b.t1 == doctest::Approx(0.924).epsilon(5e-3));
   CHECK(b.tp / b.t1 == doctest::Approx(1.296).epsilon(5e-4));
   const auto j = ch10::wave_spectrum(make(SpectrumKind::jonswap, 3.0, PeriodKind::tp, 10.0, 3.3), no_grid);
   CHECK(j.t1 / j.tp == doctest::Approx(0.8345).epsilon(5e-4));
-  // The theory file's 0.7796 is a truncated numerical integral (it is reproduced by stopping
+  // The value 0.7796 of check 3 is a truncated numerical integral (it is reproduced by stopping
   // near 15 omega_p); with the analytic tail m2 is complete and T2/T_p = 0.7774 (0.3 % lower).
   CHECK(j.t2 / j.tp == doctest::Approx(0.7796).epsilon(5e-3));
   CHECK(j.t2 / j.tp == doctest::Approx(0.7774).epsilon(5e-4));
@@ -104,7 +104,7 @@ TEST_CASE("ch10: JONSWAP with gamma = 1 is the Bretschneider spectrum of the sam
   const auto bp = ch10::wave_spectrum(make(SpectrumKind::bretschneider, 5.0, PeriodKind::tp, 12.0), no_grid);
   for (double om = 0.2; om < 3.0; om += 0.05) {
     CHECK(j.at(om) == doctest::Approx(bp.at(om)).epsilon(1e-5));
-    // T_p = 1.296 T1 of the theory file is a 4-digit ratio: 1e-3 relative at most on S.
+    // T_p = 1.296 T1 of check 3 is a 4-digit ratio: 1e-3 relative at most on S.
     CHECK(j.at(om) == doctest::Approx(b.at(om)).epsilon(2e-3));
   }
 }

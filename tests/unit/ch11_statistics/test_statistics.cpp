@@ -5,7 +5,7 @@
 // range (step ~2e-3 rad/s); for the smooth test spectra the relative error is ~1e-6, so 1e-5
 // is used where a closed form exists. The folded spectrum conserves energy by construction
 // (to rounding, 1e-12); its second moment is exact only up to the bin width (0.005 rad/s on
-// a 0.3-1 rad/s spectrum), hence 1e-3 there (theory file check 1: 1e-3).
+// a 0.3-1 rad/s spectrum), hence 1e-3 there (manual/theory/ch11_statistics.md check 1: 1e-3).
 #include <doctest/doctest.h>
 
 #include <cmath>
