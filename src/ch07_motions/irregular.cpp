@@ -1,6 +1,7 @@
 // ch07_motions/irregular.cpp — the motions of one speed and heading with the viscous roll damping
 // linearised at a GIVEN roll amplitude, for the statistical linearisation in irregular seas that
-// ch.11 drives [R815 ch.4.2 (equivalent linearisation), ch.7.1; theory ch04 4.2.4, ch11].
+// ch.11 drives [R815 ch.4.2 (equivalent linearisation), ch.7.1;
+// manual/theory/ch04_viscous_damping.md §4.2.4, manual/theory/ch11_statistics.md].
 //
 // The equations are those of motions(), assembled by the one case_equations(); only the roll
 // amplitude phi_a differs: it is the same phi_a at every frequency (a property of the sea state,

@@ -39,7 +39,7 @@ struct StationCard {
 // Choice cards are enums whose enumerators follow the card's choices in src/deck/keywords.cpp.
 enum class SpeedUnit { knots, metres_per_second, froude };
 enum class FrequencyKind { omega, omega_range, wave_length_ratio };
-// ---- ch.5-7 cards (motions engineer) ----
+// ch.5-7 cards
 enum class OrbitalVelocity { area_mean, equivalent_elevation };  ///< ORBITAL_VELOCITY choices
 enum class EndTerms { on, off };                                  ///< END_TERMS choices
 
@@ -50,8 +50,7 @@ struct PointCard {
   double z = 0.0;  ///< above the base line [m]
   SourceLoc loc;   ///< of the POINT keyword
 };
-// ---- end ch.5-7 cards ----
-// ---- ch.4 cards (viscous damping) ----
+// ch.4 cards
 enum class RollDampingChoice { ikeda, decay, none };  ///< ROLL_DAMPING choices
 enum class SurgeMethod { sargent_kaplan, longitudinal_lewis };  ///< SURGE_METHOD choices
 enum class SectionMethod { lewis, close_fit };                  ///< SECTION_METHOD choices
@@ -69,9 +68,8 @@ struct RollDecayCard {
   std::vector<std::pair<double, double>> points;  ///< (mean amplitude [deg], extinction kappa [-])
   SourceLoc loc;          ///< of the ROLL_DECAY keyword
 };
-// ---- end ch.4 cards ----
 
-// ---- ch.10-11 cards (spectra and statistics) ----
+// ch.10-11 cards
 enum class SpectrumType { neumann, bretschneider, jonswap, table };  ///< SPECTRUM types
 enum class SpectrumPeriod { t1, t2, tp };                            ///< which period is given
 enum class SlamVelocity { substantial, local };                      ///< SLAM_VELOCITY choices
@@ -87,8 +85,7 @@ struct SpectrumCard {
   std::vector<double> table_density;         ///< TABLE S_zeta [m^2 s/rad]
   SourceLoc loc;                             ///< of the SPECTRUM keyword
 };
-// ---- end ch.10-11 cards ----
-// ---- ch.8 cards (structural loads) ----
+// ch.8 cards
 struct MassDistributionCard {
   double x_aft = 0.0, x_fore = 0.0;  ///< interval, forward of the AP [m]
   double mass = 0.0;                 ///< [kg] (card: t)
@@ -97,7 +94,6 @@ struct MassDistributionCard {
   double kxx = 0.0;                  ///< own roll radius of gyration [m]
   SourceLoc loc;                     ///< of the MASS_DISTRIBUTION keyword
 };
-// ---- end ch.8 cards ----
 
 /// The deck's values. Defaults are not written here: every card's default is declared once in
 /// src/deck/keywords.cpp and put into the Deck by apply_defaults (given = false); a Deck is only

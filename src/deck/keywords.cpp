@@ -699,7 +699,6 @@ void on_hull_file(const Card& card, ParseContext& c) {
   auto stations = import_hull(p.string(), text, f == "xyz" ? HullFormat::xyz : HullFormat::pdstrip, options, c.diag);
   for (auto& st : stations) c.deck.stations.push_back(std::move(st));
 }
-// ---- end HULL_FILE ----
 
 
 // ---- the values of the declared patterns: names (as in the messages), ranges and units --------
