@@ -97,6 +97,9 @@ set_tests_properties(architecture.include_isolation PROPERTIES LABELS "architect
 add_test(NAME architecture.stands_alone
          COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_standalone.cmake)
 set_tests_properties(architecture.stands_alone PROPERTIES LABELS "architecture;quick")
+add_test(NAME architecture.test_names
+         COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_test_names.cmake)
+set_tests_properties(architecture.test_names PROPERTIES LABELS "architecture;quick")
 
 # Fuzzing (clang + libFuzzer): the deck reader and validator, seeded from decks/ and tests/bad_decks/.
 if(SEASTRIP_FUZZ)

@@ -124,13 +124,12 @@ struct Deck {
   Given<double> water_depth;  ///< [m]; inf = deep
   Given<std::array<bool, 6>> free_modes;
   Given<std::vector<std::string>> output_parts;  ///< OUTPUT card words (lower case)
-  // ---- ch.5-7 cards (motions engineer) ----
+  // ch.5-7 cards
   Given<EndTerms> end_terms;                      ///< END_TERMS ON|OFF: transom terms of the strip integrals
   Given<OrbitalVelocity> orbital_velocity;  ///< ORBITAL_VELOCITY
   std::vector<PointCard> points;                  ///< POINT cards, in deck order
   Given<std::optional<std::array<double, 2>>> course_keeping;  ///< COURSE_KEEPING C_R [N m/rad], B_R [N m s/rad]
-  // ---- end ch.5-7 cards ----
-  // ---- ch.4 cards (viscous damping) ----
+  // ch.4 cards
   Given<RollDampingChoice> roll_damping;  ///< ROLL_DAMPING
   std::vector<BilgeKeelCard> bilge_keels;                          ///< BILGE_KEEL cards (pairs)
   std::vector<RollDecayCard> roll_decays;                          ///< ROLL_DECAY cards
@@ -140,19 +139,16 @@ struct Deck {
   Given<std::optional<double>> wave_amplitude;  ///< WAVE_AMPLITUDE: regular-wave amplitude for the roll iteration [m]
   Given<std::vector<double>> resistance;  ///< RESISTANCE pairs V [m/s], R [N] (converted from kN)
   Given<std::optional<double>> form_factor;  ///< RESISTANCE ITTC57 [k]: form factor; none: empirical
-  // ---- end ch.4 cards ----
-  // ---- ch.10-11 cards (spectra and statistics) ----
+  // ch.10-11 cards
   std::vector<SpectrumCard> spectra;           ///< SPECTRUM cards, in deck order
   Given<double> spreading_n;                   ///< SPREADING: cos^n exponent; 0 = long-crested
   Given<std::array<double, 2>> swell_up;  ///< SWELL_UP: C_static, C_dynamic [-]
   Given<double> slam_threshold;         ///< SLAM_THRESHOLD: v_cr / sqrt(g L_pp) [-]
   Given<SlamVelocity> slam_velocity;           ///< SLAM_VELOCITY SUBSTANTIAL (i omega_e s - V theta) | LOCAL
-  // ---- end ch.10-11 cards ----
-  // ---- ch.8 cards (structural loads) ----
+  // ch.8 cards
   std::vector<MassDistributionCard> mass_distribution;  ///< MASS_DISTRIBUTION cards, in deck order
   Given<std::vector<double>> cuts;                      ///< CUTS: x forward of the AP [m]
   Given<double> torsion_axis;                           ///< TORSION_AXIS: height above base [m] (default T)
-  // ---- end ch.8 cards ----
 };
 
 }  // namespace seastrip::deck

@@ -137,7 +137,7 @@ TEST_CASE("ch03: the table is bit-identical for 1 and 2 threads") {
   CHECK(d1.render() == d2.render());
 }
 
-TEST_CASE("ch04 reads ch.3's table: omega0 and the wave part agree with direct solves; NONE reads nothing") {
+TEST_CASE("ch04 reads ch.3's table: omega0 and the wave part agree with direct solves, NONE reads nothing") {
   // Guards issue 19 item 1 / issue 23: ch.4 solved its own 2-D problems (the roll natural frequency
   // by a secant iteration, the wave part at five frequencies), even with ROLL_DAMPING NONE. It now
   // reads ch.3's table over ch04::frequency_range(); against a table in direct mode (the old

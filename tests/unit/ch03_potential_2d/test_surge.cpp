@@ -11,7 +11,7 @@
 
 using namespace seastrip;
 
-TEST_CASE("ch03: surge added-mass factor of the prolate spheroid (Lamb; Sargent & Kaplan 1974)") {
+TEST_CASE("ch03: surge added-mass factor of the prolate spheroid (Lamb, Sargent & Kaplan 1974)") {
   // alpha(L/B = 5) = 0.059 (Lamb's table: 0.059 for a/b = 5); alpha -> 0.5 for a sphere (L/B -> 1).
   CHECK(ch03::surge_added_mass_factor(5.0, 1.0) == doctest::Approx(0.059).epsilon(0.01));
   CHECK(ch03::surge_added_mass_factor(1.0001, 1.0) == doctest::Approx(0.5).epsilon(1e-3));

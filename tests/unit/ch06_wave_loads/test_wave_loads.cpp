@@ -36,7 +36,7 @@ TEST_CASE("ch06: long waves at zero speed give the hydrostatic heave force rho g
   }
 }
 
-TEST_CASE("ch06: head seas give exactly no lateral loads; beam seas no pitch on a symmetric hull") {
+TEST_CASE("ch06: head seas give exactly no lateral loads, beam seas no pitch on a symmetric hull") {
   const auto r = run(test::wigley_deck(3, 0.3, 0.1875, "KG 0.17\nSPEEDS FROUDE 0 0.3\nHEADINGS 180 0 90\nLAMBDA_L 0.5 1 2\n"));
   const double zs = r.c.ship.rho * r.c.ship.g * r.c.ship.hydrostatics.waterplane_area;
   for (std::size_t s = 0; s < 2; ++s)

@@ -270,7 +270,7 @@ TEST_CASE("ch11: the run table has one entry per sea state, response and heading
         doctest::Approx(2.0 * st.responses[0].stats.significant_amplitude).epsilon(1e-12));
 }
 
-TEST_CASE("ch11: statistics are found by typed key and indices; a missing one throws, naming it (issue 19 item 5)") {
+TEST_CASE("ch11: statistics are found by typed key and indices, a missing one throws, naming it (issue 19 item 5)") {
   // guards issue 19 item 5: the report found a response by its name and by == on the speed and
   // heading in [m/s] and [rad], and printed 0 without a word when the lookup missed.
   ch11::Statistics st;

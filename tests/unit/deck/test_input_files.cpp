@@ -32,7 +32,7 @@ TEST_CASE("input files: a device or a folder is refused, at once, with what it i
                    "regular files are read");
 }
 
-TEST_CASE("input files: a file beyond the documented 16 MiB limit is refused; one at the limit is read") {
+TEST_CASE("input files: a file beyond the documented 16 MiB limit is refused, one at the limit is read") {
   const fs::path dir = fs::temp_directory_path() / "seastrip_input_size_test";
   fs::remove_all(dir);
   fs::create_directories(dir);

@@ -314,7 +314,7 @@ TEST_CASE("export: WAMIT .1 .3 .4 .hst read back give seastrip's dimensional val
   CHECK(std::stod(pha) == doctest::Approx(rad_to_deg(std::atan2(std::stod(im), std::stod(re)))).epsilon(1e-6));
 }
 
-TEST_CASE("export: rho, g, ULEN, depth, mass and G travel with the WAMIT files; PER = 0 is the infinite-frequency limit") {
+TEST_CASE("export: rho, g, ULEN, depth, mass and G travel with the WAMIT files, PER = 0 is the infinite-frequency limit") {
   // guards issue 18 item 13: nothing carried rho, g, ULEN, the depth or the mass matrix, so a reader
   // re-dimensionalised a fresh-water deck with 1025 kg/m^3; and there was no omega -> infinity line
   deck::Deck d;

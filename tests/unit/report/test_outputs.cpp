@@ -196,7 +196,7 @@ TEST_CASE("report: every report part is present for a full deck, and OUTPUT sele
   CHECK(out2.find(" 0. INPUT ECHO") == std::string::npos);
 }
 
-TEST_CASE("report: speeds in the deck's unit beside m/s; rotations' units in every header (issue 18 items 9, 10)") {
+TEST_CASE("report: speeds in the deck's unit beside m/s, rotations' units in every header (issue 18 items 9, 10)") {
   // guards issue 18 item 9: "SPEEDS KNOTS 12" was printed only as "6.1733333 m/s"
   SpeedGrid g;
   g.speeds_ms = {0.0, 12.0 * 1852.0 / 3600.0};
@@ -224,7 +224,7 @@ TEST_CASE("report: speeds in the deck's unit beside m/s; rotations' units in eve
   for (const auto& f : files)
     if (f.name == "rao.csv") {
       CHECK(f.content.rfind("speed_ms,froude,heading_deg,omega,omega_e,wave_length,dof,amplitude,amplitude_unit,"
-                            "phase_deg,amplitude_deg\n",
+                            "phase_deg,amplitude_deg,physical\n",
                             0) == 0);
       CHECK(f.content.find(",pitch,") != std::string::npos);
       const auto p = f.content.find(",pitch,");
