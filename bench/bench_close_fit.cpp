@@ -79,8 +79,10 @@ int main(int argc, char** argv) {
     return seastrip::ch03::session3::solve_section_close_fit(c, w, rho, g, o);
   };
   double sink = 0.0;
-  std::printf("close-fit CPU time per solve, 4 sections (box, triangle, Wigley, Lewis H0 1.25 sigma 0.9), "
-              "median of %d repetitions\n\n", reps);
+  std::printf(
+      "close-fit CPU time per solve, 4 sections (box, triangle, Wigley, Lewis H0 1.25 sigma 0.9), "
+      "median of %d repetitions\n\n",
+      reps);
   std::printf("| frequencies | panels | session 3 [ms] | now [ms] | ratio |\n|---|---:|---:|---:|---:|\n");
   for (const double xi_max : {5.0, 50.0}) {
     const std::vector<double> w = omegas(xi_max, 40);

@@ -26,9 +26,10 @@ namespace {
 
 std::string deck_text(int n_headings) {
   const double L = 150.0, B = 24.0, T = 9.0, D = 14.0;
-  std::string d = fmt::format("TITLE loads bench\nLPP {}\nBREADTH {}\nDRAUGHT {}\nDEPTH {}\nKG 9.5\n"
-                              "GYRADII 8.4 37.5 37.5\nBILGE_KEEL 40.0 0.5 75.0\nOUTPUT loads\n",
-                              L, B, T, D);
+  std::string d = fmt::format(
+      "TITLE loads bench\nLPP {}\nBREADTH {}\nDRAUGHT {}\nDEPTH {}\nKG 9.5\n"
+      "GYRADII 8.4 37.5 37.5\nBILGE_KEEL 40.0 0.5 75.0\nOUTPUT loads\n",
+      L, B, T, D);
   const int n_stations = 41;
   for (int i = 0; i < n_stations; ++i) {
     const double x = L * i / (n_stations - 1.0), xi = 2.0 * x / L - 1.0;

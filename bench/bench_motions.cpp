@@ -55,7 +55,9 @@ Times time_case(int n_stations, int n_omega, int reps) {
     std::exit(1);
   }
   std::vector<double> t2, t3, t5, t6, t7;
-  auto ms = [](Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double, std::milli>(b - a).count(); };
+  auto ms = [](Clock::time_point a, Clock::time_point b) {
+    return std::chrono::duration<double, std::milli>(b - a).count();
+  };
   for (int r = 0; r < reps; ++r) {
     Diagnostics dg;
     const auto a = Clock::now();
@@ -89,7 +91,8 @@ Times time_case(int n_stations, int n_omega, int reps) {
 int main(int argc, char** argv) {
   const int reps = argc > 1 ? std::max(1, std::atoi(argv[1])) : 11;
   time_case(5, 4, 1);  // warm-up: ch03 builds its multipole tables once per process
-  std::printf("stations omegas speeds headings |   ch02   ch03   ch05   ch06   ch07 |  total [ms], median of %d\n", reps);
+  std::printf("stations omegas speeds headings |   ch02   ch03   ch05   ch06   ch07 |  total [ms], median of %d\n",
+              reps);
   for (auto [ns, nw] : {std::pair{21, 40}, std::pair{11, 40}, std::pair{41, 40}, std::pair{21, 20}, std::pair{21, 80}}) {
     const Times t = time_case(ns, nw, reps);
     std::printf("%8d %6d %6d %8d | %6.2f %6.2f %6.2f %6.2f %6.2f | %6.2f\n", ns, nw, 3, 7, t.ch02, t.ch03, t.ch05,

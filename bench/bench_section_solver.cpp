@@ -74,10 +74,10 @@ int main(int argc, char** argv) {
     rates.push_back(static_cast<double>(n_per_rep) / s);
   }
   std::sort(rates.begin(), rates.end());
-  std::printf("seastrip ch.3 section solver: %zu solves per repetition (%zu forms x %zu xi_b in 0.05..5)\n",
-              n_per_rep, forms.size(), omegas.size());
-  std::printf("median %.0f solves/s on one thread (min %.0f, max %.0f, %d repetitions)\n",
-              rates[rates.size() / 2], rates.front(), rates.back(), repetitions);
+  std::printf("seastrip ch.3 section solver: %zu solves per repetition (%zu forms x %zu xi_b in 0.05..5)\n", n_per_rep,
+              forms.size(), omegas.size());
+  std::printf("median %.0f solves/s on one thread (min %.0f, max %.0f, %d repetitions)\n", rates[rates.size() / 2],
+              rates.front(), rates.back(), repetitions);
   std::printf("machine: %s\n", cpu_model().c_str());
   std::printf("(checksum %.6g)\n", sink);
   return 0;

@@ -18,8 +18,9 @@ int main() {
     const double draught = breadth / (2.0 * h0);
     const LewisForm f = lewis_form(breadth, draught, sigma * breadth * draught);
     std::printf("H0 = %g, sigma = %g (a1 = %.4f, a3 = %.4f)\n\n", h0, sigma, f.a1, f.a3);
-    std::printf("| xi_b | N | M33'/(rho B^2) | N33'/(rho B^2 w) | M22'/(rho B^2) | N22'/(rho B^2 w) | "
-                "M44'/(rho B^4) | energy error |\n|---|---|---|---|---|---|---|---|\n");
+    std::printf(
+        "| xi_b | N | M33'/(rho B^2) | N33'/(rho B^2 w) | M22'/(rho B^2) | N22'/(rho B^2 w) | "
+        "M44'/(rho B^4) | energy error |\n|---|---|---|---|---|---|---|---|\n");
     for (const double xi : {0.5, 2.0, 8.0}) {
       const double w = std::sqrt(2.0 * g * xi / breadth);
       for (const int n : {5, 10, 20, 40}) {
@@ -27,8 +28,7 @@ int main() {
         o.n_multipoles = n;
         const SectionHydrodynamics r = solve_section(f, w, rho, g, o);
         std::printf("| %g | %d | %.7f | %.7f | %.7f | %.7f | %.8f | %.1e |\n", xi, n, r.heave.added_mass,
-                    r.heave.damping / w, r.sway.added_mass, r.sway.damping / w, r.roll.added_mass,
-                    r.energy_error);
+                    r.heave.damping / w, r.sway.added_mass, r.sway.damping / w, r.roll.added_mass, r.energy_error);
       }
     }
     std::printf("\n");

@@ -57,10 +57,10 @@ struct Args {
 /// The words of the command line as CLI11 gets them, and what it found.
 struct CommandLine {
   Args args;
-  std::string threads_text;  ///< --threads, checked after parsing (its own message)
-  std::string list;          ///< batch LIST
-  std::string template_file; ///< template [FILE]
-  bool force = false;        ///< template --force
+  std::string threads_text;   ///< --threads, checked after parsing (its own message)
+  std::string list;           ///< batch LIST
+  std::string template_file;  ///< template [FILE]
+  bool force = false;         ///< template --force
   bool deck_reference = false;
   bool version = false;
 };
@@ -98,15 +98,18 @@ void check_option_values(const std::vector<std::string>& a) {
     if (w == "--out" || w == "-o") {
       if (!has_next) throw UsageError("--out expects a folder name");
       if (next_is_option)
-        throw UsageError(fmt::format("--out expects a folder name; got the option \"{}\" (for a folder of that "
-                                     "name write ./{})", a[i + 1], a[i + 1]));
+        throw UsageError(
+            fmt::format("--out expects a folder name; got the option \"{}\" (for a folder of that "
+                        "name write ./{})",
+                        a[i + 1], a[i + 1]));
     } else if (w == "--threads" || w == "-j") {
       if (!has_next) throw UsageError("--threads expects a number of threads (1 or more)");
       if (next_is_option)
         throw UsageError(fmt::format("--threads expects a number of threads from 1 to 256; got \"{}\"", a[i + 1]));
     } else if (w == "--export") {
       if (!has_next || next_is_option)
-        throw UsageError(fmt::format("--export expects a format: wamit{}", has_next ? "; got \"" + a[i + 1] + "\"" : ""));
+        throw UsageError(
+            fmt::format("--export expects a format: wamit{}", has_next ? "; got \"" + a[i + 1] + "\"" : ""));
     }
   }
 }
@@ -115,8 +118,10 @@ void check_option_values(const std::vector<std::string>& a) {
 void check_values(CommandLine& cl) {
   const std::string& out = cl.args.out;  // also --out=-x: a folder whose name begins with '-' is ./-x
   if (out.size() > 1 && out[0] == '-')
-    throw UsageError(fmt::format("--out expects a folder name; got the option \"{}\" (for a folder of that name "
-                                 "write ./{})", out, out));
+    throw UsageError(
+        fmt::format("--out expects a folder name; got the option \"{}\" (for a folder of that name "
+                    "write ./{})",
+                    out, out));
   if (!cl.threads_text.empty()) {
     const std::string& v = cl.threads_text;
     char* end = nullptr;
@@ -190,7 +195,8 @@ int compute_and_write(const std::string& path, const fs::path& out_dir, const Ar
     const auto plots = report::render_plots(results, options);
     folder.write(plots, "plots");
     if (report::gnuplot_available()) {
-      const auto run = report::run_gnuplot(folder.staging() / "plots", plots, run_options.threads);  // the figures are part of the run
+      const auto run = report::run_gnuplot(folder.staging() / "plots", plots,
+                                           run_options.threads);  // the figures are part of the run
       if (run.failed > 0)
         std::fprintf(stderr, "seastrip: note: gnuplot failed on %d of %d figures; see %s\n", run.failed, run.scripts,
                      (out_dir / "plots" / "gnuplot.log").string().c_str());
@@ -290,9 +296,10 @@ void check_unique_folders(const std::vector<std::string>& decks, const Args& arg
     const fs::path dir = args.out.empty() ? fs::path(stem) : fs::path(args.out) / stem;
     const auto [it, fresh] = seen.emplace(dir.lexically_normal().string(), d);
     if (!fresh)
-      throw UsageError(fmt::format("the decks {} and {} would both write into the output folder {}; nothing was "
-                                   "run (rename one of them, or run them separately with --out)",
-                                   it->second, d, dir.string()));
+      throw UsageError(
+          fmt::format("the decks {} and {} would both write into the output folder {}; nothing was "
+                      "run (rename one of them, or run them separately with --out)",
+                      it->second, d, dir.string()));
   }
 }
 
@@ -306,8 +313,7 @@ int run(const std::vector<std::string>& a) {
   app.option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
   app.get_formatter()->column_width(26);
   app.get_formatter()->label("Usage", "usage");
-  app.add_option("DECK", cl.args.decks, "card deck(s); several run one after the other, with a summary")
-      ->type_name("");
+  app.add_option("DECK", cl.args.decks, "card deck(s); several run one after the other, with a summary")->type_name("");
   app.footer(std::string("Subcommands answer --help (seastrip batch --help).\n") + footer_text);
   add_run_options(app, cl, false);
   app.add_flag("--deck-reference", cl.deck_reference, "print the deck keyword reference (Markdown)");
@@ -317,20 +323,17 @@ int run(const std::vector<std::string>& a) {
   CLI::App* batch = app.add_subcommand("batch", "run the decks listed in LIST, each into its own folder");
   batch->footer(footer_text);
   batch->allow_extras();
-  batch->add_option("LIST", cl.list, "one deck path a line ('#' comments), relative to the list's folder")
-      ->type_name("");
+  batch->add_option("LIST", cl.list, "one deck path a line ('#' comments), relative to the list's folder")->type_name("");
   add_run_options(*batch, cl, true);
 
   CLI::App* tmpl = app.add_subcommand("template", "a commented starter deck, to FILE or stdout");
   tmpl->footer(footer_text);
   tmpl->allow_extras();
-  tmpl->add_option("FILE", cl.template_file, "the file to write; an existing file only with --force")
-      ->type_name("");
+  tmpl->add_option("FILE", cl.template_file, "the file to write; an existing file only with --force")->type_name("");
   tmpl->add_flag("-f,--force", cl.force, "overwrite an existing FILE");
 
   // listed in the help only: `seastrip section ...` is dispatched above, with its own options
-  app.add_subcommand("section", "2-D coefficients of one section as CSV (seastrip section --help)")
-      ->prefix_command();
+  app.add_subcommand("section", "2-D coefficients of one section as CSV (seastrip section --help)")->prefix_command();
 
   check_option_values(a);
   std::vector<std::string> words(a.rbegin(), a.rend());  // CLI11 takes them in reverse order
@@ -350,10 +353,8 @@ int run(const std::vector<std::string>& a) {
   if (cl.deck_reference || cl.version) {
     if (!cl.args.decks.empty() || batch->parsed() || tmpl->parsed())
       throw UsageError(fmt::format("{} takes no decks", cl.version ? "--version" : "--deck-reference"));
-    if (cl.version)
-      std::printf("seastrip %s\n", SEASTRIP_VERSION);
-    else
-      std::fputs(deck::deck_reference_markdown().c_str(), stdout);
+    if (cl.version) std::printf("seastrip %s\n", SEASTRIP_VERSION);
+    else std::fputs(deck::deck_reference_markdown().c_str(), stdout);
     return 0;
   }
   if (tmpl->parsed()) {

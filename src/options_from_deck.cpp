@@ -69,9 +69,11 @@ bool wants_loads(const deck::Deck& deck) {
 
 ChapterOptions from_deck(const deck::Deck& deck, unsigned threads) {
   ChapterOptions o;
-  o.table.method = deck.section_method.value == deck::SectionMethod::close_fit ? ch03::SectionMethod::close_fit : ch03::SectionMethod::lewis;
-  o.table.surge = deck.surge_method.value == deck::SurgeMethod::longitudinal_lewis ? ch03::SurgeMethod::longitudinal_lewis
-                                                      : ch03::SurgeMethod::sargent_kaplan;
+  o.table.method = deck.section_method.value == deck::SectionMethod::close_fit ? ch03::SectionMethod::close_fit
+                                                                               : ch03::SectionMethod::lewis;
+  o.table.surge = deck.surge_method.value == deck::SurgeMethod::longitudinal_lewis
+                      ? ch03::SurgeMethod::longitudinal_lewis
+                      : ch03::SurgeMethod::sargent_kaplan;
   o.table.threads = threads;
   o.viscous = viscous_options(deck);
   o.coefficients.end_terms = deck.end_terms.value == deck::EndTerms::on;

@@ -22,18 +22,18 @@ namespace seastrip {
 /// The options of every chapter for one deck. Pointers to earlier chapters' results (ch.7's and
 /// ch.8's ch.4 damping, ch.9's orbital velocities) are set by run_case.
 struct ChapterOptions {
-  ch03::TableOptions table;                 ///< SECTION_METHOD, SURGE_METHOD
-  ch04::Options viscous;                    ///< ROLL_DAMPING, BILGE_KEEL, ROLL_DECAY, ROLL_AMPLITUDE, RESISTANCE, FORM_FACTOR
-  ch05::Options coefficients;               ///< END_TERMS
-  ch06::Options wave;                       ///< END_TERMS, ORBITAL_VELOCITY
-  ch07::MotionOptions motion;               ///< WAVE_AMPLITUDE, COURSE_KEEPING
-  std::vector<ch07::PointOfInterest> points;  ///< POINT
-  std::optional<ch08::Options> loads;       ///< MASS_DISTRIBUTION, CUTS, TORSION_AXIS, OUTPUT loads; unset: no ch.8
-  ch09::Options added_resistance;           ///< END_TERMS
+  ch03::TableOptions table;    ///< SECTION_METHOD, SURGE_METHOD
+  ch04::Options viscous;       ///< ROLL_DAMPING, BILGE_KEEL, ROLL_DECAY, ROLL_AMPLITUDE, RESISTANCE, FORM_FACTOR
+  ch05::Options coefficients;  ///< END_TERMS
+  ch06::Options wave;          ///< END_TERMS, ORBITAL_VELOCITY
+  ch07::MotionOptions motion;  ///< WAVE_AMPLITUDE, COURSE_KEEPING
+  std::vector<ch07::PointOfInterest> points;   ///< POINT
+  std::optional<ch08::Options> loads;          ///< MASS_DISTRIBUTION, CUTS, TORSION_AXIS, OUTPUT loads; unset: no ch.8
+  ch09::Options added_resistance;              ///< END_TERMS
   std::vector<ch10::SeaStateSpec> sea_states;  ///< SPECTRUM, SPREADING
-  ch11::SwellUp swell;                      ///< SWELL_UP
-  double slam_threshold = 0.0;              ///< SLAM_THRESHOLD [-]
-  bool slam_speed_term = true;              ///< SLAM_VELOCITY
+  ch11::SwellUp swell;                         ///< SWELL_UP
+  double slam_threshold = 0.0;                 ///< SLAM_THRESHOLD [-]
+  bool slam_speed_term = true;                 ///< SLAM_VELOCITY
 };
 
 /// Translate a checked deck; `threads` goes to every chapter that runs in parallel.

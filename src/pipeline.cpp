@@ -18,7 +18,7 @@ namespace {
 ch03::FrequencyRange table_range(const Results& r, const ChapterOptions& o) {
   ch03::FrequencyRange range = ch05::encounter_range(r.ship, r.conditions, o.coefficients);  // ch.5
   if (!range.empty()) range.add(ch11::encounter_margin * range.hi);  // ch.11's grid between the deck's points
-  range.add(ch04::frequency_range(r.ship, o.viscous));              // ch.4: omega0 x 0.5 .. 1.5
+  range.add(ch04::frequency_range(r.ship, o.viscous));               // ch.4: omega0 x 0.5 .. 1.5
   for (double w : r.conditions.frequencies.omegas) range.add(w);     // the report's rows
   if (range.empty()) range.add(ch05::encounter_floor(r.ship, o.coefficients));  // no frequencies: a token table
   return range;
@@ -107,8 +107,8 @@ ch11::Statistics statistics_of_run(const Results& r, const ChapterOptions& o, co
       if (!r.added_resistance.empty()) {
         ch09::Options o9 = added_resistance;
         o9.only = &sel;
-        sea_resistance = ch09::added_resistance(r.ship, r.lewis, r.conditions, r.coefficients, r.wave_loads, r.rao,
-                                                o9, quiet);
+        sea_resistance = ch09::added_resistance(r.ship, r.lewis, r.conditions, r.coefficients, r.wave_loads, r.rao, o9,
+                                                quiet);
       }
     }
     parts[item] = ch11::sea_state_statistics(in, plan, r.spectra, water, std::move(m), &sea_loads, &sea_resistance);
@@ -134,10 +134,10 @@ Results run_case(const deck::Deck& deck, Diagnostics& diag, const RunOptions& op
   ChapterClock clock{options.timings};
   const ChapterOptions o = from_deck(deck, options.threads);
   Results r;
-  r.ship = ch02::build_ship(deck, diag);                                                // ch.2
+  r.ship = ch02::build_ship(deck, diag);  // ch.2
   r.conditions = ch02::build_conditions(deck, r.ship, diag);
   clock.lap("ch.2 ship and hydrostatics");
-  r.lewis = ch03::lewis_forms(r.ship, diag);                                            // ch.3
+  r.lewis = ch03::lewis_forms(r.ship, diag);  // ch.3
   r.section_table = std::make_shared<const ch03::SectionTable>(r.ship, r.lewis, table_range(r, o), o.table, diag);
   r.sections_2d = r.section_table->coefficients_at(r.conditions.frequencies.omegas);
   clock.lap("ch.3 2-D coefficients");
@@ -147,27 +147,27 @@ Results run_case(const deck::Deck& deck, Diagnostics& diag, const RunOptions& op
   clock.lap("ch.5 hydromechanic coefficients");
   r.wave_loads = ch06::wave_loads(r.ship, r.lewis, r.conditions, r.coefficients, o.wave);
   clock.lap("ch.6 wave loads");
-  ch07::MotionOptions motion = o.motion;                                                // ch.7 (+ ch.4 damping)
+  ch07::MotionOptions motion = o.motion;  // ch.7 (+ ch.4 damping)
   motion.viscous = &r.viscous;
   r.rao = ch07::motions(r.ship, r.coefficients, r.wave_loads, motion);
   r.point_motions = ch07::point_motions(r.ship, r.rao, o.points);
-  r.motion_summary = ch07::summarise(r.rao, r.coefficients, r.ship.lpp);  // the report's summary
+  r.motion_summary = ch07::summarise(r.rao, r.coefficients, r.ship.lpp);                        // the report's summary
   r.swell_up = ch11::point_swell_up(r.ship, r.conditions.speeds.speeds_ms, o.points, o.swell);  // ch.11.5
   clock.lap("ch.7 motions");
-  std::optional<ch08::Options> loads = o.loads;                                         // ch.8
+  std::optional<ch08::Options> loads = o.loads;  // ch.8
   if (loads) {
     loads->viscous = &r.viscous;
     r.structural_loads = ch08::structural_loads(r.ship, r.conditions, r.lewis, r.coefficients, r.rao, *loads, diag);
   }
   clock.lap("ch.8 structural loads");
-  ch09::Options added_resistance = o.added_resistance;                                  // ch.9
-  const ch09::OrbitalVelocities orbital =  // its speed-independent part, once (ch.11 runs ch.9 again)
+  ch09::Options added_resistance = o.added_resistance;  // ch.9
+  const ch09::OrbitalVelocities orbital =               // its speed-independent part, once (ch.11 runs ch.9 again)
       ch09::orbital_velocities(r.ship, r.lewis, r.conditions, r.wave_loads, added_resistance);
   added_resistance.orbital = &orbital;
   r.added_resistance = ch09::added_resistance(r.ship, r.lewis, r.conditions, r.coefficients, r.wave_loads, r.rao,
                                               added_resistance, diag);
   clock.lap("ch.9 added resistance");
-  r.spectra = ch10::wave_spectra(o.sea_states, r.conditions.frequencies.omegas);      // ch.10
+  r.spectra = ch10::wave_spectra(o.sea_states, r.conditions.frequencies.omegas);  // ch.10
   clock.lap("ch.10 wave spectra");
   r.statistics = statistics_of_run(r, o, motion, loads ? &*loads : nullptr, added_resistance);  // ch.11
   ch11::warn_grid_changes(r.statistics, r.spectra, diag);

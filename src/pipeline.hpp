@@ -23,24 +23,24 @@ namespace seastrip {
 
 /// Everything a run computes, in chapter order.
 struct Results {
-  ch02::Ship ship;                           // ch.2
-  ch02::Conditions conditions;               // ch.2 (the loop axes)
-  std::vector<ch03::LewisForm> lewis;        // ch.3 introduction
+  ch02::Ship ship;                     // ch.2
+  ch02::Conditions conditions;         // ch.2 (the loop axes)
+  std::vector<ch03::LewisForm> lewis;  // ch.3 introduction
   /// ch.3.2-3.4: the run's one table of 2-D coefficients (read by ch.4, ch.5 and, through ch.5's
   /// sectional values, ch.6, ch.8, ch.9); shared with ch.4's RollHull
   std::shared_ptr<const ch03::SectionTable> section_table;
-  ch03::SectionCoefficients sections_2d;     // ch.3.2-3.4 at the wave frequencies (the report's rows, from the table)
-  ch04::ViscousDamping viscous;              // ch.4
-  ch05::ShipCoefficients coefficients;       // ch.5
-  ch06::WaveLoads wave_loads;                // ch.6
-  ch07::Rao rao;                             // ch.7.1
-  ch07::PointMotions point_motions;          // ch.7.2-7.3
-  ch07::MotionSummary motion_summary;        // ch.7.1 peaks and natural periods (the report's summary)
-  ch08::StructuralLoads structural_loads;    // ch.8 (empty unless OUTPUT loads or a ch.8 card)
-  ch09::AddedResistance added_resistance;    // ch.9
-  std::vector<ch10::WaveSpectrum> spectra;   // ch.10 (one per SPECTRUM card)
-  ch11::Statistics statistics;               // ch.11 (empty without SPECTRUM cards)
-  ch11::PointSwellUp swell_up;               // ch.11.5 swell-up at the POINTs (printed in relative_motions.csv)
+  ch03::SectionCoefficients sections_2d;    // ch.3.2-3.4 at the wave frequencies (the report's rows, from the table)
+  ch04::ViscousDamping viscous;             // ch.4
+  ch05::ShipCoefficients coefficients;      // ch.5
+  ch06::WaveLoads wave_loads;               // ch.6
+  ch07::Rao rao;                            // ch.7.1
+  ch07::PointMotions point_motions;         // ch.7.2-7.3
+  ch07::MotionSummary motion_summary;       // ch.7.1 peaks and natural periods (the report's summary)
+  ch08::StructuralLoads structural_loads;   // ch.8 (empty unless OUTPUT loads or a ch.8 card)
+  ch09::AddedResistance added_resistance;   // ch.9
+  std::vector<ch10::WaveSpectrum> spectra;  // ch.10 (one per SPECTRUM card)
+  ch11::Statistics statistics;              // ch.11 (empty without SPECTRUM cards)
+  ch11::PointSwellUp swell_up;              // ch.11.5 swell-up at the POINTs (printed in relative_motions.csv)
 };
 
 /// Run the whole chain for a checked deck. Warnings go to diag; numerical failures throw CalcError.

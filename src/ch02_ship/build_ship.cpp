@@ -112,7 +112,7 @@ Conditions build_conditions(const deck::Deck& deck, const Ship& ship, Diagnostic
     c.speeds.froude.push_back(ms / std::sqrt(g * L));
     c.speeds.as_given.push_back(s);
   }
-  c.speeds.given_unit = deck.speed_unit == deck::SpeedUnit::knots   ? "kn"
+  c.speeds.given_unit = deck.speed_unit == deck::SpeedUnit::knots    ? "kn"
                         : deck.speed_unit == deck::SpeedUnit::froude ? "Fn"
                                                                      : "m/s";
   const std::vector<double>& mu = deck.headings_deg.value;

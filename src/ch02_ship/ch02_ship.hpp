@@ -75,23 +75,23 @@ struct Hydrostatics {
 
 /// Mass properties [R815 ch.2.5]. The ship floats freely: mass = rho nabla, G above the LCB.
 struct Loading {
-  double mass = 0.0;   ///< rho * nabla [kg]
-  double xg = 0.0;     ///< x of G forward of the AP [m]
-  double kg = 0.0;     ///< height of G above the base line [m]
+  double mass = 0.0;                       ///< rho * nabla [kg]
+  double xg = 0.0;                         ///< x of G forward of the AP [m]
+  double kg = 0.0;                         ///< height of G above the base line [m]
   double kxx = 0.0, kyy = 0.0, kzz = 0.0;  ///< radii of gyration [m]
   bool default_gyradii = false;            ///< true: the deck did not give GYRADII
   Eigen::Matrix<double, 6, 6> mass_matrix = Eigen::Matrix<double, 6, 6>::Zero();  ///< about G [kg, kg m^2]
-  std::array<bool, 6> free_modes{true, true, true, true, true, true};  ///< false: held at zero
+  std::array<bool, 6> free_modes{true, true, true, true, true, true};             ///< false: held at zero
 };
 
 struct Ship {
   std::string title;
-  double rho = 1025.0;  ///< water density [kg/m^3]
-  double g = 9.81;      ///< gravity [m/s^2]
-  double lpp = 0.0;     ///< [m]
-  double breadth = 0.0; ///< moulded breadth B [m]
-  double draught = 0.0; ///< T [m]
-  double depth = 0.0;   ///< D [m], 0 if not given
+  double rho = 1025.0;   ///< water density [kg/m^3]
+  double g = 9.81;       ///< gravity [m/s^2]
+  double lpp = 0.0;      ///< [m]
+  double breadth = 0.0;  ///< moulded breadth B [m]
+  double draught = 0.0;  ///< T [m]
+  double depth = 0.0;    ///< D [m], 0 if not given
   std::vector<Section> sections;
   Hydrostatics hydrostatics;
   Loading loading;
@@ -124,8 +124,8 @@ std::vector<ContourNode> contour_rule(const std::vector<Point2>& p, int n_gauss)
 /// Integrate samples f(x_i) over [x_0, x_n] with composite Simpson for uneven spacing.
 double integrate_along_length(const std::vector<double>& x, const std::vector<double>& f);
 
-Hydrostatics hydrostatics(const std::vector<Section>& sections, double lpp, double breadth, double draught,
-                          double rho, double kg);
+Hydrostatics hydrostatics(const std::vector<Section>& sections, double lpp, double breadth, double draught, double rho,
+                          double kg);
 
 /// Build the ship; doubtful inputs go to diag as warnings (GM_T <= 0, LCG far from LCB, ...).
 Ship build_ship(const deck::Deck& deck, Diagnostics& diag);

@@ -19,13 +19,11 @@ constexpr std::array<double, 3> gauss_w{5.0 / 9.0, 8.0 / 9.0, 5.0 / 9.0};
 struct Quad {
   double t0, t1, t2, f0, f1, f2;
   [[nodiscard]] double value(double t) const {
-    return f0 * (t - t1) * (t - t2) / ((t0 - t1) * (t0 - t2)) +
-           f1 * (t - t0) * (t - t2) / ((t1 - t0) * (t1 - t2)) +
+    return f0 * (t - t1) * (t - t2) / ((t0 - t1) * (t0 - t2)) + f1 * (t - t0) * (t - t2) / ((t1 - t0) * (t1 - t2)) +
            f2 * (t - t0) * (t - t1) / ((t2 - t0) * (t2 - t1));
   }
   [[nodiscard]] double slope(double t) const {
-    return f0 * (2 * t - t1 - t2) / ((t0 - t1) * (t0 - t2)) +
-           f1 * (2 * t - t0 - t2) / ((t1 - t0) * (t1 - t2)) +
+    return f0 * (2 * t - t1 - t2) / ((t0 - t1) * (t0 - t2)) + f1 * (2 * t - t0 - t2) / ((t1 - t0) * (t1 - t2)) +
            f2 * (2 * t - t0 - t1) / ((t2 - t0) * (t2 - t1));
   }
 };

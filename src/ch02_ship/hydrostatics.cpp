@@ -7,8 +7,8 @@
 
 namespace seastrip::ch02 {
 
-Hydrostatics hydrostatics(const std::vector<Section>& sections, double lpp, double breadth, double draught,
-                          double rho, double kg) {
+Hydrostatics hydrostatics(const std::vector<Section>& sections, double lpp, double breadth, double draught, double rho,
+                          double kg) {
   Hydrostatics h;
   const std::size_t n = sections.size();
   std::vector<double> x(n), a(n), ax(n), az(n), bw(n), bwx(n), bw3(n);

@@ -38,8 +38,8 @@ SectionMethod section_method_used(const ch02::Section& section, SectionMethod wa
 std::vector<ContourPoint> close_fit_contour(const ch02::Section& section);
 
 /// One section at one frequency by the method section_method_used(section, wanted).
-SectionHydrodynamics solve_ship_section(const ch02::Section& section, const LewisForm& form,
-                                        SectionMethod wanted, double omega, double rho, double g);
+SectionHydrodynamics solve_ship_section(const ch02::Section& section, const LewisForm& form, SectionMethod wanted,
+                                        double omega, double rho, double g);
 
 /// 2-D coefficients of every section at every frequency: values[section][frequency] (the report's
 /// table at the wave frequencies, SectionTable::coefficients_at).
@@ -84,9 +84,9 @@ struct FrequencyRange {
 };
 
 struct TableOptions {
-  SectionMethod method = SectionMethod::lewis;       ///< SECTION_METHOD card
-  SurgeMethod surge = SurgeMethod::sargent_kaplan;   ///< SURGE_METHOD card
-  double nodes_per_log_unit = 12.0;                  ///< table nodes per unit of ln(omega) [-]
+  SectionMethod method = SectionMethod::lewis;      ///< SECTION_METHOD card
+  SurgeMethod surge = SurgeMethod::sargent_kaplan;  ///< SURGE_METHOD card
+  double nodes_per_log_unit = 12.0;                 ///< table nodes per unit of ln(omega) [-]
   /// true: no table, every at() solves the sections at that frequency (a reference for the tests
   /// of the interpolation error; never used by a run)
   bool direct = false;
@@ -129,12 +129,12 @@ class SectionTable {
   std::vector<double> x_, b_, d_, sigma_;  // per section: position, breadth, draught, area coefficient
   std::vector<char> degenerate_;           // per section: Lewis form degenerate (all zero)
   std::vector<SectionMethod> methods_;
-  std::vector<ch02::Section> sections_;    // direct mode only
-  std::vector<LewisForm> forms_;           // direct mode only
-  std::vector<double> m11_;            // surge added mass (Sargent-Kaplan), frequency independent
-  std::vector<double> surge_weights_;  // |dA/dx| / int |dA/dx| [1/m]
-  std::vector<double> log_omega_;      // table nodes
-  std::vector<double> xi_per_omega2_;  // xi / omega^2 per section [s^2]
+  std::vector<ch02::Section> sections_;  // direct mode only
+  std::vector<LewisForm> forms_;         // direct mode only
+  std::vector<double> m11_;              // surge added mass (Sargent-Kaplan), frequency independent
+  std::vector<double> surge_weights_;    // |dA/dx| / int |dA/dx| [1/m]
+  std::vector<double> log_omega_;        // table nodes
+  std::vector<double> xi_per_omega2_;    // xi / omega^2 per section [s^2]
   // [section][quantity][node]: value and spline second derivative; quantities m22 .. n42 and the
   // three wave amplitude ratios (13)
   std::vector<std::vector<std::vector<double>>> value_, second_;

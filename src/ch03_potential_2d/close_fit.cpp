@@ -74,10 +74,10 @@ struct Point {
 };
 
 struct Panel {
-  Point p1, p2;     // end points (ship axes of this file: z up)
-  Point mid;        // collocation point
+  Point p1, p2;  // end points (ship axes of this file: z up)
+  Point mid;     // collocation point
   double length;
-  double ny, nz;    // unit normal into the fluid (lid: +z, unused)
+  double ny, nz;  // unit normal into the fluid (lid: +z, unused)
 };
 
 Panel make_panel(Point a, Point b) {
@@ -107,9 +107,9 @@ LogIntegral log_panel(Point a, Point b, Point x, bool self) {
   const double ty = dy / len, tz = dz / len;  // tangent
   const double ny = tz, nz = -ty;             // normal (fluid side for body panels)
   const double rx = x.y - a.y, rz = x.z - a.z;
-  const double s = rx * ty + rz * tz;         // along the panel from a
+  const double s = rx * ty + rz * tz;  // along the panel from a
   const double h = self ? 0.0 : rx * ny + rz * nz + 0.0;
-  const double t1 = -s, t2 = len - s;         // source minus field, along the panel
+  const double t1 = -s, t2 = len - s;  // source minus field, along the panel
   const double q1 = t1 * t1 + h * h, q2 = t2 * t2 + h * h;
   const double l1 = q1 > 0.0 ? std::log(q1) : 0.0, l2 = q2 > 0.0 ? std::log(q2) : 0.0;
   // int 1/2 ln(t^2 + h^2) dt = t/2 ln(t^2 + h^2) - t + h atan(t/h); the angle subtended by the
@@ -258,8 +258,8 @@ std::vector<Point> resample(const std::vector<Point>& pts, int n) {
     while (seg + 1 < pts.size() && arc[seg] < s) ++seg;
     const double l = arc[seg] - arc[seg - 1];
     const double f = l > 0.0 ? std::clamp((s - arc[seg - 1]) / l, 0.0, 1.0) : 0.0;
-    out.push_back({pts[seg - 1].y + f * (pts[seg].y - pts[seg - 1].y),
-                   pts[seg - 1].z + f * (pts[seg].z - pts[seg - 1].z)});
+    out.push_back(
+        {pts[seg - 1].y + f * (pts[seg].y - pts[seg - 1].y), pts[seg - 1].z + f * (pts[seg].z - pts[seg - 1].z)});
   }
   out.front() = pts.front();
   out.back() = pts.back();
@@ -277,10 +277,10 @@ std::vector<Point> resample(const std::vector<Point>& pts, int n) {
 // n_min equal panels); the wave term adds panels only where the radiated wave length 2 pi/K is
 // short against h0 (xi ~ B/h0).  Corners are kept as nodes; the panels of an edge between two
 // corners are placed at equal steps of int ds/h.
-constexpr double grade_alpha = 0.1;    // smallest panel at a corner, in h0
-constexpr double grade_q = 0.25;       // growth of the panel length with distance (ratio ~ 1.25)
+constexpr double grade_alpha = 0.1;  // smallest panel at a corner, in h0
+constexpr double grade_q = 0.25;     // growth of the panel length with distance (ratio ~ 1.25)
 constexpr double corner_angle = 45.0 * pi / 180.0;
-constexpr double wave_panel = 0.25;    // K h at the waterline (8 panels per 2 pi / K ... 25 per wave length)
+constexpr double wave_panel = 0.25;  // K h at the waterline (8 panels per 2 pi / K ... 25 per wave length)
 
 std::vector<Point> graded(const std::vector<Point>& pts, int n_min, double k) {
   const std::size_t np = pts.size();
@@ -328,7 +328,8 @@ std::vector<Point> graded(const std::vector<Point>& pts, int n_min, double k) {
     double lo = grade_alpha * total / n_min, hi = 2.0 * total;
     for (int it = 0; it < 40; ++it) {
       h0 = 0.5 * (lo + hi);
-      if (count([&](double s) { return h_geom(s, h0); }) > n_min) lo = h0; else hi = h0;
+      if (count([&](double s) { return h_geom(s, h0); }) > n_min) lo = h0;
+      else hi = h0;
     }
     h0 = hi;
   }
@@ -339,7 +340,8 @@ std::vector<Point> graded(const std::vector<Point>& pts, int n_min, double k) {
   };
   // cumulative int ds/h on the cells
   std::vector<double> cum(cells + 1, 0.0);
-  for (int c = 0; c < cells; ++c) cum[static_cast<std::size_t>(c + 1)] = cum[static_cast<std::size_t>(c)] + ds / h((c + 0.5) * ds);
+  for (int c = 0; c < cells; ++c)
+    cum[static_cast<std::size_t>(c + 1)] = cum[static_cast<std::size_t>(c)] + ds / h((c + 0.5) * ds);
   auto cum_at = [&](double s) {
     const double f = std::clamp(s / ds, 0.0, static_cast<double>(cells));
     const auto c = std::min(static_cast<std::size_t>(f), static_cast<std::size_t>(cells - 1));
@@ -363,7 +365,8 @@ std::vector<Point> graded(const std::vector<Point>& pts, int n_min, double k) {
       double lo = a, hi = b;  // invert the (monotone) cumulative
       for (int it = 0; it < 50; ++it) {
         const double mid = 0.5 * (lo + hi);
-        if (cum_at(mid) < target) lo = mid; else hi = mid;
+        if (cum_at(mid) < target) lo = mid;
+        else hi = mid;
       }
       out.push_back(point_at(0.5 * (lo + hi)));
     }
@@ -430,8 +433,9 @@ const OuterRule& outer_rule() {
       for (int a = 0; a < 3; ++a) {
         double v = 1.0;
         for (int b = 0; b < 3; ++b) {
-          if (b != a) v *= (f - r.gauss3.x[static_cast<std::size_t>(b)]) /
-                           (r.gauss3.x[static_cast<std::size_t>(a)] - r.gauss3.x[static_cast<std::size_t>(b)]);
+          if (b != a)
+            v *= (f - r.gauss3.x[static_cast<std::size_t>(b)]) /
+                 (r.gauss3.x[static_cast<std::size_t>(a)] - r.gauss3.x[static_cast<std::size_t>(b)]);
         }
         l[static_cast<std::size_t>(a)] = v;
       }
@@ -447,19 +451,17 @@ const OuterRule& outer_rule() {
 struct RankineMesh {
   std::vector<double> nodes;  // key: body and lid end points, then the image sign
   int nb = 0, n = 0;
-  std::array<std::vector<double>, 2> sys;  // [i * n + j]: body rows dphi/dn, lid rows dphi/dz
-  std::array<std::vector<double>, 2> val;  // [i * n + j], body rows: phi
-  std::array<std::vector<double>, 2> b;    // [l * n + m]: B_lm
-  std::array<std::vector<double>, 2> p, v; // [(i * 3 + g) * n + l]: P and V
-  std::vector<int> direct;                 // body panels whose wave parts are taken at the outer points
+  std::array<std::vector<double>, 2> sys;     // [i * n + j]: body rows dphi/dn, lid rows dphi/dz
+  std::array<std::vector<double>, 2> val;     // [i * n + j], body rows: phi
+  std::array<std::vector<double>, 2> b;       // [l * n + m]: B_lm
+  std::array<std::vector<double>, 2> p, v;    // [(i * 3 + g) * n + l]: P and V
+  std::vector<int> direct;                    // body panels whose wave parts are taken at the outer points
   std::array<std::vector<double>, 2> dv, dn;  // [(d * nq + q) * n + l]: R and dR/dn there
 };
 
 // Body panels on which the wave parts are not interpolated but evaluated at every outer point:
 // those touching the free surface, where the wave part's gradient is log-singular (S ~ r' ln r').
-bool direct_panel(const Panel& p) {
-  return p.p1.z >= 0.0 || p.p2.z >= 0.0;
-}
+bool direct_panel(const Panel& p) { return p.p1.z >= 0.0 || p.p2.z >= 0.0; }
 
 std::vector<double> mesh_key(const std::vector<Panel>& body, const std::vector<Panel>& lid, double img) {
   std::vector<double> key;
@@ -535,8 +537,10 @@ std::shared_ptr<const RankineMesh> build_rankine(const std::vector<Panel>& body,
       }
       if (is_direct) {
         const auto d = static_cast<std::size_t>(dpos - m->direct.begin());
-        std::copy(rv.begin(), rv.end(), m->dv[static_cast<std::size_t>(c)].begin() + static_cast<std::ptrdiff_t>(d * rv.size()));
-        std::copy(rn.begin(), rn.end(), m->dn[static_cast<std::size_t>(c)].begin() + static_cast<std::ptrdiff_t>(d * rn.size()));
+        std::copy(rv.begin(), rv.end(),
+                  m->dv[static_cast<std::size_t>(c)].begin() + static_cast<std::ptrdiff_t>(d * rv.size()));
+        std::copy(rn.begin(), rn.end(),
+                  m->dn[static_cast<std::size_t>(c)].begin() + static_cast<std::ptrdiff_t>(d * rn.size()));
       }
       for (std::size_t q = 0; q < nq; ++q) {
         const double wq = 2.0 * rule.w[q] * pi_.length;
@@ -604,9 +608,9 @@ std::shared_ptr<const RankineMesh> rankine_mesh(const std::vector<Panel>& body, 
 // Wave parts of every source (panel and mirror, per class) at the collocation points and at the
 // 3 Gauss points of every body panel.
 struct WaveTable {
-  std::vector<Influence> col_d, col_m;    // [i * n + j], collocation points
-  std::vector<Influence> gp_d, gp_m;      // [(i * 3 + g) * n + j], body Gauss points (g = 1: midpoint)
-  std::vector<Influence> do_d, do_m;      // [(d * nq + q) * n + j], outer points of the direct panels
+  std::vector<Influence> col_d, col_m;  // [i * n + j], collocation points
+  std::vector<Influence> gp_d, gp_m;    // [(i * 3 + g) * n + j], body Gauss points (g = 1: midpoint)
+  std::vector<Influence> do_d, do_m;    // [(d * nq + q) * n + j], outer points of the direct panels
 };
 
 WaveTable wave_table(const std::vector<Panel>& body, const std::vector<Panel>& lid, const RankineMesh& rm, double k,
@@ -840,7 +844,8 @@ ClassSolution solve_class(const std::vector<Panel>& body, const std::vector<Pane
           const Panel& pg = body[gq / 3];
           if (is_direct[gq / 3]) continue;
           const double f = g3.x[gq % 3];
-          const double nj = mode_normal(mode_ids[jm], pg, {pg.p1.y + f * (pg.p2.y - pg.p1.y), pg.p1.z + f * (pg.p2.z - pg.p1.z)});
+          const double nj = mode_normal(mode_ids[jm], pg,
+                                        {pg.p1.y + f * (pg.p2.y - pg.p1.y), pg.p1.z + f * (pg.p2.z - pg.p1.z)});
           acc += nj * ps[km][gq];
           if (wt != nullptr) acc += 2.0 * g3.w[gq % 3] * pg.length * nj * pw[km][gq];
         }
@@ -855,7 +860,8 @@ ClassSolution solve_class(const std::vector<Panel>& body, const std::vector<Pane
               ph += r * rhs[km][j];
             }
             const double f = rule.f[q];
-            const double nj = mode_normal(mode_ids[jm], pi_, {pi_.p1.y + f * (pi_.p2.y - pi_.p1.y), pi_.p1.z + f * (pi_.p2.z - pi_.p1.z)});
+            const double nj = mode_normal(mode_ids[jm], pi_,
+                                          {pi_.p1.y + f * (pi_.p2.y - pi_.p1.y), pi_.p1.z + f * (pi_.p2.z - pi_.p1.z)});
             acc += 2.0 * rule.w[q] * pi_.length * nj * ph;
           }
         }
@@ -955,8 +961,7 @@ SectionHydrodynamics solve_once(const std::vector<ContourPoint>& contour, double
     }
   };
   build(k);
-  if (options.n_segments > 0 && options.graded &&
-      static_cast<int>(body.size() + lid.size()) > options.max_panels) {
+  if (options.n_segments > 0 && options.graded && static_cast<int>(body.size() + lid.size()) > options.max_panels) {
     // Refinement too expensive: the infinite-frequency limit (G = ln r - ln r', phi = 0 on the
     // free surface; the damping, of order rho g^2 (eta/s)^2/omega^3, is dropped), see the manual.
     k_used = 0.0;
@@ -1012,8 +1017,8 @@ SectionHydrodynamics solve_once(const std::vector<ContourPoint>& contour, double
     return scale > 0.0 ? std::fabs(n_pressure - radiated) / scale : 0.0;
   };
 
-  const std::shared_ptr<const RankineMesh> rm =
-      rankine_mesh(body, lid, k_used > 0.0 ? 1.0 : -1.0, options.reuse_rankine);
+  const std::shared_ptr<const RankineMesh> rm = rankine_mesh(body, lid, k_used > 0.0 ? 1.0 : -1.0,
+                                                             options.reuse_rankine);
   WaveTable wt;
   if (k_used > 0.0) wt = wave_table(body, lid, *rm, k_used, options.adaptive_quadrature);
   const WaveTable* wtp = k_used > 0.0 ? &wt : nullptr;
@@ -1035,8 +1040,8 @@ SectionHydrodynamics solve_once(const std::vector<ContourPoint>& contour, double
 
 }  // namespace
 
-SectionHydrodynamics solve_section_close_fit(const std::vector<ContourPoint>& contour, double omega,
-                                             double rho, double g, const CloseFitOptions& options) {
+SectionHydrodynamics solve_section_close_fit(const std::vector<ContourPoint>& contour, double omega, double rho,
+                                             double g, const CloseFitOptions& options) {
   SectionHydrodynamics r = solve_once(contour, omega, rho, g, options);
   // Refinement by the energy check: a thin skeg or a sharp corner may need more than the
   // minimum; double the panel count while the check exceeds its target (and the cap allows).

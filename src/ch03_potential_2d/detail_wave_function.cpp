@@ -108,9 +108,7 @@ SourceWaveMethod source_wave_method(double u_re, double u_im) {
   return SourceWaveMethod::continued_fraction;
 }
 
-SourceWave source_wave(double u_re, double u_im) {
-  return source_wave(u_re, u_im, source_wave_method(u_re, u_im));
-}
+SourceWave source_wave(double u_re, double u_im) { return source_wave(u_re, u_im, source_wave_method(u_re, u_im)); }
 
 SourceWave source_wave(double u_re, double u_im, SourceWaveMethod method) {
   if (method == SourceWaveMethod::porter_series) return by_series(u_re, u_im);
@@ -136,9 +134,9 @@ SourceWave source_wave(double u_re, double u_im, SourceWaveMethod method) {
 namespace {
 
 constexpr double fast_cell = 0.25;
-constexpr int fast_cells = 96;       // per axis: 0 .. 24
+constexpr int fast_cells = 96;  // per axis: 0 .. 24
 constexpr int fast_degree = 12;
-constexpr double fast_r_min = 2.0;   // below: Porter series (cheap there, and 1/u is not smooth)
+constexpr double fast_r_min = 2.0;  // below: Porter series (cheap there, and 1/u is not smooth)
 
 struct FastTable {
   std::vector<Cx> coef;  // [(i * fast_cells + j) * (fast_degree + 1) + n]

@@ -33,23 +33,23 @@ std::string_view name(LewisKind k);
 /// Why the input (H0, sigma_s) was changed before mapping.
 enum class LewisClip {
   none,
-  re_entrant,     ///< sigma_s was below the re-entrant bound: raised to it
-  looped,         ///< sigma_s was above the non-symmetric/looped bound: lowered to it
-  thin,           ///< B_s/2 < 0.01 D_s: breadth raised to 0.01 D_s for the mapping
-  flat,           ///< D_s < 0.01 B_s/2: draught raised to 0.01 B_s/2 for the mapping
+  re_entrant,  ///< sigma_s was below the re-entrant bound: raised to it
+  looped,      ///< sigma_s was above the non-symmetric/looped bound: lowered to it
+  thin,        ///< B_s/2 < 0.01 D_s: breadth raised to 0.01 D_s for the mapping
+  flat,        ///< D_s < 0.01 B_s/2: draught raised to 0.01 B_s/2 for the mapping
 };
 
 std::string_view name(LewisClip c);
 
 struct LewisForm {
-  double breadth = 0.0;  ///< waterline breadth B_s used for the mapping [m]
-  double draught = 0.0;  ///< draught D_s used for the mapping [m]
-  double h0 = 0.0;       ///< half-breadth to draught ratio H0 = B_s/(2 D_s) [-], after guards
-  double sigma = 0.0;    ///< area coefficient sigma_s = A_s/(B_s D_s) [-], after clipping
+  double breadth = 0.0;      ///< waterline breadth B_s used for the mapping [m]
+  double draught = 0.0;      ///< draught D_s used for the mapping [m]
+  double h0 = 0.0;           ///< half-breadth to draught ratio H0 = B_s/(2 D_s) [-], after guards
+  double sigma = 0.0;        ///< area coefficient sigma_s = A_s/(B_s D_s) [-], after clipping
   double sigma_input = 0.0;  ///< area coefficient of the actual section [-]
-  double a1 = 0.0;       ///< Lewis coefficient a_1 [-]
-  double a3 = 0.0;       ///< Lewis coefficient a_3 [-]
-  double scale = 0.0;    ///< scale factor M = (B_s/2)/(1 + a1 + a3) [m]
+  double a1 = 0.0;           ///< Lewis coefficient a_1 [-]
+  double a3 = 0.0;           ///< Lewis coefficient a_3 [-]
+  double scale = 0.0;        ///< scale factor M = (B_s/2)/(1 + a1 + a3) [m]
   LewisKind kind = LewisKind::degenerate;
   LewisClip clip = LewisClip::none;
 

@@ -62,8 +62,8 @@ constexpr const char* chapter = "ch.3 (2-D potential coefficients)";
 // which are exact solutions of the same boundary-value problem outside the body (they are
 // multipoles too), so the method is unchanged but the truncated tail is represented by its
 // asymptotic form; the energy-balance error drops by 1-3 orders at the same N (manual table).
-constexpr int n_tail = 2;             // tail columns per family
-constexpr int tail_length = 1000;     // multipoles summed in each tail column
+constexpr int n_tail = 2;          // tail columns per family
+constexpr int tail_length = 1000;  // multipoles summed in each tail column
 constexpr std::array<double, n_tail> tail_power_heave = {3.0, 4.0};
 constexpr std::array<double, n_tail> tail_power_sway = {2.0, 3.0};
 
@@ -74,10 +74,10 @@ struct BasisTable {
 };
 
 struct Rule {
-  int n_multipoles = 0;  // N
-  int n_points = 0;      // n_theta
+  int n_multipoles = 0;                            // N
+  int n_points = 0;                                // n_theta
   std::vector<double> theta, weight, sqrt_weight;  // [n_points]
-  std::vector<double> trig;  // [k-1][j] for sin k theta (k = 1..4) then cos k theta (k = 1..4)
+  std::vector<double> trig;                        // [k-1][j] for sin k theta (k = 1..4) then cos k theta (k = 1..4)
   BasisTable heave, sway;
 };
 
@@ -131,8 +131,7 @@ BasisTable make_table(bool heave, int nm, const std::vector<double>& theta) {
           }
         } else {
           for (int c = 0; c < 8; ++c) {
-            t.node[static_cast<std::size_t>((c * nb + col) * np + j)] +=
-                weight * parts[static_cast<std::size_t>(c)];
+            t.node[static_cast<std::size_t>((c * nb + col) * np + j)] += weight * parts[static_cast<std::size_t>(c)];
           }
         }
       };
@@ -140,8 +139,7 @@ BasisTable make_table(bool heave, int nm, const std::vector<double>& theta) {
         add(m - 1, 1.0);
       } else {
         for (int it = 0; it < n_tail; ++it) {
-          const double wgt = ((m & 1) ? -1.0 : 1.0) *
-                             std::pow((nm + 1.0) / m, power[static_cast<std::size_t>(it)]);
+          const double wgt = ((m & 1) ? -1.0 : 1.0) * std::pow((nm + 1.0) / m, power[static_cast<std::size_t>(it)]);
           add(nm + it, wgt);
         }
       }
@@ -363,8 +361,8 @@ bool solve_with_rule(const LewisForm& form, double xi_b, double w, double rho, c
   const Rule* rule = &rule_ref;
   const double b_s = form.breadth;  // called B_s in [R815 ch.3]
   const double a1 = form.a1, a3 = form.a3;
-  const double n1 = 1.0 + a1 + a3;  // (1 + a1 + a3) = (B_s/2)/M
-  const double xi_p = xi_b / n1;    // xi' = K M, called xi' in [R815 ch.3]
+  const double n1 = 1.0 + a1 + a3;    // (1 + a1 + a3) = (B_s/2)/M
+  const double xi_p = xi_b / n1;      // xi' = K M, called xi' in [R815 ch.3]
   const int nm = rule->n_multipoles;  // N
   const int nb = nm + n_tail;         // basis columns (multipoles + tail columns)
   const int np = rule->n_points;      // n_theta
@@ -400,7 +398,7 @@ bool solve_with_rule(const LewisForm& form, double xi_b, double w, double rho, c
   anti_sys.init(np, nb, semicircle ? 3 : 4);
   std::array<double, max_collocation> h_n{}, whp_n{}, wg_n{}, wr_n{};  // h, w h', w g_s, w h_R'
   // integrals of the wave functions: i_<fn>_<weight>
-  double i_bc_h = 0.0, i_bs_h = 0.0;  // heave source vs h'
+  double i_bc_h = 0.0, i_bs_h = 0.0;                              // heave source vs h'
   double i_bc_g = 0.0, i_bs_g = 0.0, i_bc_r = 0.0, i_bs_r = 0.0;  // doublet vs g_s, h_R'
 
   const double n1_2 = n1 * n1;
@@ -412,14 +410,14 @@ bool solve_with_rule(const LewisForm& form, double xi_b, double w, double rho, c
     const double c1 = trig[4 * np + j], c2 = trig[5 * np + j], c3 = trig[6 * np + j];
     const double c4 = trig[7 * np + j];
     // Contour and its functions [R815 ch.3.0], in units of M and B_s/2:
-    const double xx = (1.0 + a1) * s1 - a3 * s3;  // x0/M
-    const double yy = (1.0 - a1) * c1 + a3 * c3;  // y0/M
-    const double h = xx / n1;                                    // h = x0/(B_s/2)
-    const double hp = ((1.0 + a1) * c1 - 3.0 * a3 * c3) / n1;    // h'
-    const double h_s = yy / n1;                                  // h_s = y0/(B_s/2)
-    const double g_s = ((1.0 - a1) * s1 + 3.0 * a3 * s3) / n1;   // g_s = -y0'/(B_s/2)
+    const double xx = (1.0 + a1) * s1 - a3 * s3;                                        // x0/M
+    const double yy = (1.0 - a1) * c1 + a3 * c3;                                        // y0/M
+    const double h = xx / n1;                                                           // h = x0/(B_s/2)
+    const double hp = ((1.0 + a1) * c1 - 3.0 * a3 * c3) / n1;                           // h'
+    const double h_s = yy / n1;                                                         // h_s = y0/(B_s/2)
+    const double g_s = ((1.0 - a1) * s1 + 3.0 * a3 * s3) / n1;                          // g_s = -y0'/(B_s/2)
     const double h_r = -2.0 * (a1 * (1.0 + a3) * (1.0 + c2) + a3 * (1.0 - c4)) / n1_2;  // h_R
-    const double h_rp = 4.0 * (a1 * (1.0 + a3) * s2 - 2.0 * a3 * s4) / n1_2;           // h_R'
+    const double h_rp = 4.0 * (a1 * (1.0 + a3) * s2 - 2.0 * a3 * s4) / n1_2;            // h_R'
 
     // u = -iKz = K y0 - i K x0 = xi' (yy - i xx)
     const double u_re = xi_p * yy, u_im = -xi_p * xx;
@@ -468,14 +466,12 @@ bool solve_with_rule(const LewisForm& form, double xi_b, double w, double rho, c
     double ch = 0.0, cg = 0.0, cr = 0.0;
     for (int j = 0; j < np; ++j) {
       const auto jj = static_cast<std::size_t>(j);
-      const double psi_h = hp0[jj] + xi_p * hp0[stride + jj] + xa1 * hp0[2 * stride + jj] +
-                           xa3 * hp0[3 * stride + jj];
-      const double phi_h = hp0[4 * stride + jj] + xi_p * hp0[5 * stride + jj] +
-                           xa1 * hp0[6 * stride + jj] + xa3 * hp0[7 * stride + jj];
-      const double psi_s = sp0[jj] + xi_p * sp0[stride + jj] + xa1 * sp0[2 * stride + jj] +
-                           xa3 * sp0[3 * stride + jj];
-      const double phi_s = sp0[4 * stride + jj] + xi_p * sp0[5 * stride + jj] +
-                           xa1 * sp0[6 * stride + jj] + xa3 * sp0[7 * stride + jj];
+      const double psi_h = hp0[jj] + xi_p * hp0[stride + jj] + xa1 * hp0[2 * stride + jj] + xa3 * hp0[3 * stride + jj];
+      const double phi_h = hp0[4 * stride + jj] + xi_p * hp0[5 * stride + jj] + xa1 * hp0[6 * stride + jj] +
+                           xa3 * hp0[7 * stride + jj];
+      const double psi_s = sp0[jj] + xi_p * sp0[stride + jj] + xa1 * sp0[2 * stride + jj] + xa3 * sp0[3 * stride + jj];
+      const double phi_s = sp0[4 * stride + jj] + xi_p * sp0[5 * stride + jj] + xa1 * sp0[6 * stride + jj] +
+                           xa3 * sp0[7 * stride + jj];
       hcol[jj] = sqw[jj] * (psi_h - psi_h_wl[mm] * h_n[jj]);
       scol[jj] = sqw[jj] * (psi_s - psi_s_wl[mm]);
       ch += whp_n[jj] * phi_h;
@@ -491,8 +487,7 @@ bool solve_with_rule(const LewisForm& form, double xi_b, double w, double rho, c
   std::array<double, max_basis> p{}, q{};
   double unused = 0.0;
   const double cond_h = householder(heave_sys);
-  double resid = std::max(fit(heave_sys, nb, -1, unused, p.data()),
-                          fit(heave_sys, nb + 1, -1, unused, q.data()));
+  double resid = std::max(fit(heave_sys, nb, -1, unused, p.data()), fit(heave_sys, nb + 1, -1, unused, q.data()));
   {
     // P0 = Psi_c(0, pi/2), Q0 = Psi_s(0, pi/2) (Ursell's A, B)
     double p0 = psi_bc_h_wl, q0 = psi_bs_h_wl, m0 = i_bs_h, n0 = i_bc_h;
@@ -572,16 +567,14 @@ double heave_added_mass_infinite_frequency(const LewisForm& form, double rho) {
   if (form.is_degenerate()) return 0.0;
   // Lewis (1929); R815 ch.3.0: M33'(inf) = (rho pi B_s^2/8) [(1 + a1)^2 + 3 a3^2]/(1 + a1 + a3)^2
   const double a1 = form.a1, a3 = form.a3, n1 = 1.0 + a1 + a3;
-  return rho * pi * form.breadth * form.breadth / 8.0 * ((1.0 + a1) * (1.0 + a1) + 3.0 * a3 * a3) /
-         (n1 * n1);
+  return rho * pi * form.breadth * form.breadth / 8.0 * ((1.0 + a1) * (1.0 + a1) + 3.0 * a3 * a3) / (n1 * n1);
 }
 
 SectionHydrodynamics solve_section(const LewisForm& form, double omega, double rho, double g,
                                    const MultipoleOptions& options) {
   SectionHydrodynamics out;
   out.omega = omega;
-  if (!std::isfinite(omega) || omega < 0.0 || !(rho > 0.0) || !(g > 0.0) || !std::isfinite(rho) ||
-      !std::isfinite(g)) {
+  if (!std::isfinite(omega) || omega < 0.0 || !(rho > 0.0) || !(g > 0.0) || !std::isfinite(rho) || !std::isfinite(g)) {
     fail(omega, "invalid input (omega must be >= 0 and finite, rho and g > 0)");
   }
   if (form.is_degenerate()) return out;
@@ -624,17 +617,16 @@ SectionHydrodynamics solve_section(const LewisForm& form, double omega, double r
       usable = true;
     }
     if (!usable) {
-      fail(omega, "multipole least-squares matrix is singular for every N (xi_b = " +
-                      std::to_string(xi_b) + ")");
+      fail(omega, "multipole least-squares matrix is singular for every N (xi_b = " + std::to_string(xi_b) + ")");
     }
   }
 
   // --- failure detection: never return non-finite numbers -------------------------------------
-  const double values[] = {out.sway.added_mass, out.sway.damping, out.sway.wave_amplitude_ratio,
-                           out.heave.added_mass, out.heave.damping, out.heave.wave_amplitude_ratio,
-                           out.roll.added_mass, out.roll.damping, out.roll.wave_amplitude_ratio,
+  const double values[] = {out.sway.added_mass,      out.sway.damping,      out.sway.wave_amplitude_ratio,
+                           out.heave.added_mass,     out.heave.damping,     out.heave.wave_amplitude_ratio,
+                           out.roll.added_mass,      out.roll.damping,      out.roll.wave_amplitude_ratio,
                            out.sway_roll_added_mass, out.sway_roll_damping, out.roll_sway_added_mass,
-                           out.roll_sway_damping, out.fit_residual, out.energy_error};
+                           out.roll_sway_damping,    out.fit_residual,      out.energy_error};
   for (const double v : values) {
     if (!std::isfinite(v)) {
       fail(omega, "non-finite multipole result (xi_b = " + std::to_string(xi_b) + ")");
@@ -644,4 +636,3 @@ SectionHydrodynamics solve_section(const LewisForm& form, double omega, double r
 }
 
 }  // namespace seastrip::ch03
-

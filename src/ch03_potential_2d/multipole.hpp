@@ -17,8 +17,8 @@ namespace seastrip::ch03 {
 
 /// Added mass, damping and radiated wave amplitude ratio of one mode.
 struct ModeCoefficients {
-  double added_mass = 0.0;  ///< M' [kg/m] (sway, heave), [kg m^2/m] roll
-  double damping = 0.0;     ///< N' [kg/(m s)] (sway, heave), [kg m^2/(m s)] roll
+  double added_mass = 0.0;            ///< M' [kg/m] (sway, heave), [kg m^2/m] roll
+  double damping = 0.0;               ///< N' [kg/(m s)] (sway, heave), [kg m^2/(m s)] roll
   double wave_amplitude_ratio = 0.0;  ///< eta_a/s_a: far-field wave per motion amplitude [m/m], roll [m/rad]
 };
 
@@ -30,11 +30,11 @@ struct MultipoleOptions {
 
 /// Result of one section at one frequency.
 struct SectionHydrodynamics {
-  double omega = 0.0;  ///< frequency of oscillation [rad/s]
-  double xi = 0.0;     ///< xi_b = omega^2 B_s/(2 g) [-]
-  ModeCoefficients sway;   ///< M22', N22'
-  ModeCoefficients heave;  ///< M33', N33'
-  ModeCoefficients roll;   ///< M44', N44' about O (waterline centre)
+  double omega = 0.0;                 ///< frequency of oscillation [rad/s]
+  double xi = 0.0;                    ///< xi_b = omega^2 B_s/(2 g) [-]
+  ModeCoefficients sway;              ///< M22', N22'
+  ModeCoefficients heave;             ///< M33', N33'
+  ModeCoefficients roll;              ///< M44', N44' about O (waterline centre)
   double sway_roll_added_mass = 0.0;  ///< M42': roll moment about O per unit sway acceleration [kg m/m]
   double sway_roll_damping = 0.0;     ///< N42' [kg/s]
   double roll_sway_added_mass = 0.0;  ///< M24': sway force per unit roll acceleration [kg m/m]
@@ -44,8 +44,8 @@ struct SectionHydrodynamics {
   double fit_residual = 0.0;
   /// Largest |(M0 P0 - N0 Q0)/(pi^2/2) - 1| over the three problems (energy balance of the fit).
   double energy_error = 0.0;
-  int n_multipoles = 0;  ///< multipoles actually used
-  int n_panels = 0;      ///< close-fit: body panels of the half contour actually used (0: multipoles)
+  int n_multipoles = 0;               ///< multipoles actually used
+  int n_panels = 0;                   ///< close-fit: body panels of the half contour actually used (0: multipoles)
   bool high_frequency_limit = false;  ///< close-fit: the infinite-frequency limit was used (close_fit.cpp)
 };
 

@@ -31,27 +31,25 @@ std::vector<LewisForm> lewis_forms(const ch02::Ship& ship, Diagnostics& diag) {
       std::string why;
       switch (f.clip) {
         case LewisClip::re_entrant:
-          why = fmt::format("its area coefficient sigma_s = {:.4f} is below the re-entrant bound for "
-                            "H0 = {:.4f}; sigma_s raised to {:.4f}, because a Lewis form there would have a "
-                            "re-entrant contour",
-                            f.sigma_input, f.h0, f.sigma);
+          why = fmt::format(
+              "its area coefficient sigma_s = {:.4f} is below the re-entrant bound for "
+              "H0 = {:.4f}; sigma_s raised to {:.4f}, because a Lewis form there would have a "
+              "re-entrant contour",
+              f.sigma_input, f.h0, f.sigma);
           break;
         case LewisClip::looped:
-          why = fmt::format("its area coefficient sigma_s = {:.4f} is above the non-symmetric (looped) bound "
-                            "for H0 = {:.4f}; sigma_s lowered to {:.4f}, because the mapping would not be "
-                            "one-to-one",
-                            f.sigma_input, f.h0, f.sigma);
+          why = fmt::format(
+              "its area coefficient sigma_s = {:.4f} is above the non-symmetric (looped) bound "
+              "for H0 = {:.4f}; sigma_s lowered to {:.4f}, because the mapping would not be "
+              "one-to-one",
+              f.sigma_input, f.h0, f.sigma);
           break;
-        case LewisClip::thin:
-          why = "it is very thin (B_s/2 < 0.01 D_s); mapped with B_s/2 = 0.01 D_s";
-          break;
-        case LewisClip::flat:
-          why = "it is very flat (D_s < 0.01 B_s/2); mapped with D_s = 0.01 B_s/2";
-          break;
+        case LewisClip::thin: why = "it is very thin (B_s/2 < 0.01 D_s); mapped with B_s/2 = 0.01 D_s"; break;
+        case LewisClip::flat: why = "it is very flat (D_s < 0.01 B_s/2); mapped with D_s = 0.01 B_s/2"; break;
         case LewisClip::none: break;
       }
-      diag.warning(s.loc, fmt::format("section {} (x = {:.4f} m): Lewis form adjusted: {} [R815 ch.3]", s.number,
-                                      s.x, why));
+      diag.warning(s.loc,
+                   fmt::format("section {} (x = {:.4f} m): Lewis form adjusted: {} [R815 ch.3]", s.number, s.x, why));
     }
     forms.push_back(f);
   }
@@ -74,8 +72,8 @@ std::vector<ContourPoint> close_fit_contour(const ch02::Section& section) {
   return out;
 }
 
-SectionHydrodynamics solve_ship_section(const ch02::Section& section, const LewisForm& form,
-                                        SectionMethod wanted, double omega, double rho, double g) {
+SectionHydrodynamics solve_ship_section(const ch02::Section& section, const LewisForm& form, SectionMethod wanted,
+                                        double omega, double rho, double g) {
   if (section_method_used(section, wanted) == SectionMethod::close_fit) {
     // Deck offsets give only a few points on the wet contour: re-sampled to ship_close_fit_segments
     // equal panels (heave within ~1 % of the converged value, see manual/ch03_close_fit.md).
@@ -92,8 +90,8 @@ SectionHydrodynamics solve_ship_section(const ch02::Section& section, const Lewi
                                          "(xi = {:.4g}, {} panels): |N - rho g^2 (eta/s)^2/omega^3| is {:.3g} of "
                                          "its scale (tolerance {:.3g}), diagonal damping N22 {:.6g}, N33 {:.6g}, "
                                          "N44 {:.6g} [R815 ch.3]",
-                                         r.xi, r.n_panels, r.energy_error, close_fit_energy_tolerance,
-                                         r.sway.damping, r.heave.damping, r.roll.damping));
+                                         r.xi, r.n_panels, r.energy_error, close_fit_energy_tolerance, r.sway.damping,
+                                         r.heave.damping, r.roll.damping));
     }
     return r;
   }

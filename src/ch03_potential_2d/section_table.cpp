@@ -30,9 +30,9 @@ constexpr double poor_energy_error = 1e-3;
 constexpr double poor_fit_residual = 2e-2;
 
 Quantities pack(const SectionHydrodynamics& h) {
-  return {h.sway.added_mass,      h.sway.damping,           h.heave.added_mass,        h.heave.damping,
-          h.roll.added_mass,      h.roll.damping,           h.roll_sway_added_mass,    h.roll_sway_damping,
-          h.sway_roll_added_mass, h.sway_roll_damping,      h.sway.wave_amplitude_ratio, h.heave.wave_amplitude_ratio,
+  return {h.sway.added_mass,          h.sway.damping,      h.heave.added_mass,          h.heave.damping,
+          h.roll.added_mass,          h.roll.damping,      h.roll_sway_added_mass,      h.roll_sway_damping,
+          h.sway_roll_added_mass,     h.sway_roll_damping, h.sway.wave_amplitude_ratio, h.heave.wave_amplitude_ratio,
           h.roll.wave_amplitude_ratio};
 }
 
@@ -189,15 +189,15 @@ SectionTable::SectionTable(const ch02::Ship& ship, const std::vector<LewisForm>&
     if (n_poor > 0) {
       const auto& w = solved[i][worst];
       // one line for all such sections, with their x range and the worst (issue 18 item 7)
-      diag.repeated_warning(ship.sections[i].loc,
-                   fmt::format("section {} (x = {:.4f} m): the multipole fit is poor at {} of {} table frequencies; "
-                               "worst at omega = {:.4f} rad/s (xi = {:.3f}): relative residual {:.2e}, energy "
-                               "balance error {:.2e}; its 2-D coefficients are uncertain there [R815 ch.3]",
-                               i + 1, ship.sections[i].x, n_poor, nn, w.omega, w.xi, w.fit_residual,
-                               w.energy_error),
-                   Repeat{"the multipole fit is poor at some frequencies of several sections; their 2-D coefficients "
-                          "are uncertain there [R815 ch.3]",
-                          "x", "m", ship.sections[i].x, "relative residual", w.fit_residual});
+      diag.repeated_warning(
+          ship.sections[i].loc,
+          fmt::format("section {} (x = {:.4f} m): the multipole fit is poor at {} of {} table frequencies; "
+                      "worst at omega = {:.4f} rad/s (xi = {:.3f}): relative residual {:.2e}, energy "
+                      "balance error {:.2e}; its 2-D coefficients are uncertain there [R815 ch.3]",
+                      i + 1, ship.sections[i].x, n_poor, nn, w.omega, w.xi, w.fit_residual, w.energy_error),
+          Repeat{"the multipole fit is poor at some frequencies of several sections; their 2-D coefficients "
+                 "are uncertain there [R815 ch.3]",
+                 "x", "m", ship.sections[i].x, "relative residual", w.fit_residual});
     }
   }
 }
@@ -207,7 +207,8 @@ std::vector<std::array<double, 13>> SectionTable::interpolate(double omega) cons
   std::vector<Quantities> out(n_sec, Quantities{});
   if (options_.direct) {
     for (std::size_t i = 0; i < n_sec; ++i)
-      if (degenerate_[i] == 0) out[i] = pack(solve_ship_section(sections_[i], forms_[i], options_.method, omega, rho_, g_));
+      if (degenerate_[i] == 0)
+        out[i] = pack(solve_ship_section(sections_[i], forms_[i], options_.method, omega, rho_, g_));
     return out;
   }
   const double t = std::clamp(std::log(omega), log_omega_.front(), log_omega_.back());

@@ -79,16 +79,16 @@ std::vector<double> surge_distribution(const std::vector<double>& x, const std::
   return w;
 }
 
-std::vector<double> surge_added_mass(const std::vector<double>& x, const std::vector<double>& area,
-                                     double length, double breadth, double volume, double rho) {
+std::vector<double> surge_added_mass(const std::vector<double>& x, const std::vector<double>& area, double length,
+                                     double breadth, double volume, double rho) {
   const double m11 = surge_added_mass_factor(length, breadth) * rho * volume;  // called M11 in [R815 3.1]
   std::vector<double> m = surge_distribution(x, area);
   for (double& v : m) v *= m11;  // M11'(x) [R815 3.1]
   return m;
 }
 
-SurgeTotals surge_longitudinal_lewis(double lpp, double breadth, double draught, double cb, double omega,
-                                     double rho, double g) {
+SurgeTotals surge_longitudinal_lewis(double lpp, double breadth, double draught, double cb, double omega, double rho,
+                                     double g) {
   // R815 ch.3.1, alternative: the longitudinal profile (breadth L_pp, draught T, area C_B L_pp T)
   // as a swaying Lewis section (ch.3.2, Tasai 1961); coefficients per unit breadth times B.
   const LewisForm f = lewis_form(lpp, draught, cb * lpp * draught);
@@ -97,8 +97,8 @@ SurgeTotals surge_longitudinal_lewis(double lpp, double breadth, double draught,
 }
 
 std::vector<double> surge_damping(const std::vector<double>& x, const std::vector<double>& breadth,
-                                  const std::vector<double>& draught, const std::vector<double>& sigma,
-                                  double omega, double rho, double g) {
+                                  const std::vector<double>& draught, const std::vector<double>& sigma, double omega,
+                                  double rho, double g) {
   // 16-point Gauss-Legendre on t = |z|/D_s in (0, 1).
   static constexpr std::array<double, 8> gx{0.0950125098376374, 0.2816035507792589, 0.4580167776572274,
                                             0.6178762444026438, 0.7554044083550030, 0.8656312023878318,

@@ -35,14 +35,14 @@ double surge_added_mass_factor(double length, double breadth);
 std::vector<double> station_derivative(const std::vector<double>& x, const std::vector<double>& f);
 
 /// M11'(x_i) = alpha rho nabla |dA_s/dx|_i / int |dA_s/dx| dx  [kg/m] [R815 ch.3.1].
-std::vector<double> surge_added_mass(const std::vector<double>& x, const std::vector<double>& area,
-                                     double length, double breadth, double volume, double rho);
+std::vector<double> surge_added_mass(const std::vector<double>& x, const std::vector<double>& area, double length,
+                                     double breadth, double volume, double rho);
 
 /// N11'(x_i) = rho omega (dB_s/dx)^2 [ int_{-D_s}^0 (1 - (|z|/D_s)^N) e^{k z} dz ]^2, k = omega^2/g
 /// [kg/(m s)] (Kaplan & Jacobs 1960; R815 ch.3.1).
 std::vector<double> surge_damping(const std::vector<double>& x, const std::vector<double>& breadth,
-                                  const std::vector<double>& draught, const std::vector<double>& sigma,
-                                  double omega, double rho, double g);
+                                  const std::vector<double>& draught, const std::vector<double>& sigma, double omega,
+                                  double rho, double g);
 
 /// Weights |dA_s/dx|_i / int |dA_s/dx| dx of the surge distribution [1/m], the end areas counted as
 /// jumps (zero only if every area is zero) [R815 ch.3.1].
@@ -54,7 +54,7 @@ struct SurgeTotals {
   double added_mass = 0.0;  ///< M11 [kg]
   double damping = 0.0;     ///< N11 [kg/s]
 };
-SurgeTotals surge_longitudinal_lewis(double lpp, double breadth, double draught, double cb, double omega,
-                                     double rho, double g);
+SurgeTotals surge_longitudinal_lewis(double lpp, double breadth, double draught, double cb, double omega, double rho,
+                                     double g);
 
 }  // namespace seastrip::ch03

@@ -69,14 +69,14 @@ struct BilgeKeel {
 /// centred between the first and the last of them, i.e. on the parallel middle body, not at the
 /// first one (which put it at x = 0 on a box and outside the stations: guards issue 27 item 1).
 struct KeelMiddle {
-  double x = 0.0;       ///< forward of the AP [m]
-  std::string placed;   ///< how, for the report
+  double x = 0.0;      ///< forward of the AP [m]
+  std::string placed;  ///< how, for the report
 };
 KeelMiddle default_keel_middle(const ch02::Ship& ship);
 
 /// Extinction curve of a free-rolling test at one speed [R815 ch.4.2.2].
 struct DecayCurve {
-  double speed_ms = 0.0;  ///< [m/s]
+  double speed_ms = 0.0;                          ///< [m/s]
   std::vector<std::pair<double, double>> points;  ///< (mean amplitude phi_bar [rad], kappa [-])
 };
 
@@ -106,10 +106,10 @@ std::vector<std::pair<double, double>> extinction_from_extremes(const std::vecto
 struct Options {
   RollDampingMethod method = RollDampingMethod::ikeda;  ///< with the roll held (FREE_MODES): none
   std::vector<BilgeKeel> bilge_keels;
-  std::vector<DecayCurve> decay;  ///< in increasing speed
+  std::vector<DecayCurve> decay;                                 ///< in increasing speed
   double roll_amplitude = 5.0 * 3.14159265358979323846 / 180.0;  ///< linearisation amplitude [rad]
-  double kinematic_viscosity = 1.1883e-6;  ///< nu [m^2/s] (sea water, 15 deg C, ITTC 2011)
-  std::vector<std::pair<double, double>> resistance;  ///< (V [m/s], R [N]); empty: ITTC-1957 line
+  double kinematic_viscosity = 1.1883e-6;                        ///< nu [m^2/s] (sea water, 15 deg C, ITTC 2011)
+  std::vector<std::pair<double, double>> resistance;             ///< (V [m/s], R [N]); empty: ITTC-1957 line
   double form_factor = -1.0;  ///< k of the ITTC line; < 0: empirical estimate (see surge.cpp)
   /// Decay route: the potential roll damping b44(V, omega) about G that ch.5 gives and ch.7 adds the
   /// viscous part to [N m s/rad] (made by the pipeline from ch.5's own strip integration, speed and
@@ -122,20 +122,20 @@ struct Options {
 struct RollHull {
   Fluid fluid;
   double lpp = 0.0, breadth = 0.0, draught = 0.0;  ///< [m]
-  double cb = 0.0, cm = 0.0;       ///< block and midship coefficients [-]
-  double og = 0.0;                 ///< OG: G below the still-water line, T - KG [m] (positive down)
-  double wetted_surface = 0.0;     ///< S_f from the section girths [m^2]
-  double z_wetted_centroid = 0.0;  ///< centroid of the wetted surface above the base line [m]
-  double inertia_xx = 0.0;         ///< I_xx = m k_xx^2 [kg m^2]
-  double c44 = 0.0;                ///< rho g nabla GM_T [N m/rad]
-  double volume = 0.0;             ///< nabla [m^3]
-  std::vector<double> x;           ///< section positions [m]
-  std::vector<EddySection> eddy;   ///< per section (degenerate: draught 0)
-  std::vector<double> eddy_cr;     ///< Ikeda's C_R per section (eddy_coefficient at og), computed once
-  std::vector<double> bilge_radius;  ///< R_b per section [m] (see bilge_radius_from_offsets)
+  double cb = 0.0, cm = 0.0;                       ///< block and midship coefficients [-]
+  double og = 0.0;                                 ///< OG: G below the still-water line, T - KG [m] (positive down)
+  double wetted_surface = 0.0;                     ///< S_f from the section girths [m^2]
+  double z_wetted_centroid = 0.0;                  ///< centroid of the wetted surface above the base line [m]
+  double inertia_xx = 0.0;                         ///< I_xx = m k_xx^2 [kg m^2]
+  double c44 = 0.0;                                ///< rho g nabla GM_T [N m/rad]
+  double volume = 0.0;                             ///< nabla [m^3]
+  std::vector<double> x;                           ///< section positions [m]
+  std::vector<EddySection> eddy;                   ///< per section (degenerate: draught 0)
+  std::vector<double> eddy_cr;                     ///< Ikeda's C_R per section (eddy_coefficient at og), computed once
+  std::vector<double> bilge_radius;                ///< R_b per section [m] (see bilge_radius_from_offsets)
   std::vector<double> bilge_radius_area;  ///< Ikeda's R_b(sigma) per section, for comparison [m] (bilge_radius_from_area)
-  double friction_radius = 0.0;    ///< Kato's friction radius r_f (friction_radius at og) [m]
-  double lift_slope = 0.0;         ///< k_N of the lift damping (lift_slope of L, B, T, C_M) [-]
+  double friction_radius = 0.0;           ///< Kato's friction radius r_f (friction_radius at og) [m]
+  double lift_slope = 0.0;                ///< k_N of the lift damping (lift_slope of L, B, T, C_M) [-]
   /// ch.3's 2-D table of the run (the wave part and the roll added inertia read it); shared, so
   /// that a ViscousDamping stays usable after the run returns. nullptr: ROLL_DAMPING NONE.
   std::shared_ptr<const ch03::SectionTable> table;
@@ -161,14 +161,14 @@ ch03::FrequencyRange frequency_range(const ch02::Ship& ship, const Options& opti
 
 /// Equivalent linear roll damping about G, component by component [N m s/rad].
 struct RollDampingComponents {
-  double friction = 0.0;            ///< B_F
-  double eddy = 0.0;                ///< B_E
-  double lift = 0.0;                ///< B_L
-  double wave = 0.0;                ///< B_W (potential, reported only; ch.5 has it)
-  double bilge_keel_normal = 0.0;   ///< B_BKN
-  double bilge_keel_hull = 0.0;     ///< B_BKH
-  double decay_excess = 0.0;        ///< decay route: b44,eq(test) - b44_ch5(V, omega0); 0 otherwise
-  double total = 0.0;               ///< sum of all the above
+  double friction = 0.0;           ///< B_F
+  double eddy = 0.0;               ///< B_E
+  double lift = 0.0;               ///< B_L
+  double wave = 0.0;               ///< B_W (potential, reported only; ch.5 has it)
+  double bilge_keel_normal = 0.0;  ///< B_BKN
+  double bilge_keel_hull = 0.0;    ///< B_BKH
+  double decay_excess = 0.0;       ///< decay route: b44,eq(test) - b44_ch5(V, omega0); 0 otherwise
+  double total = 0.0;              ///< sum of all the above
   [[nodiscard]] double bilge_keel() const { return bilge_keel_normal + bilge_keel_hull; }
   /// What ch.7 adds to the potential b44 of ch.5.
   [[nodiscard]] double viscous() const { return total - wave; }
@@ -202,8 +202,7 @@ struct SurgeDamping {
 };
 
 /// Resistance and its slope at V from a curve (quadratic through the 3 nearest points, (0,0) added).
-std::pair<double, double> resistance_and_slope(const std::vector<std::pair<double, double>>& curve,
-                                               double speed);
+std::pair<double, double> resistance_and_slope(const std::vector<std::pair<double, double>>& curve, double speed);
 /// ITTC-1957 line R = 1/2 rho S V^2 (1 + k) C_F and its exact derivative.
 std::pair<double, double> ittc57_resistance_and_slope(const Fluid& fluid, double wetted_surface, double lpp,
                                                       double form_factor, double speed);
@@ -215,30 +214,30 @@ SurgeDamping surge_damping(const RollHull& hull, const Options& options, double 
 /// One row of the roll damping table.
 struct RollDampingPoint {
   double speed_ms = 0.0;
-  double omega = 0.0;         ///< frequency of oscillation [rad/s]
+  double omega = 0.0;           ///< frequency of oscillation [rad/s]
   double roll_amplitude = 0.0;  ///< [rad]
   RollDampingComponents b;
-  double critical = 0.0;      ///< 2 sqrt((I_xx + a44(omega)) c44) [N m s/rad]
+  double critical = 0.0;  ///< 2 sqrt((I_xx + a44(omega)) c44) [N m s/rad]
 };
 
 /// The result of ch.4 for the run.
 struct ViscousDamping {
   RollDampingMethod method = RollDampingMethod::ikeda;
-  double roll_amplitude = 0.0;     ///< linearisation amplitude of the run [rad]
-  double omega0 = 0.0;             ///< natural roll frequency (zero speed) [rad/s]
+  double roll_amplitude = 0.0;  ///< linearisation amplitude of the run [rad]
+  double omega0 = 0.0;          ///< natural roll frequency (zero speed) [rad/s]
   RollHull hull;
   std::vector<DecayCurve> decay;                     ///< decay route: the test curves
   std::vector<QuadraticRollDamping> decay_by_speed;  ///< decay route: b1, b2 per run speed
-  double inertia0 = 0.0;     ///< I_xx + a44(omega0) [kg m^2]
+  double inertia0 = 0.0;                             ///< I_xx + a44(omega0) [kg m^2]
   double wave_omega0 = 0.0;  ///< zero-speed potential B_W at omega0 (ch.3 strip integral) [N m s/rad]
   /// decay route: ch.5's potential b44(V, omega0) per run speed (Options::potential_b44), the part of
   /// the test's damping that ch.7 already has from ch.5 [N m s/rad]
   std::vector<double> potential_omega0;
-  std::vector<double> speeds;            ///< run speeds [m/s]
-  std::vector<double> omegas;            ///< table frequencies [rad/s]
-  std::vector<double> amplitudes;        ///< table amplitudes [rad]
-  std::vector<RollDampingPoint> table;   ///< speed-major, then omega, then amplitude
-  std::vector<SurgeDamping> surge;       ///< per run speed
+  std::vector<double> speeds;           ///< run speeds [m/s]
+  std::vector<double> omegas;           ///< table frequencies [rad/s]
+  std::vector<double> amplitudes;       ///< table amplitudes [rad]
+  std::vector<RollDampingPoint> table;  ///< speed-major, then omega, then amplitude
+  std::vector<SurgeDamping> surge;      ///< per run speed
   [[nodiscard]] const RollDampingPoint& at(std::size_t speed_i, std::size_t omega_i, std::size_t amp_i) const {
     return table[(speed_i * omegas.size() + omega_i) * amplitudes.size() + amp_i];
   }

@@ -29,7 +29,7 @@ double kato_friction_coefficient(const Fluid& fl, double r_f, double omega, doub
   // With B_F0 below this is exactly Ikeda's 0.787 rho S r^2 sqrt(omega nu)[1 + 0.00814 (.)^0.386].
   const double period = 2.0 * pi / omega;
   const double re = 3.22 * sq(r_f * phi_a) / (period * fl.nu);  // called R_n in [Kato 1958]
-  return 1.328 / std::sqrt(re) + 0.014 * std::pow(re, -0.114);   // called C_f
+  return 1.328 / std::sqrt(re) + 0.014 * std::pow(re, -0.114);  // called C_f
 }
 
 double friction_zero_speed(const Fluid& fl, double wetted_surface, double r_f, double omega, double phi_a) {
@@ -79,8 +79,8 @@ double eddy_coefficient(const EddySection& s, double og) {
   const double f2 = 0.5 * (1.0 - std::cos(pi * sigma)) -
                     1.5 * (1.0 - std::exp(-5.0 * (1.0 - sigma))) * sq(std::sin(pi * sigma));
   const double f3 = 1.0 + 4.0 * std::exp(-1.65e5 * sq(1.0 - sigma));
-  const double h0p = h0 / (1.0 - ogd);                    // called H_0'
-  const double sigmap = (sigma - ogd) / (1.0 - ogd);      // called sigma'
+  const double h0p = h0 / (1.0 - ogd);                // called H_0'
+  const double sigmap = (sigma - ogd) / (1.0 - ogd);  // called sigma'
   const MaxRadius mr = lewis_max_radius(s.a1, s.a3, s.scale);
   const double psi = mr.psi, a1 = s.a1, a3 = s.a3;
   const double A = -2.0 * a3 * std::cos(5.0 * psi) + a1 * (1.0 - a3) * std::cos(3.0 * psi) +
@@ -93,9 +93,8 @@ double eddy_coefficient(const EddySection& s, double og) {
   const double gamma = std::sqrt(pi) * f3 * (mr.r_max + 2.0 * s.scale / H * std::sqrt(A * A + B * B)) /
                        (2.0 * d * (1.0 - ogd) * std::sqrt(hs));  // called gamma
   const double cp = eddy_pressure_coefficient(gamma);
-  const double rb = s.bilge_radius / d;  // R_b/d
-  return sq(mr.r_max / d) * cp *
-         ((1.0 - f1 * rb) * (1.0 - ogd - f1 * rb) + f2 * sq(h0 - f1 * rb));  // called C_R
+  const double rb = s.bilge_radius / d;                                                              // R_b/d
+  return sq(mr.r_max / d) * cp * ((1.0 - f1 * rb) * (1.0 - ogd - f1 * rb) + f2 * sq(h0 - f1 * rb));  // called C_R
 }
 
 double eddy_zero_speed_per_length(const Fluid& fl, const EddySection& s, double c_r, double omega, double phi_a) {
@@ -128,8 +127,7 @@ double lift_slope(double lpp, double breadth, double draught, double cm) {
   return 2.0 * pi * draught / lpp + lift_kappa(cm) * (4.1 * breadth / lpp - 0.045);
 }
 
-double lift_damping(const Fluid& fl, double speed, double lpp, double breadth, double draught, double cm,
-                    double og) {
+double lift_damping(const Fluid& fl, double speed, double lpp, double breadth, double draught, double cm, double og) {
   const double s_l = lpp * draught;  // called S_L (lateral area)
   const double l0 = 0.3 * draught;   // called l_0
   const double lr = 0.5 * draught;   // called l_R
@@ -147,8 +145,8 @@ double bilge_keel_radius(const BilgeKeelSection& s, double og) {
 
 double bilge_velocity_factor(double sigma) { return 1.0 + 0.3 * std::exp(-160.0 * (1.0 - sigma)); }
 
-HullPressureIntegrals bilge_keel_hull_integrals(const BilgeKeelSection& s, double og, double b_bk, double r_b,
-                                                double f, double phi_a) {
+HullPressureIntegrals bilge_keel_hull_integrals(const BilgeKeelSection& s, double og, double b_bk, double r_b, double f,
+                                                double phi_a) {
   // Ikeda, Komatsu, Himeno & Tanaka (1979): pressure C_p+ ahead of the keel varying linearly over
   // the flat side and bottom, C_p- behind it over a girth length S0 on either side of the keel.
   const double d = s.draught, h0 = s.h0, rb = s.bilge_radius;
@@ -197,8 +195,8 @@ BilgeKeelPerLength bilge_keel_per_length(const Fluid& fl, const BilgeKeelSection
 
 double wave_speed_factor(double speed, double omega, double draught, double g) {
   // Ikeda, Himeno & Tanaka (1978) fit of the forward-speed effect on the roll wave damping.
-  if (speed <= 0.0) return 1.0;  // the fit gives 1 - O(1e-4) at tau = 0; exactly 1 by definition
-  const double tau = omega * speed / g;       // called Omega (tau) = omega V/g
+  if (speed <= 0.0) return 1.0;                   // the fit gives 1 - O(1e-4) at tau = 0; exactly 1 by definition
+  const double tau = omega * speed / g;           // called Omega (tau) = omega V/g
   const double xi = omega * omega * draught / g;  // called xi_d
   const double a1 = 1.0 + std::pow(xi, -1.2) * std::exp(-2.0 * xi);
   const double a2 = 0.5 + std::exp(-2.0 * xi) / xi;

@@ -7,8 +7,8 @@
 namespace seastrip::ch04 {
 
 struct Fluid {
-  double rho = 1025.0;  ///< [kg/m^3]
-  double g = 9.81;      ///< [m/s^2]
+  double rho = 1025.0;    ///< [kg/m^3]
+  double g = 9.81;        ///< [m/s^2]
   double nu = 1.1883e-6;  ///< kinematic viscosity [m^2/s]
 };
 
@@ -26,11 +26,11 @@ double friction_speed_factor(double speed, double omega, double lpp);
 // ---- eddy making: Ikeda (1978), naked hull, per unit length ----------------------------------
 
 struct EddySection {
-  double draught = 0.0;  ///< d_s [m]
-  double breadth = 0.0;  ///< B_s [m]
-  double sigma = 0.0;    ///< sigma_s [-] (capped at 0.99 in the formulas)
+  double draught = 0.0;       ///< d_s [m]
+  double breadth = 0.0;       ///< B_s [m]
+  double sigma = 0.0;         ///< sigma_s [-] (capped at 0.99 in the formulas)
   double a1 = 0.0, a3 = 0.0;  ///< Lewis coefficients [-]
-  double scale = 0.0;    ///< Lewis M = B_s/(2(1 + a1 + a3)) [m]
+  double scale = 0.0;         ///< Lewis M = B_s/(2(1 + a1 + a3)) [m]
   double bilge_radius = 0.0;  ///< R_b [m]
 };
 
@@ -59,15 +59,14 @@ double lift_kappa(double cm);
 double lift_slope(double lpp, double breadth, double draught, double cm);
 /// B_L = (rho/2) S_L V k_N l_0 l_R [1 - 1.4 OG/l_R + 0.7 OG^2/(l_0 l_R)], S_L = L d, l_0 = 0.3 d,
 /// l_R = 0.5 d [N m s/rad].
-double lift_damping(const Fluid& fl, double speed, double lpp, double breadth, double draught, double cm,
-                    double og);
+double lift_damping(const Fluid& fl, double speed, double lpp, double breadth, double draught, double cm, double og);
 
 // ---- bilge keels: Ikeda, Komatsu, Himeno & Tanaka (1979), per unit length of keel ------------
 
 struct BilgeKeelSection {
-  double draught = 0.0;  ///< d [m]
-  double h0 = 0.0;       ///< B_s/(2 d) [-]
-  double sigma = 0.0;    ///< area coefficient [-]
+  double draught = 0.0;       ///< d [m]
+  double h0 = 0.0;            ///< B_s/(2 d) [-]
+  double sigma = 0.0;         ///< area coefficient [-]
   double bilge_radius = 0.0;  ///< R_b [m]
 };
 struct BilgeKeelPerLength {
@@ -84,8 +83,8 @@ double bilge_velocity_factor(double sigma);
 struct HullPressureIntegrals {
   double a = 0.0, b = 0.0;
 };
-HullPressureIntegrals bilge_keel_hull_integrals(const BilgeKeelSection& s, double og, double b_bk, double r_b,
-                                                double f, double phi_a);
+HullPressureIntegrals bilge_keel_hull_integrals(const BilgeKeelSection& s, double og, double b_bk, double r_b, double f,
+                                                double phi_a);
 BilgeKeelPerLength bilge_keel_per_length(const Fluid& fl, const BilgeKeelSection& s, double og, double b_bk,
                                          double omega, double phi_a);
 

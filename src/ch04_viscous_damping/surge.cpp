@@ -7,8 +7,7 @@
 
 namespace seastrip::ch04 {
 
-std::pair<double, double> resistance_and_slope(const std::vector<std::pair<double, double>>& curve,
-                                               double speed) {
+std::pair<double, double> resistance_and_slope(const std::vector<std::pair<double, double>>& curve, double speed) {
   // The curve with (0, 0) added; R and dR/dV of the quadratic through the three points nearest
   // to V (exact for R = a + b V + c V^2; beyond the curve the last quadratic is extrapolated).
   std::vector<std::pair<double, double>> p;
@@ -68,9 +67,8 @@ SurgeDamping surge_damping(const RollHull& hull, const Options& options, double 
   if (!options.resistance.empty()) {
     rs = resistance_and_slope(options.resistance, speed);
   } else {
-    const double k = options.form_factor >= 0.0
-                         ? options.form_factor
-                         : empirical_form_factor(hull.cb, hull.lpp, hull.breadth, hull.draught);
+    const double k = options.form_factor >= 0.0 ? options.form_factor
+                                                : empirical_form_factor(hull.cb, hull.lpp, hull.breadth, hull.draught);
     rs = ittc57_resistance_and_slope(hull.fluid, hull.wetted_surface, hull.lpp, k, speed);
   }
   s.resistance = rs.first;

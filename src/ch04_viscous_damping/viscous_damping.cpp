@@ -186,9 +186,10 @@ RollHull roll_hull(const ch02::Ship& ship, const std::vector<ch03::LewisForm>& l
   h.friction_radius = friction_radius(h.cb, h.wetted_surface, h.lpp, h.og);
   h.lift_slope = lift_slope(h.lpp, h.breadth, h.draught, h.cm);
   if (std::abs(h.og) > 0.5 * ship.draught)
-    diag.warning(fmt::format("ch.4: G is {:.2f} m from the waterline (|OG|/T = {:.2f} > 0.5); Ikeda's roll "
-                             "damping formulas were fitted for |OG|/d < 0.5",
-                             std::abs(h.og), std::abs(h.og) / ship.draught));
+    diag.warning(
+        fmt::format("ch.4: G is {:.2f} m from the waterline (|OG|/T = {:.2f} > 0.5); Ikeda's roll "
+                    "damping formulas were fitted for |OG|/d < 0.5",
+                    std::abs(h.og), std::abs(h.og) / ship.draught));
   for (const BilgeKeel& k : options.bilge_keels) {
     BilgeKeel kk = k;
     if (!kk.x_given) {
@@ -285,8 +286,7 @@ RollDampingComponents ikeda_roll_damping(const RollHull& hull, double speed, dou
 
 RollDampingComponents roll_damping(const ViscousDamping& v, double speed, double omega, double phi_a) {
   switch (v.method) {
-    case RollDampingMethod::ikeda:
-      return ikeda_roll_damping(v.hull, speed, omega, phi_a);
+    case RollDampingMethod::ikeda: return ikeda_roll_damping(v.hull, speed, omega, phi_a);
     case RollDampingMethod::none: {
       RollDampingComponents c;
       c.wave = roll_potential(v.hull, omega).b44 * wave_speed_factor(speed, omega, v.hull.draught, v.hull.fluid.g);
@@ -326,10 +326,8 @@ double potential_at_omega0(const ViscousDamping& v, double speed) {
 
 double viscous_roll_damping(const ViscousDamping& v, double speed, double omega, double phi_a) {
   switch (v.method) {
-    case RollDampingMethod::ikeda:
-      return ikeda_roll_damping(v.hull, speed, omega, phi_a, 0.0).total;
-    case RollDampingMethod::none:
-      return 0.0;
+    case RollDampingMethod::ikeda: return ikeda_roll_damping(v.hull, speed, omega, phi_a, 0.0).total;
+    case RollDampingMethod::none: return 0.0;
     case RollDampingMethod::decay: {
       // b44,eq(test) at (omega, phi_a) minus the potential part the test contained [R815 ch.4.2.2].
       // That part is taken as the potential b44 ch.7 adds this excess to, ch.5's b44(V, omega0)

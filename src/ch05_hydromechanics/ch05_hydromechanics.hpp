@@ -61,34 +61,34 @@ using SurgeMethod = ch03::SurgeMethod;
 using SectionValues = ch03::SectionValues;
 
 struct Options {
-  bool end_terms = true;  ///< keep the transom terms [g M']_A^F of the strip integrals
-  double floor_factor = 0.05;        ///< |omega_e| >= floor_factor * sqrt(g / L_pp) [-]
-  unsigned threads = 1;              ///< worker threads (results do not depend on the count)
+  bool end_terms = true;       ///< keep the transom terms [g M']_A^F of the strip integrals
+  double floor_factor = 0.05;  ///< |omega_e| >= floor_factor * sqrt(g / L_pp) [-]
+  unsigned threads = 1;        ///< worker threads (results do not depend on the count)
 };
 
 /// A, B, C of the ship at one speed and one encounter frequency.
 struct EncounterCoefficients {
-  double omega_e = 0.0;   ///< |omega_e| the coefficients belong to (after the floor) [rad/s]
-  bool floored = false;   ///< true: some |omega_e| below the floor was raised to it
-  Matrix6d A = Matrix6d::Zero();  ///< added mass a_kj [kg, kg m, kg m^2]
-  Matrix6d B = Matrix6d::Zero();  ///< damping b_kj [kg/s, kg m/s, kg m^2/s]
-  Matrix6d C = Matrix6d::Zero();  ///< restoring c_kj [N/m, N, N m]
+  double omega_e = 0.0;                 ///< |omega_e| the coefficients belong to (after the floor) [rad/s]
+  bool floored = false;                 ///< true: some |omega_e| below the floor was raised to it
+  Matrix6d A = Matrix6d::Zero();        ///< added mass a_kj [kg, kg m, kg m^2]
+  Matrix6d B = Matrix6d::Zero();        ///< damping b_kj [kg/s, kg m/s, kg m^2/s]
+  Matrix6d C = Matrix6d::Zero();        ///< restoring c_kj [N/m, N, N m]
   std::vector<SectionValues> sections;  ///< the 2-D values used, per section (ch06 needs them)
 };
 
 struct ShipCoefficients {
-  std::vector<double> speeds_ms;   ///< [m/s]
-  std::size_t n_headings = 0;      ///< of the run
-  std::size_t n_frequencies = 0;   ///< wave frequencies of the run
-  double omega_e_floor = 0.0;      ///< [rad/s]
+  std::vector<double> speeds_ms;     ///< [m/s]
+  std::size_t n_headings = 0;        ///< of the run
+  std::size_t n_frequencies = 0;     ///< wave frequencies of the run
+  double omega_e_floor = 0.0;        ///< [rad/s]
   Matrix6d mass = Matrix6d::Zero();  ///< rigid-body mass matrix about G (ch02) [kg, kg m^2]
   /// Zero-speed added mass in the limit omega -> infinity (infinite_frequency_added_mass), and which
   /// of its entries are known (the others are 0 here and must not be used).
   Matrix6d added_mass_infinite = Matrix6d::Zero();
   Eigen::Matrix<bool, 6, 6> added_mass_infinite_known = Eigen::Matrix<bool, 6, 6>::Constant(false);
   std::vector<std::vector<EncounterCoefficients>> values;  ///< [speed][entry], increasing omega_e
-  std::vector<double> omega_e;     ///< signed encounter frequency [flat(s, h, w)] [rad/s]
-  std::vector<std::size_t> entry;  ///< index into values[s] [flat(s, h, w)]
+  std::vector<double> omega_e;                             ///< signed encounter frequency [flat(s, h, w)] [rad/s]
+  std::vector<std::size_t> entry;                          ///< index into values[s] [flat(s, h, w)]
 
   [[nodiscard]] std::size_t n_speeds() const { return speeds_ms.size(); }
   [[nodiscard]] std::size_t flat(std::size_t s, std::size_t h, std::size_t w) const {
@@ -116,8 +116,7 @@ ShipCoefficients ship_coefficients(const ch02::Ship& ship, const std::vector<ch0
 
 /// The frequencies ch.5 reads ch.3's table at for the run: |omega_e| of every speed, heading and
 /// wave frequency, floored at encounter_floor() [rad/s].
-ch03::FrequencyRange encounter_range(const ch02::Ship& ship, const ch02::Conditions& conditions,
-                                     const Options& options);
+ch03::FrequencyRange encounter_range(const ch02::Ship& ship, const ch02::Conditions& conditions, const Options& options);
 
 /// Warn when a diagonal restoring term (c33, c44, c55) of a free mode that is positive at rest is
 /// zero or negative at some speed and encounter frequency (the speed terms outweigh the
@@ -132,8 +131,8 @@ void warn_restoring_sign_changes(const ch02::Ship& ship, const ShipCoefficients&
 /// on omega). The lateral entries (sway, roll, yaw) have no closed-form 2-D limit here and are not
 /// known. With SECTION_METHOD close-fit the limit is still that of the Lewis form of each section.
 /// (The omega -> 0 limit does not exist in 2-D: M33' grows like ln omega.)
-void infinite_frequency_added_mass(const ch02::Ship& ship, const std::vector<ch03::LewisForm>& forms,
-                                   SurgeMethod surge, const Options& options, ShipCoefficients& out);
+void infinite_frequency_added_mass(const ch02::Ship& ship, const std::vector<ch03::LewisForm>& forms, SurgeMethod surge,
+                                   const Options& options, ShipCoefficients& out);
 
 /// Simpson weights of ch02::integrate_along_length for the stations (sum w_i f_i = int f dx).
 std::vector<double> length_weights(const std::vector<double>& x);
@@ -159,10 +158,10 @@ inline double end_jump(bool end_terms, double gA, double fA, double gF, double f
 /// broad counter, decks/series60_*) 8.
 inline constexpr double transom_keel_ratio = 3.0;
 struct EndSectionCheck {
-  std::size_t station = 0;        ///< index in ship.sections
-  bool clipped = false;           ///< Lewis form clipped or guarded
-  bool deep_keel = false;         ///< D_s > transom_keel_ratio * transom_immersion
-  double transom_immersion = 0;   ///< [m]
+  std::size_t station = 0;       ///< index in ship.sections
+  bool clipped = false;          ///< Lewis form clipped or guarded
+  bool deep_keel = false;        ///< D_s > transom_keel_ratio * transom_immersion
+  double transom_immersion = 0;  ///< [m]
 };
 /// The implausible transoms among the end stations (empty if none). ship_coefficients() warns for
 /// each when END_TERMS is on and a speed is not zero.

@@ -64,8 +64,8 @@ void warn_restoring_sign_changes(const ch02::Ship& ship, const ShipCoefficients&
         "against {:.4g} {} at rest; the speed terms of the strip operator outweigh the hydrostatics at {} of "
         "{} encounter frequencies, from Fn = {:.3f}, and the responses there are not physical. Ordinary strip "
         "theory is meant for Froude numbers up to about 0.4 [R815 ch.5]",
-        t.name, worst, t.unit, worst_speed / sqrt_gl, worst_speed, worst_omega, t.at_rest, t.unit, n_negative,
-        n_total, first_fn));
+        t.name, worst, t.unit, worst_speed / sqrt_gl, worst_speed, worst_omega, t.at_rest, t.unit, n_negative, n_total,
+        first_fn));
   }
 }
 

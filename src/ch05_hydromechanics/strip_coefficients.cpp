@@ -109,8 +109,8 @@ EncounterCoefficients strip_coefficients(const ch02::Ship& ship, const std::vect
   const std::vector<double> w = length_weights(x);
   const StripIntegrals S{x, w, options.end_terms};
 
-  std::vector<double> M11(n), N11(n), M11z(n), N11z(n), M33(n), N33(n), A22(n), B22(n), A24(n), B24(n),
-      A42(n), B42(n), A44(n), B44(n);
+  std::vector<double> M11(n), N11(n), M11z(n), N11z(n), M33(n), N33(n), A22(n), B22(n), A24(n), B24(n), A42(n), B42(n),
+      A44(n), B44(n);
   for (std::size_t i = 0; i < n; ++i) {
     const SectionValues& v = sections[i];
     const double zr = (ship.sections[i].z_centroid - ship.draught) - zG;  // z_b' - z_G [R815 3.1]
@@ -132,72 +132,70 @@ EncounterCoefficients strip_coefficients(const ch02::Ship& ship, const std::vect
     B44[i] = v.n44 + zG * (v.n24 + v.n42) + zG * zG * v.n22;
   }
   // B* integrals: int (B - V A_x) x^p dx [R815 ch.5.2: B*_ij = B_ij - V A_ij,x].
-  auto Bs = [&](const std::vector<double>& B, const std::vector<double>& A, int p) {
-    return S.I(B, p) - V * S.D(A, p);
-  };
+  auto Bs = [&](const std::vector<double>& B, const std::vector<double>& A, int p) { return S.I(B, p) - V * S.D(A, p); };
 
   Matrix6d& a = out.A;
   Matrix6d& b = out.B;
   Matrix6d& c = out.C;
-  const int i1 = idx(Dof::surge), i2 = idx(Dof::sway), i3 = idx(Dof::heave), i4 = idx(Dof::roll),
-            i5 = idx(Dof::pitch), i6 = idx(Dof::yaw);
+  const int i1 = idx(Dof::surge), i2 = idx(Dof::sway), i3 = idx(Dof::heave), i4 = idx(Dof::roll), i5 = idx(Dof::pitch),
+            i6 = idx(Dof::yaw);
 
   // ---- 5.1 surge (no speed terms) [R815 ch.5.1] ------------------------------------------------
-  a(i1, i1) = S.I(M11, 0);  // a11
-  b(i1, i1) = S.I(N11, 0);  // b11
+  a(i1, i1) = S.I(M11, 0);               // a11
+  b(i1, i1) = S.I(N11, 0);               // b11
   a(i1, i5) = a(i5, i1) = S.I(M11z, 0);  // a15 = a51 = int (z_b' - z_G) M11'
   b(i1, i5) = b(i5, i1) = S.I(N11z, 0);  // b15 = b51
 
   // ---- 5.3/5.5 heave and pitch [R815 ch.5; manual/theory/ch05_hydromechanic_loads.md §5.2, column "general"]
-  a(i3, i3) = S.I(M33, 0);                                            // a33 = int M33'
-  b(i3, i3) = S.I(N33, 0) - V * S.D(M33, 0);                          // b33 = int N33' - V int M33'_x
-  a(i3, i5) = -S.I(M33, 1);                                           // a35 = -int M33' x
+  a(i3, i3) = S.I(M33, 0);                                             // a33 = int M33'
+  b(i3, i3) = S.I(N33, 0) - V * S.D(M33, 0);                           // b33 = int N33' - V int M33'_x
+  a(i3, i5) = -S.I(M33, 1);                                            // a35 = -int M33' x
   b(i3, i5) = -S.I(N33, 1) + V * S.D(M33, 1) + 2.0 * V * S.I(M33, 0);  // b35
-  c(i3, i5) = V * S.I(N33, 0) - V * V * S.D(M33, 0);                  // c35, speed part
-  a(i5, i3) = -S.I(M33, 1);                                           // a53
-  b(i5, i3) = -S.I(N33, 1) + V * S.D(M33, 1);                         // b53
-  a(i5, i5) = S.I(M33, 2);                                            // a55 = int M33' x^2
-  b(i5, i5) = S.I(N33, 2) - V * S.D(M33, 2) - 2.0 * V * S.I(M33, 1);  // b55
-  c(i5, i5) = -V * S.I(N33, 1) + V * V * S.D(M33, 1);                 // c55, speed part
+  c(i3, i5) = V * S.I(N33, 0) - V * V * S.D(M33, 0);                   // c35, speed part
+  a(i5, i3) = -S.I(M33, 1);                                            // a53
+  b(i5, i3) = -S.I(N33, 1) + V * S.D(M33, 1);                          // b53
+  a(i5, i5) = S.I(M33, 2);                                             // a55 = int M33' x^2
+  b(i5, i5) = S.I(N33, 2) - V * S.D(M33, 2) - 2.0 * V * S.I(M33, 1);   // b55
+  c(i5, i5) = -V * S.I(N33, 1) + V * V * S.D(M33, 1);                  // c55, speed part
 
   // Exact hydrostatics [R815 ch.2.4; manual/theory/ch05_hydromechanic_loads.md, "Hydrostatic parts"].
   const auto& h = ship.hydrostatics;
   const double rho_g = ship.rho * ship.g;
-  const double lever_f = h.lcf - xg;  // x_F - x_G
-  c(i3, i3) = rho_g * h.waterplane_area;                                         // c33 = rho g A_w
-  c(i3, i5) += -rho_g * h.waterplane_area * lever_f;                             // c35 += -rho g int 2 y_w x
-  c(i5, i3) = -rho_g * h.waterplane_area * lever_f;                              // c53
+  const double lever_f = h.lcf - xg;                                                 // x_F - x_G
+  c(i3, i3) = rho_g * h.waterplane_area;                                             // c33 = rho g A_w
+  c(i3, i5) += -rho_g * h.waterplane_area * lever_f;                                 // c35 += -rho g int 2 y_w x
+  c(i5, i3) = -rho_g * h.waterplane_area * lever_f;                                  // c53
   c(i5, i5) += rho_g * (h.volume * h.gm_l + h.waterplane_area * lever_f * lever_f);  // c55 about G
-  c(i4, i4) = rho_g * h.volume * h.gm_t;                                         // c44 = rho g nabla GM_T
+  c(i4, i4) = rho_g * h.volume * h.gm_t;                                             // c44 = rho g nabla GM_T
 
   // ---- 5.2/5.4/5.6 sway, roll, yaw [R815 ch.5; manual/theory/ch05_hydromechanic_loads.md §5.3, B* = B - V A_x]
-  a(i2, i2) = S.I(A22, 0);                            // a22
-  b(i2, i2) = Bs(B22, A22, 0);                        // b22 = int B22*
-  a(i2, i4) = S.I(A24, 0);                            // a24 = int (A24 + z_G A22)
-  b(i2, i4) = Bs(B24, A24, 0);                        // b24
-  a(i2, i6) = S.I(A22, 1);                            // a26 = int A22 x
+  a(i2, i2) = S.I(A22, 0);                              // a22
+  b(i2, i2) = Bs(B22, A22, 0);                          // b22 = int B22*
+  a(i2, i4) = S.I(A24, 0);                              // a24 = int (A24 + z_G A22)
+  b(i2, i4) = Bs(B24, A24, 0);                          // b24
+  a(i2, i6) = S.I(A22, 1);                              // a26 = int A22 x
   b(i2, i6) = Bs(B22, A22, 1) - 2.0 * V * S.I(A22, 0);  // b26 = int (B22* x - 2 V A22)
-  c(i2, i6) = -V * Bs(B22, A22, 0);                   // c26 = -V int B22*
-  a(i4, i2) = S.I(A42, 0);                            // a42 = int (A42 + z_G A22)
-  b(i4, i2) = Bs(B42, A42, 0);                        // b42
-  a(i4, i4) = S.I(A44, 0);                            // a44 (about G)
-  b(i4, i4) = Bs(B44, A44, 0);                        // b44 (potential part; viscous part: ch04)
-  a(i4, i6) = S.I(A42, 1);                            // a46 = int (A42 + z_G A22) x
+  c(i2, i6) = -V * Bs(B22, A22, 0);                     // c26 = -V int B22*
+  a(i4, i2) = S.I(A42, 0);                              // a42 = int (A42 + z_G A22)
+  b(i4, i2) = Bs(B42, A42, 0);                          // b42
+  a(i4, i4) = S.I(A44, 0);                              // a44 (about G)
+  b(i4, i4) = Bs(B44, A44, 0);                          // b44 (potential part; viscous part: ch04)
+  a(i4, i6) = S.I(A42, 1);                              // a46 = int (A42 + z_G A22) x
   b(i4, i6) = Bs(B42, A42, 1) - 2.0 * V * S.I(A42, 0);  // b46
-  c(i4, i6) = -V * Bs(B42, A42, 0);                   // c46
-  a(i6, i2) = S.I(A22, 1);                            // a62
-  b(i6, i2) = Bs(B22, A22, 1);                        // b62 = int B22* x
-  a(i6, i4) = S.I(A24, 1);                            // a64 = int (A24 + z_G A22) x
-  b(i6, i4) = Bs(B24, A24, 1);                        // b64
-  a(i6, i6) = S.I(A22, 2);                            // a66 = int A22 x^2
+  c(i4, i6) = -V * Bs(B42, A42, 0);                     // c46
+  a(i6, i2) = S.I(A22, 1);                              // a62
+  b(i6, i2) = Bs(B22, A22, 1);                          // b62 = int B22* x
+  a(i6, i4) = S.I(A24, 1);                              // a64 = int (A24 + z_G A22) x
+  b(i6, i4) = Bs(B24, A24, 1);                          // b64
+  a(i6, i6) = S.I(A22, 2);                              // a66 = int A22 x^2
   b(i6, i6) = Bs(B22, A22, 2) - 2.0 * V * S.I(A22, 1);  // b66 = int (B22* x^2 - 2 V A22 x)
-  c(i6, i6) = -V * Bs(B22, A22, 1);                   // c66 = -V int B22* x
+  c(i6, i6) = -V * Bs(B22, A22, 1);                     // c66 = -V int B22* x
   out.sections = sections;
   return out;
 }
 
-void infinite_frequency_added_mass(const ch02::Ship& ship, const std::vector<ch03::LewisForm>& forms,
-                                   SurgeMethod surge, const Options& options, ShipCoefficients& out) {
+void infinite_frequency_added_mass(const ch02::Ship& ship, const std::vector<ch03::LewisForm>& forms, SurgeMethod surge,
+                                   const Options& options, ShipCoefficients& out) {
   const std::size_t n = forms.size();
   std::vector<SectionValues> sections(n);
   const bool surge_known = surge == SurgeMethod::sargent_kaplan;
@@ -207,8 +205,8 @@ void infinite_frequency_added_mass(const ch02::Ship& ship, const std::vector<ch0
       x[i] = ship.sections[i].x;
       area[i] = ship.sections[i].area;
     }
-    const std::vector<double> m11 = ch03::surge_added_mass(x, area, ship.lpp, ship.breadth,
-                                                           ship.hydrostatics.volume, ship.rho);
+    const std::vector<double> m11 = ch03::surge_added_mass(x, area, ship.lpp, ship.breadth, ship.hydrostatics.volume,
+                                                           ship.rho);
     for (std::size_t i = 0; i < n; ++i) sections[i].m11 = m11[i];
   }
   for (std::size_t i = 0; i < n; ++i)
@@ -275,10 +273,11 @@ ShipCoefficients ship_coefficients(const ch02::Ship& ship, const std::vector<ch0
                                        "phases relative to cos(omega_e t) with the signed omega_e [R815 ch.5]",
                                        n_negative));
   if (n_floored > 0)
-    diag.warning(fmt::format("{} combinations of speed, heading and frequency have |omega_e| below the floor "
-                             "{:.4f} rad/s (= {} sqrt(g/L)); they are computed at the floor, because the 2-D "
-                             "added mass grows without bound as omega_e -> 0 [R815 ch.5]",
-                             n_floored, out.omega_e_floor, options.floor_factor));
+    diag.warning(
+        fmt::format("{} combinations of speed, heading and frequency have |omega_e| below the floor "
+                    "{:.4f} rad/s (= {} sqrt(g/L)); they are computed at the floor, because the 2-D "
+                    "added mass grows without bound as omega_e -> 0 [R815 ch.5]",
+                    n_floored, out.omega_e_floor, options.floor_factor));
 
   {
     // Surge [R815 ch.3.1]: both methods distribute by |dA_s/dx| (end areas included); if that is
@@ -290,8 +289,9 @@ ShipCoefficients ship_coefficients(const ch02::Ship& ship, const std::vector<ch0
     }
     const std::vector<double> w = ch03::surge_distribution(xs, as);
     if (std::all_of(w.begin(), w.end(), [](double v) { return v == 0.0; }))
-      diag.warning("ch.5: the surge added mass and damping are zero: the sectional areas give no |dA_s/dx| "
-                   "and no end area to distribute them by [R815 ch.3.1]");
+      diag.warning(
+          "ch.5: the surge added mass and damping are zero: the sectional areas give no |dA_s/dx| "
+          "and no end area to distribute them by [R815 ch.3.1]");
   }
 
   // Dry-transom end terms on an end section that is no transom (issue 16 item 6; manual ch05).
@@ -300,11 +300,14 @@ ShipCoefficients ship_coefficients(const ch02::Ship& ship, const std::vector<ch0
     for (const EndSectionCheck& c : check_end_sections(ship, forms)) {
       const ch02::Section& sec = ship.sections[c.station];
       std::string why;
-      if (c.clipped) why = fmt::format("its Lewis form is clipped ({}), so its M' is not that of the section", ch03::name(forms[c.station].clip));
+      if (c.clipped)
+        why = fmt::format("its Lewis form is clipped ({}), so its M' is not that of the section",
+                          ch03::name(forms[c.station].clip));
       if (c.deep_keel)
-        why += fmt::format("{}its keel ({:.3g} m below the waterline) is more than {} x the transom immersion "
-                           "({:.3g} m, the depth at which the section reaches half its waterline breadth)",
-                           why.empty() ? "" : "; ", sec.draught, transom_keel_ratio, c.transom_immersion);
+        why += fmt::format(
+            "{}its keel ({:.3g} m below the waterline) is more than {} x the transom immersion "
+            "({:.3g} m, the depth at which the section reaches half its waterline breadth)",
+            why.empty() ? "" : "; ", sec.draught, transom_keel_ratio, c.transom_immersion);
       diag.warning(sec.loc, fmt::format("END_TERMS ON treats the end station at x = {:.4g} m as a dry transom, but it "
                                         "is not a plausible transom: {}. If the hull goes on beyond this station (a "
                                         "cruiser stern or a bow cut off), give the offsets to the end of the waterline "

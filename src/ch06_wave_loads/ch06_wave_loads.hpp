@@ -61,7 +61,7 @@ struct Options {
 /// §6.1-6.2].
 struct SectionExcitation {
   std::complex<double> x_fk, y_fk, z_fk, k_fk_o;  ///< X_FK', Y_FK', Z_FK', K_FK' about O [N/m, N]
-  std::complex<double> acc_x, acc_y, acc_z;        ///< equivalent orbital accelerations [m/s^2]
+  std::complex<double> acc_x, acc_y, acc_z;       ///< equivalent orbital accelerations [m/s^2]
 };
 
 /// One section on its Lewis contour in a wave of number k, heading mu, depth h (inf = deep).
@@ -74,14 +74,14 @@ SectionExcitation section_excitation(const ch02::Section& section, double draugh
                                      double heading_rad, double depth, double rho, double g, const Options& options);
 
 struct WaveLoads {
-  std::vector<double> speeds_ms;    ///< [m/s]
-  std::vector<double> headings_rad; ///< [rad]
-  std::vector<double> omegas;       ///< wave frequencies [rad/s]
-  std::vector<double> wave_numbers; ///< k per omega [rad/m]
-  std::vector<double> omega_e;      ///< signed encounter frequency [flat] [rad/s]
-  std::vector<Vector6cd> force;     ///< [flat]: X, Y, Z [N/m], K, M, N [N m/m] per unit amplitude
+  std::vector<double> speeds_ms;                         ///< [m/s]
+  std::vector<double> headings_rad;                      ///< [rad]
+  std::vector<double> omegas;                            ///< wave frequencies [rad/s]
+  std::vector<double> wave_numbers;                      ///< k per omega [rad/m]
+  std::vector<double> omega_e;                           ///< signed encounter frequency [flat] [rad/s]
+  std::vector<Vector6cd> force;                          ///< [flat]: X, Y, Z [N/m], K, M, N [N m/m] per unit amplitude
   OrbitalVelocity orbital = OrbitalVelocity::area_mean;  ///< definition used
-  bool end_terms = true;            ///< end terms kept
+  bool end_terms = true;                                 ///< end terms kept
 
   [[nodiscard]] std::size_t n_speeds() const { return speeds_ms.size(); }
   [[nodiscard]] std::size_t n_headings() const { return headings_rad.size(); }
@@ -89,9 +89,7 @@ struct WaveLoads {
   [[nodiscard]] std::size_t flat(std::size_t s, std::size_t h, std::size_t w) const {
     return (s * n_headings() + h) * n_frequencies() + w;
   }
-  [[nodiscard]] const Vector6cd& at(std::size_t s, std::size_t h, std::size_t w) const {
-    return force[flat(s, h, w)];
-  }
+  [[nodiscard]] const Vector6cd& at(std::size_t s, std::size_t h, std::size_t w) const { return force[flat(s, h, w)]; }
 };
 
 /// All speeds, headings and frequencies of the run [R815 ch.6]. Throws CalcError on a
@@ -100,12 +98,14 @@ WaveLoads wave_loads(const ch02::Ship& ship, const std::vector<ch03::LewisForm>&
                      const ch02::Conditions& conditions, const ch05::ShipCoefficients& coefficients,
                      const Options& options);
 /// Per section (ch.8, sectional.cpp): X_w', Y_w', Z_w', K_w,O' [N/m, N], zeta_dot*_y, zeta_dot*_z [m/s].
-std::vector<Vector6cd> sectional_wave_loads(const ch02::Ship& ship, const std::vector<ch03::LewisForm>& forms, double depth, const ch05::EncounterCoefficients& co, double speed, double heading_rad, double omega, const Options& options);
+std::vector<Vector6cd> sectional_wave_loads(const ch02::Ship& ship, const std::vector<ch03::LewisForm>& forms,
+                                            double depth, const ch05::EncounterCoefficients& co, double speed,
+                                            double heading_rad, double omega, const Options& options);
 /// The same from the speed-independent part, which wave_loads() computes once for all speeds:
 /// exc and E(x) = e^{-i k x_b cos mu} per section, x = x_b [m] [manual/theory/ch06_wave_loads.md §6.3]:
 ///   F_w' = F_FK' E + M' zeta_ddot* + (N' - V M'_x) zeta_dot*,  zeta_dot* = zeta_ddot*/(i omega).
-std::vector<Vector6cd> sectional_loads(const std::vector<SectionExcitation>& exc, const std::vector<std::complex<double>>& E,
-                                       const ch05::EncounterCoefficients& co, const std::vector<double>& x, double speed,
-                                       double omega);
+std::vector<Vector6cd> sectional_loads(const std::vector<SectionExcitation>& exc,
+                                       const std::vector<std::complex<double>>& E, const ch05::EncounterCoefficients& co,
+                                       const std::vector<double>& x, double speed, double omega);
 
 }  // namespace seastrip::ch06

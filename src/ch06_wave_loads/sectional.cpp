@@ -7,9 +7,9 @@
 
 namespace seastrip::ch06 {
 
-std::vector<Vector6cd> sectional_loads(const std::vector<SectionExcitation>& exc, const std::vector<std::complex<double>>& E,
-                                       const ch05::EncounterCoefficients& co, const std::vector<double>& x, double speed,
-                                       double omega) {
+std::vector<Vector6cd> sectional_loads(const std::vector<SectionExcitation>& exc,
+                                       const std::vector<std::complex<double>>& E, const ch05::EncounterCoefficients& co,
+                                       const std::vector<double>& x, double speed, double omega) {
   using cd = std::complex<double>;
   constexpr cd I{0.0, 1.0};
   const std::size_t n = x.size();
@@ -29,19 +29,20 @@ std::vector<Vector6cd> sectional_loads(const std::vector<SectionExcitation>& exc
   for (std::size_t i = 0; i < n; ++i) {
     const SectionExcitation& q = exc[i];
     const auto& sv = co.sections[i];
-    const cd ax = q.acc_x * E[i], ay = q.acc_y * E[i], az = q.acc_z * E[i];  // zeta_ddot*
+    const cd ax = q.acc_x * E[i], ay = q.acc_y * E[i], az = q.acc_z * E[i];        // zeta_ddot*
     const cd ux = ax / (I * omega), vy = ay / (I * omega), vz = az / (I * omega);  // zeta_dot*
-    out[i](0) = q.x_fk * E[i] + sv.m11 * ax + sv.n11 * ux;                     // X_w'
-    out[i](1) = q.y_fk * E[i] + sv.m22 * ay + (sv.n22 - V * m22x[i]) * vy;    // Y_w'
-    out[i](2) = q.z_fk * E[i] + sv.m33 * az + (sv.n33 - V * m33x[i]) * vz;    // Z_w'
-    out[i](3) = q.k_fk_o * E[i] + sv.m42 * ay + (sv.n42 - V * m42x[i]) * vy;  // K_w,O'
+    out[i](0) = q.x_fk * E[i] + sv.m11 * ax + sv.n11 * ux;                         // X_w'
+    out[i](1) = q.y_fk * E[i] + sv.m22 * ay + (sv.n22 - V * m22x[i]) * vy;         // Y_w'
+    out[i](2) = q.z_fk * E[i] + sv.m33 * az + (sv.n33 - V * m33x[i]) * vz;         // Z_w'
+    out[i](3) = q.k_fk_o * E[i] + sv.m42 * ay + (sv.n42 - V * m42x[i]) * vy;       // K_w,O'
     out[i](4) = vy;
     out[i](5) = vz;
   }
   return out;
 }
 
-std::vector<Vector6cd> sectional_wave_loads(const ch02::Ship& ship, const std::vector<ch03::LewisForm>& /*forms: FK on the offsets*/,
+std::vector<Vector6cd> sectional_wave_loads(const ch02::Ship& ship,
+                                            const std::vector<ch03::LewisForm>& /*forms: FK on the offsets*/,
                                             double depth, const ch05::EncounterCoefficients& co, double speed,
                                             double heading_rad, double omega, const Options& options) {
   using cd = std::complex<double>;
@@ -53,8 +54,7 @@ std::vector<Vector6cd> sectional_wave_loads(const ch02::Ship& ship, const std::v
   std::vector<cd> E(n);
   for (std::size_t i = 0; i < n; ++i) {
     x[i] = ship.sections[i].x - ship.loading.xg;  // x_b
-    exc[i] = section_excitation(ship.sections[i], ship.draught, k, omega, heading_rad, depth, ship.rho, ship.g,
-                                options);
+    exc[i] = section_excitation(ship.sections[i], ship.draught, k, omega, heading_rad, depth, ship.rho, ship.g, options);
     E[i] = std::exp(-I * k * x[i] * std::cos(heading_rad));  // E(x) = e^{-i k x_b cos mu}
   }
   return sectional_loads(exc, E, co, x, speed, omega);

@@ -189,9 +189,9 @@ WaveLoads wave_loads(const ch02::Ship& ship, const std::vector<ch03::LewisForm>&
           F(idx(Dof::surge)) += w * Xw;
           F(idx(Dof::sway)) += w * Yw;
           F(idx(Dof::heave)) += w * Zw;
-          F(idx(Dof::roll)) += w * (Kow + zG * Yw);        // K_w' = K_w,O' + z_G Y_w'
+          F(idx(Dof::roll)) += w * (Kow + zG * Yw);             // K_w' = K_w,O' + z_G Y_w'
           F(idx(Dof::pitch)) += w * (-x[i] * Zw + zr[i] * Xw);  // M_w' = -x Z_w' + (z_b' - z_G) X_w'
-          F(idx(Dof::yaw)) += w * (x[i] * Yw);                 // N_w' = x Y_w'
+          F(idx(Dof::yaw)) += w * (x[i] * Yw);                  // N_w' = x Y_w'
         }
         if (e_end != 0.0 && n > 1) {
           // Dropped end terms: -V int g M'_x q dx -> -V(int g M'_x q dx - [g M' q]_A^F).

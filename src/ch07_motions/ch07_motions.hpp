@@ -142,12 +142,10 @@ struct CaseSelection {
 /// The motion of case (s, h, w): the selection's replacement where it has one, else the Rao's.
 inline const Vector6cd& motion_of(const Rao& rao, const CaseSelection* only, std::size_t s, std::size_t h,
                                   std::size_t w) {
-  return only != nullptr && only->motions != nullptr && s == only->speed ? only->motions->at(0, h, w)
-                                                                         : rao.at(s, h, w);
+  return only != nullptr && only->motions != nullptr && s == only->speed ? only->motions->at(0, h, w) : rao.at(s, h, w);
 }
 /// The roll amplitude the viscous roll damping of case (s, h, w) was linearised at (same rule).
-inline double roll_amplitude_of(const Rao& rao, const CaseSelection* only, std::size_t s, std::size_t h,
-                                std::size_t w) {
+inline double roll_amplitude_of(const Rao& rao, const CaseSelection* only, std::size_t s, std::size_t h, std::size_t w) {
   return only != nullptr && only->motions != nullptr && s == only->speed
              ? only->motions->roll_amplitude[only->motions->flat(0, h, w)]
              : rao.roll_amplitude[rao.flat(s, h, w)];
@@ -156,11 +154,11 @@ inline double roll_amplitude_of(const Rao& rao, const CaseSelection* only, std::
 /// How the viscous damping of ch.4 enters the equations.
 struct MotionOptions {
   const ch04::ViscousDamping* viscous = nullptr;  ///< nullptr: potential damping only
-  double wave_amplitude = 0.0;  ///< zeta_a [m] for the roll linearisation; 0: use ROLL_AMPLITUDE
-  int max_iterations = 30;      ///< of the roll linearisation
-  double tolerance = 1e-3;      ///< relative change of the roll amplitude that ends the iteration
-  unsigned threads = 1;         ///< worker threads (results do not depend on the count)
-  CourseKeeping course_keeping; ///< yaw autopilot (deck COURSE_KEEPING); default none
+  double wave_amplitude = 0.0;                    ///< zeta_a [m] for the roll linearisation; 0: use ROLL_AMPLITUDE
+  int max_iterations = 30;                        ///< of the roll linearisation
+  double tolerance = 1e-3;                        ///< relative change of the roll amplitude that ends the iteration
+  unsigned threads = 1;                           ///< worker threads (results do not depend on the count)
+  CourseKeeping course_keeping;                   ///< yaw autopilot (deck COURSE_KEEPING); default none
 };
 
 /// The coefficients of case (s, h, w) as the equations of motion use them besides the ch.4 viscous
@@ -176,14 +174,14 @@ ch05::EncounterCoefficients equation_coefficients(const ch05::ShipCoefficients& 
 /// Assembled here only: ch.7's motions (iterating phi_a per regular wave), ch.11's re-solve (phi_a
 /// per sea state, motions_at_roll_amplitude) and ch.8 (the viscous loads) all call it.
 struct CaseEquations {
-  double omega_e = 0.0;  ///< signed encounter frequency solved at: |omega_e| floored at ch.5's floor [rad/s]
-  double roll_amplitude = 0.0;         ///< phi_a the viscous roll damping is linearised at [rad] (0: roll held or no ch.4)
-  ch05::EncounterCoefficients coefficients;  ///< A, B, C as solved (ch.5 + course keeping + ch.4)
+  double omega_e = 0.0;         ///< signed encounter frequency solved at: |omega_e| floored at ch.5's floor [rad/s]
+  double roll_amplitude = 0.0;  ///< phi_a the viscous roll damping is linearised at [rad] (0: roll held or no ch.4)
+  ch05::EncounterCoefficients coefficients;         ///< A, B, C as solved (ch.5 + course keeping + ch.4)
   ch05::Matrix6d viscous = ch05::Matrix6d::Zero();  ///< the ch.4 part of B (surge-pitch and roll) [SI]
 };
 CaseEquations case_equations(const ch02::Ship& ship, const ch05::ShipCoefficients& coefficients,
-                             const MotionOptions& options, std::size_t s, std::size_t h, std::size_t w,
-                             double omega_e, double roll_amplitude);
+                             const MotionOptions& options, std::size_t s, std::size_t h, std::size_t w, double omega_e,
+                             double roll_amplitude);
 /// Solve a case's equations for the wave force F_w (per unit wave amplitude): solve_motion() with
 /// the ship's mass and free modes.
 Vector6cd solve_case(const ch02::Ship& ship, const ch05::ShipCoefficients& coefficients, const CaseEquations& eq,
@@ -202,8 +200,8 @@ Rao motions_at_roll_amplitude(const ch02::Ship& ship, const ch05::ShipCoefficien
 
 /// Solve one system; restrained modes zero. Throws CalcError (with `where`) if singular.
 Vector6cd solve_motion(const ch05::Matrix6d& mass, const ch05::EncounterCoefficients& c, double omega_e,
-                       const Vector6cd& force, const std::array<bool, 6>& free_modes, const seastrip::CalcContext& where,
-                       double* scaled_residual = nullptr);
+                       const Vector6cd& force, const std::array<bool, 6>& free_modes,
+                       const seastrip::CalcContext& where, double* scaled_residual = nullptr);
 
 /// A point of interest on the ship (POINT card): hull axes.
 struct PointOfInterest {
@@ -215,9 +213,9 @@ struct PointOfInterest {
 
 /// Local motions at one point, per unit wave amplitude [flat index of the Rao].
 struct PointResponse {
-  Vector3cd displacement;       ///< x_P, y_P, z_P [m/m] (manual/theory/ch07_motions.md §7.2)
-  Vector3cd acceleration;       ///< kinematic -omega_e^2 (x_P, y_P, z_P) [m/s^2/m]
-  Vector3cd felt_acceleration;  ///< with the gravity component: x - g theta, y + g phi, z [m/s^2/m]
+  Vector3cd displacement;                ///< x_P, y_P, z_P [m/m] (manual/theory/ch07_motions.md §7.2)
+  Vector3cd acceleration;                ///< kinematic -omega_e^2 (x_P, y_P, z_P) [m/s^2/m]
+  Vector3cd felt_acceleration;           ///< with the gravity component: x - g theta, y + g phi, z [m/s^2/m]
   std::complex<double> relative_motion;  ///< s_P = zeta(x_P, y_P) - z_P, water up = + [m/m] (ch07.3)
 };
 
@@ -233,15 +231,15 @@ Vector3cd local_displacement(const Vector6cd& s, double xb, double yb, double zb
 
 /// The report's summary of the transfer functions (issue 18 item 8) [R815 ch.7.1].
 struct RaoPeak {
-  double amplitude = 0.0;  ///< largest |s_hat| over the wave frequencies: m/m, rotations per k zeta_a [rad/rad]
-  double omega = 0.0;      ///< wave frequency of the peak [rad/s] (0: the response is zero)
-  double omega_e = 0.0;    ///< its signed encounter frequency [rad/s]
+  double amplitude = 0.0;          ///< largest |s_hat| over the wave frequencies: m/m, rotations per k zeta_a [rad/rad]
+  double omega = 0.0;              ///< wave frequency of the peak [rad/s] (0: the response is zero)
+  double omega_e = 0.0;            ///< its signed encounter frequency [rad/s]
   double wave_length_ratio = 0.0;  ///< lambda / L_pp at the peak [-]
-  bool at_end = false;     ///< the peak is at the first or last frequency of the run (no maximum inside)
+  bool at_end = false;             ///< the peak is at the first or last frequency of the run (no maximum inside)
 };
 struct NaturalPeriod {
-  double period = 0.0;     ///< T = 2 pi / omega_n [s]; 0: none (no restoring)
-  bool inside = false;     ///< omega_n inside the run's encounter frequencies (else A at the nearest end)
+  double period = 0.0;  ///< T = 2 pi / omega_n [s]; 0: none (no restoring)
+  bool inside = false;  ///< omega_n inside the run's encounter frequencies (else A at the nearest end)
 };
 struct MotionSummary {
   /// peaks[s][h][dof], dof in all_dofs order (surge .. yaw)

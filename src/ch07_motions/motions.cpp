@@ -37,9 +37,7 @@ std::complex<double> course_keeping_moment(const CourseKeeping& k, double speed_
   return -cd(k.stiffness, omega_e * k.damping) * psi;
 }
 
-double low_encounter_limit(double omega_e_floor) {
-  return std::max(omega_e_floor, 2.0 * pi / low_encounter_period);
-}
+double low_encounter_limit(double omega_e_floor) { return std::max(omega_e_floor, 2.0 * pi / low_encounter_period); }
 
 ch05::EncounterCoefficients equation_coefficients(const ch05::ShipCoefficients& coefficients, std::size_t s,
                                                   std::size_t h, std::size_t w, double speed_ms,
@@ -54,8 +52,8 @@ ch05::EncounterCoefficients equation_coefficients(const ch05::ShipCoefficients& 
 }
 
 CaseEquations case_equations(const ch02::Ship& ship, const ch05::ShipCoefficients& coefficients,
-                             const MotionOptions& options, std::size_t s, std::size_t h, std::size_t w,
-                             double omega_e, double roll_amplitude) {
+                             const MotionOptions& options, std::size_t s, std::size_t h, std::size_t w, double omega_e,
+                             double roll_amplitude) {
   const double floor = coefficients.omega_e_floor;
   const double speed = coefficients.speeds_ms[s];
   CaseEquations eq;
@@ -169,40 +167,40 @@ Rao motions(const ch02::Ship& ship, const ch05::ShipCoefficients& coefficients, 
   std::vector<char> not_converged(n, 0);
   const std::size_t nh = rao.n_headings(), nw = rao.n_frequencies();
   parallel_for(n, options.threads, [&](std::size_t f) {
-        const std::size_t s = f / (nh * nw), h = (f / nw) % nh, w = f % nw;
-        const double we = loads.omega_e[f];
-        CalcContext where;
-        where.chapter = "ch.7 (equations of motion)";
-        where.omega = rao.omegas[w];
-        where.heading_deg = rad_to_deg(rao.headings_rad[h]);
-        where.speed_ms = rao.speeds_ms[s];
-        rao.omega_e[f] = we;
-        // Viscous roll damping (R815 ch.4.2) by equivalent linearisation: b44 depends on the roll
-        // amplitude phi_a; with a wave amplitude zeta_a the amplitude is iterated to
-        // phi_a = zeta_a |s_4|, with under-relaxation (the fixed point is stable and monotone for
-        // damping that grows with amplitude).
-        double phi_a = viscous != nullptr ? viscous->roll_amplitude : 0.0;
-        const bool iterate = viscous != nullptr && roll_free && options.wave_amplitude > 0.0;
-        int it = 0;
-        double used = phi_a;  // the amplitude of the last solve (ch.8 must apply the same damping)
-        for (;;) {
-          used = phi_a;
-          const CaseEquations eq = case_equations(ship, coefficients, options, s, h, w, we, phi_a);
-          rao.motion[f] = solve_case(ship, coefficients, eq, loads.force[f], where, &rao.residual[f]);
-          if (!iterate) break;
-          ++it;
-          // A tiny floor keeps the Ikeda terms defined when roll is not excited (head seas).
-          const double next = std::max(options.wave_amplitude * std::abs(rao.motion[f](i4)), 1e-6);
-          const bool done = std::abs(next - phi_a) <= options.tolerance * std::max(phi_a, 1e-3);
-          phi_a = done ? next : 0.5 * (phi_a + next);
-          if (done) break;
-          if (it >= options.max_iterations) {
-            not_converged[f] = 1;
-            break;
-          }
-        }
-        rao.roll_amplitude[f] = roll_free && viscous != nullptr ? used : 0.0;
-        rao.roll_iterations[f] = it;
+    const std::size_t s = f / (nh * nw), h = (f / nw) % nh, w = f % nw;
+    const double we = loads.omega_e[f];
+    CalcContext where;
+    where.chapter = "ch.7 (equations of motion)";
+    where.omega = rao.omegas[w];
+    where.heading_deg = rad_to_deg(rao.headings_rad[h]);
+    where.speed_ms = rao.speeds_ms[s];
+    rao.omega_e[f] = we;
+    // Viscous roll damping (R815 ch.4.2) by equivalent linearisation: b44 depends on the roll
+    // amplitude phi_a; with a wave amplitude zeta_a the amplitude is iterated to
+    // phi_a = zeta_a |s_4|, with under-relaxation (the fixed point is stable and monotone for
+    // damping that grows with amplitude).
+    double phi_a = viscous != nullptr ? viscous->roll_amplitude : 0.0;
+    const bool iterate = viscous != nullptr && roll_free && options.wave_amplitude > 0.0;
+    int it = 0;
+    double used = phi_a;  // the amplitude of the last solve (ch.8 must apply the same damping)
+    for (;;) {
+      used = phi_a;
+      const CaseEquations eq = case_equations(ship, coefficients, options, s, h, w, we, phi_a);
+      rao.motion[f] = solve_case(ship, coefficients, eq, loads.force[f], where, &rao.residual[f]);
+      if (!iterate) break;
+      ++it;
+      // A tiny floor keeps the Ikeda terms defined when roll is not excited (head seas).
+      const double next = std::max(options.wave_amplitude * std::abs(rao.motion[f](i4)), 1e-6);
+      const bool done = std::abs(next - phi_a) <= options.tolerance * std::max(phi_a, 1e-3);
+      phi_a = done ? next : 0.5 * (phi_a + next);
+      if (done) break;
+      if (it >= options.max_iterations) {
+        not_converged[f] = 1;
+        break;
+      }
+    }
+    rao.roll_amplitude[f] = roll_free && viscous != nullptr ? used : 0.0;
+    rao.roll_iterations[f] = it;
   });
   for (char c : not_converged) rao.n_not_converged += c != 0 ? 1u : 0u;
   return rao;

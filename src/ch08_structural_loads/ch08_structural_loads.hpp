@@ -75,15 +75,15 @@ struct Options {
   std::vector<MassInterval> mass;  ///< empty: default distribution (see MassDistribution)
   std::vector<double> cuts;        ///< x of the cuts forward of the AP [m]; empty: station midpoints
   SourceLoc cuts_loc;
-  double torsion_axis = 0.0;       ///< height of the torsion axis above the base line [m]
-  bool torsion_axis_given = false; ///< false: the still-water line (z = T)
-  bool end_terms = true;           ///< as ch05::Options::end_terms
-  ch06::Options wave;              ///< the ch06 options of the run
+  double torsion_axis = 0.0;                      ///< height of the torsion axis above the base line [m]
+  bool torsion_axis_given = false;                ///< false: the still-water line (z = T)
+  bool end_terms = true;                          ///< as ch05::Options::end_terms
+  ch06::Options wave;                             ///< the ch06 options of the run
   const ch04::ViscousDamping* viscous = nullptr;  ///< the ch.4 damping ch.7 added (nullptr: none)
   /// Compute only these cases (nullptr: all). The result then holds only them: speeds_ms the one
   /// selected speed, headings_rad the selected headings in the selection's order.
   const ch07::CaseSelection* only = nullptr;
-  ch07::CourseKeeping course_keeping;             ///< the yaw autopilot ch.7 applied (a couple at the stern)
+  ch07::CourseKeeping course_keeping;  ///< the yaw autopilot ch.7 applied (a couple at the stern)
 };
 
 /// A piece of the mass distribution: density linear in x between xa and xb.
@@ -97,12 +97,12 @@ struct MassSegment {
 /// The mass per metre m'(x) with z_g'(x), i_xx'(x), and its check against the loading (ch02).
 struct MassDistribution {
   std::vector<MassSegment> segments;
-  bool defaulted = true;        ///< true: no MASS_DISTRIBUTION card
-  bool quadratic_default = true;///< default: rho A_s (c0 + c1 x + c2 x^2); false: c2 = 0 (see manual)
+  bool defaulted = true;          ///< true: no MASS_DISTRIBUTION card
+  bool quadratic_default = true;  ///< default: rho A_s (c0 + c1 x + c2 x^2); false: c2 = 0 (see manual)
   // Integrals of the distribution as given (before the correction) [kg, m]:
   double mass = 0.0, xg = 0.0, kg = 0.0;  ///< total, LCG forward of the AP, KG above base
   // Moments used by the loads after the correction, and the residuals against the loading:
-  double ixx = 0.0, iyy = 0.0, izz = 0.0;      ///< of the point masses about G [kg m^2]
+  double ixx = 0.0, iyy = 0.0, izz = 0.0;              ///< of the point masses about G [kg m^2]
   double r2_roll = 0.0, r2_pitch = 0.0, r2_yaw = 0.0;  ///< local rotary parts / m' [m^2]
   double product_xz = 0.0;  ///< int m' x_b (z_g' - z_G) [kg m^2] (ch.7 neglects it; ideally 0)
 };
@@ -124,13 +124,13 @@ using Loads5 = std::array<cd, 5>;  ///< per Component [N/m, N m/m per unit wave 
 struct StructuralLoads {
   MassDistribution mass;
   StillWaterLoads still_water;
-  std::vector<double> cuts;     ///< forward of the AP [m]
-  double torsion_axis = 0.0;    ///< above the base line [m]
+  std::vector<double> cuts;                                      ///< forward of the AP [m]
+  double torsion_axis = 0.0;                                     ///< above the base line [m]
   std::vector<double> speeds_ms, headings_rad, omegas, omega_e;  ///< loop axes (omega_e [flat])
-  std::vector<Loads5> values;   ///< [flat * n_cuts + cut]
-  std::vector<Loads5> closure;  ///< just forward of the bow [flat]
-  double force_scale = 0.0;     ///< rho g nabla [N]
-  double moment_scale = 0.0;    ///< rho g nabla L_pp [N m]
+  std::vector<Loads5> values;                                    ///< [flat * n_cuts + cut]
+  std::vector<Loads5> closure;                                   ///< just forward of the bow [flat]
+  double force_scale = 0.0;                                      ///< rho g nabla [N]
+  double moment_scale = 0.0;                                     ///< rho g nabla L_pp [N m]
 
   [[nodiscard]] bool empty() const { return values.empty(); }
   [[nodiscard]] std::size_t n_cuts() const { return cuts.size(); }

@@ -30,8 +30,7 @@ std::vector<double> LengthRule::weights_to(double t) const {
   for (const Piece& p : pieces_) {
     if (t <= p.a) break;
     const double b = std::min(t, p.b);
-    for (std::size_t k = 0; k < p.n_nodes; ++k)
-      w[p.i0 + k] += gauss3(p.a, b, [&](double s) { return basis(p, k, s); });
+    for (std::size_t k = 0; k < p.n_nodes; ++k) w[p.i0 + k] += gauss3(p.a, b, [&](double s) { return basis(p, k, s); });
     if (t < p.b) break;
   }
   return w;

@@ -23,7 +23,7 @@ class LengthRule {
   struct Piece {
     std::size_t i0;  // first of the three (or two) nodes
     std::size_t n_nodes;
-    double a, b;     // interval covered
+    double a, b;  // interval covered
   };
   [[nodiscard]] double basis(const Piece& p, std::size_t k, double t) const;
   std::vector<double> x_;

@@ -87,22 +87,23 @@ MassDistribution mass_distribution(const ch02::Ship& ship, const std::vector<Mas
       const Eigen::Vector2d c2 = A2.fullPivLu().solve(Eigen::Vector2d(M, 0.0));
       c = Eigen::Vector3d(c2(0), c2(1), 0.0);
       md.quadratic_default = false;
-      diag.warning(fmt::format("ch.8: the default mass distribution rho A_s (c0 + c1 x + c2 x^2) cannot give "
-                               "k_yy = {:.4g} m with a positive mass per metre; c2 = 0 is used and the "
-                               "difference in I_yy is a local rotary inertia",
-                               ld.kyy));
+      diag.warning(
+          fmt::format("ch.8: the default mass distribution rho A_s (c0 + c1 x + c2 x^2) cannot give "
+                      "k_yy = {:.4g} m with a positive mass per metre; c2 = 0 is used and the "
+                      "difference in I_yy is a local rotary inertia",
+                      ld.kyy));
     }
     for (std::size_t i = 0; i + 1 < n; ++i)
-      md.segments.push_back({ship.sections[i].x - ld.xg, ship.sections[i + 1].x - ld.xg, density(i, c),
-                             density(i + 1, c), zG, ld.kxx});
+      md.segments.push_back(
+          {ship.sections[i].x - ld.xg, ship.sections[i + 1].x - ld.xg, density(i, c), density(i + 1, c), zG, ld.kxx});
   } else {
     md.defaulted = false;
     for (const MassInterval& iv : cards) {
       // Linear density over the interval with the card's mass and centre: m' = (m/l)(1 + 12 e (x - x_m)/l^2).
       const double l = iv.x_fore - iv.x_aft, xm = 0.5 * (iv.x_aft + iv.x_fore), e = iv.xg - xm;
       const double m0 = iv.mass / l;
-      md.segments.push_back({iv.x_aft - ld.xg, iv.x_fore - ld.xg, m0 * (1.0 - 6.0 * e / l), m0 * (1.0 + 6.0 * e / l),
-                             iv.zg - T, iv.kxx});
+      md.segments.push_back(
+          {iv.x_aft - ld.xg, iv.x_fore - ld.xg, m0 * (1.0 - 6.0 * e / l), m0 * (1.0 + 6.0 * e / l), iv.zg - T, iv.kxx});
     }
   }
 
@@ -114,19 +115,21 @@ MassDistribution mass_distribution(const ch02::Ship& ship, const std::vector<Mas
   if (!md.defaulted) {
     const SourceLoc at = cards.front().loc;
     const double dm = (md.mass - M) / M, dx = md.xg - ld.xg, dz = md.kg - ld.kg;
-    const std::string what =
-        fmt::format("MASS_DISTRIBUTION: total {:.6g} t, LCG {:.4f} m, KG {:.4f} m; the loading (ch.2) has "
-                    "rho nabla = {:.6g} t, LCG {:.4f} m, KG {:.4f} m",
-                    md.mass / 1000.0, md.xg, md.kg, M / 1000.0, ld.xg, ld.kg);
+    const std::string what = fmt::format(
+        "MASS_DISTRIBUTION: total {:.6g} t, LCG {:.4f} m, KG {:.4f} m; the loading (ch.2) has "
+        "rho nabla = {:.6g} t, LCG {:.4f} m, KG {:.4f} m",
+        md.mass / 1000.0, md.xg, md.kg, M / 1000.0, ld.xg, ld.kg);
     if (std::abs(dm) > 0.005 || std::abs(dx) > 0.005 * ship.lpp || std::abs(dz) > 0.02 * T) {
-      const std::string msg = what + ": they differ by more than 0.5 % of the mass, 0.5 % of L_pp or 2 % of "
-                                     "T; the loads would not be in equilibrium with the motions of ch.7";
+      const std::string msg = what +
+                              ": they differ by more than 0.5 % of the mass, 0.5 % of L_pp or 2 % of "
+                              "T; the loads would not be in equilibrium with the motions of ch.7";
       diag.error(at, msg);
       throw CalcError(here(), msg);
     }
     if (std::abs(dm) > 1e-6 || std::abs(dx) > 1e-6 * ship.lpp || std::abs(dz) > 1e-6 * T) {
-      diag.warning(at, what + ": a linear correction over the length and a vertical shift make them equal "
-                              "(manual/ch08_loads.md)");
+      diag.warning(at, what +
+                           ": a linear correction over the length and a vertical shift make them equal "
+                           "(manual/ch08_loads.md)");
       // Vertical shift of every z_g', then one linear segment over the length with the missing mass
       // and first moment.
       for (MassSegment& s : md.segments) s.zg -= g.z1 / g.m0;
@@ -148,18 +151,20 @@ MassDistribution mass_distribution(const ch02::Ship& ship, const std::vector<Mas
   md.r2_yaw = (M * ld.kzz * ld.kzz - md.izz) / M;
   auto check = [&](double r2, double k, const char* axis) {
     if (r2 < -1e-9 * k * k)
-      diag.warning(fmt::format("ch.8: the mass distribution's point masses give more {} inertia than the "
-                               "loading's radius of gyration {:.4g} m; a negative local rotary inertia "
-                               "({:.4g} m^2 per unit mass) keeps the loads in equilibrium",
-                               axis, k, r2));
+      diag.warning(
+          fmt::format("ch.8: the mass distribution's point masses give more {} inertia than the "
+                      "loading's radius of gyration {:.4g} m; a negative local rotary inertia "
+                      "({:.4g} m^2 per unit mass) keeps the loads in equilibrium",
+                      axis, k, r2));
   };
   check(md.r2_roll, ld.kxx, "roll");
   check(md.r2_pitch, ld.kyy, "pitch");
   check(md.r2_yaw, ld.kzz, "yaw");
   if (std::abs(md.product_xz) > 1e-3 * M * ld.kyy * ld.kyy)
-    diag.warning(fmt::format("ch.8: the mass distribution has a product of inertia int m' x (z_g' - z_G) = "
-                             "{:.4g} kg m^2, which ch.7 neglects: the roll/yaw loads do not close exactly",
-                             md.product_xz));
+    diag.warning(
+        fmt::format("ch.8: the mass distribution has a product of inertia int m' x (z_g' - z_G) = "
+                    "{:.4g} kg m^2, which ch.7 neglects: the roll/yaw loads do not close exactly",
+                    md.product_xz));
   return md;
 }
 

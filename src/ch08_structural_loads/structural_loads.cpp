@@ -33,15 +33,13 @@ struct SpeedTerm {
 
 double StructuralLoads::max_closure_force() const {
   double r = 0.0;
-  for (const Loads5& c : closure)
-    r = std::max({r, std::abs(c[0]), std::abs(c[2])});
+  for (const Loads5& c : closure) r = std::max({r, std::abs(c[0]), std::abs(c[2])});
   return force_scale > 0.0 ? r / force_scale : r;
 }
 
 double StructuralLoads::max_closure_moment() const {
   double r = 0.0;
-  for (const Loads5& c : closure)
-    r = std::max({r, std::abs(c[1]), std::abs(c[3]), std::abs(c[4])});
+  for (const Loads5& c : closure) r = std::max({r, std::abs(c[1]), std::abs(c[3]), std::abs(c[4])});
   return moment_scale > 0.0 ? r / moment_scale : r;
 }
 
@@ -160,14 +158,15 @@ StructuralLoads structural_loads(const ch02::Ship& ship, const ch02::Conditions&
       const auto& m = ch07::motion_of(rao, options.only, s, h, w);
       const cd sx = m(idx(Dof::surge)), sy = m(idx(Dof::sway)), sz = m(idx(Dof::heave));
       const cd phi = m(idx(Dof::roll)), theta = m(idx(Dof::pitch)), psi = m(idx(Dof::yaw));
-      const std::vector<ch06::Vector6cd> wave =
-          ch06::sectional_wave_loads(ship, forms, conditions.water_depth, co, V, rao.headings_rad[h], rao.omegas[w],
-                                     options.wave);
+      const std::vector<ch06::Vector6cd> wave = ch06::sectional_wave_loads(ship, forms, conditions.water_depth, co, V,
+                                                                           rao.headings_rad[h], rao.omegas[w],
+                                                                           options.wave);
       // ch.4 damping as ch.7 adds it: pitch moment of the viscous surge force, viscous roll moment.
       cd visc_pitch = 0.0, visc_roll = 0.0;
       if (options.viscous != nullptr && girth_total > 0.0) {
         const ch05::Matrix6d& bv = eq.viscous;
-        visc_pitch = -I * om * (bv(idx(Dof::pitch), idx(Dof::surge)) * sx + bv(idx(Dof::pitch), idx(Dof::pitch)) * theta);
+        visc_pitch = -I * om *
+                     (bv(idx(Dof::pitch), idx(Dof::surge)) * sx + bv(idx(Dof::pitch), idx(Dof::pitch)) * theta);
         if (roll_free) visc_roll = -I * om * phi * bv(idx(Dof::roll), idx(Dof::roll));
         visc_pitch /= girth_total;
         visc_roll /= girth_total;
@@ -272,13 +271,12 @@ StructuralLoads structural_loads(const ch02::Ship& ship, const ch02::Conditions&
         // §8.2-8.4].
         const double upto = total ? inf : t;
         using detail::mass_integral;
-        Fz += mass_integral(md, upto, [&](double xx, double mm, const MassSegment&) {
-          return cd(om2 * mm) * (sz - xx * theta);
-        });
+        Fz += mass_integral(md, upto,
+                            [&](double xx, double mm, const MassSegment&) { return cd(om2 * mm) * (sz - xx * theta); });
         Mv += mass_integral(md, upto, [&](double xx, double mm, const MassSegment& sg) {
           const double zr = sg.zg - zG;  // z_g' - z_G
-          return cd(om2 * mm * (t - xx)) * (sz - xx * theta) +
-                 mm * zr * (om2 * (sx + zr * theta) + grav * theta) + om2 * mm * md.r2_pitch * theta;
+          return cd(om2 * mm * (t - xx)) * (sz - xx * theta) + mm * zr * (om2 * (sx + zr * theta) + grav * theta) +
+                 om2 * mm * md.r2_pitch * theta;
         });
         auto lateral_mass = [&](double xx, double mm, const MassSegment& sg) {
           return mm * (om2 * (sy + xx * psi - (sg.zg - zG) * phi) - grav * phi);
@@ -291,10 +289,8 @@ StructuralLoads structural_loads(const ch02::Ship& ship, const ch02::Conditions&
           return om2 * mm * (sg.kxx * sg.kxx + md.r2_roll) * phi - (sg.zg - zt) * lateral_mass(xx, mm, sg);
         });
         const Loads5 r{Fz, Mv, Fy, Ml, Mt};
-        if (total)
-          out.closure[f] = r;
-        else
-          out.values[f * nc + c] = r;
+        if (total) out.closure[f] = r;
+        else out.values[f * nc + c] = r;
       }
     }
   return out;

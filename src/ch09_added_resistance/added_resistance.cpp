@@ -23,9 +23,7 @@ using cd = std::complex<double>;
 constexpr cd I{0.0, 1.0};
 }  // namespace
 
-const char* name(Method m) {
-  return m == Method::radiated_energy ? "radiated_energy" : "integrated_pressure";
-}
+const char* name(Method m) { return m == Method::radiated_energy ? "radiated_energy" : "integrated_pressure"; }
 
 std::string flag_codes(unsigned flags) {
   std::string out;
@@ -40,7 +38,8 @@ std::string flag_codes(unsigned flags) {
   return out;
 }
 
-OrbitalVelocities orbital_velocities(const ch02::Ship& ship, const std::vector<ch03::LewisForm>& /*forms: FK on the offsets*/,
+OrbitalVelocities orbital_velocities(const ch02::Ship& ship,
+                                     const std::vector<ch03::LewisForm>& /*forms: FK on the offsets*/,
                                      const ch02::Conditions& conditions, const ch06::WaveLoads& loads,
                                      const Options& options, const ch07::CaseSelection* only) {
   OrbitalVelocities ov;
@@ -64,8 +63,9 @@ OrbitalVelocities orbital_velocities(const ch02::Ship& ship, const std::vector<c
       const double omega = loads.omegas[w];
       const double k = loads.wave_numbers[w];
       for (std::size_t i = 0; i < ov.n_sections; ++i) {
-        const ch06::SectionExcitation q = ch06::section_excitation(
-            ship.sections[i], ship.draught, k, omega, mu, conditions.water_depth, ship.rho, ship.g, exc_options);
+        const ch06::SectionExcitation q = ch06::section_excitation(ship.sections[i], ship.draught, k, omega, mu,
+                                                                   conditions.water_depth, ship.rho, ship.g,
+                                                                   exc_options);
         const cd E = std::exp(-I * k * (ship.sections[i].x - xg) * cmu);  // E(x) = e^{-i k x_b cos mu}
         ov.vz[ov.index(h, w, i)] = q.acc_z * E / (I * omega);
         ov.vy[ov.index(h, w, i)] = q.acc_y * E / (I * omega);
@@ -99,27 +99,28 @@ AddedResistance added_resistance(const ch02::Ship& ship, const std::vector<ch03:
   if (n == 0) return out;
 
   const double xg = ship.loading.xg;
-  const double zG = ship.loading.kg - ship.draught;  // called z_G in [R815 ch.5/6]: G above the waterline
+  const double zG = ship.loading.kg - ship.draught;            // called z_G in [R815 ch.5/6]: G above the waterline
   const double displacement = ship.hydrostatics.displacement;  // rho nabla [kg]
   std::vector<double> x(n), yw(n);
   for (std::size_t i = 0; i < n; ++i) {
-    x[i] = ship.sections[i].x - xg;              // x_b
-    yw[i] = 0.5 * ship.sections[i].breadth;      // called y_w in [R815 ch.9]
+    x[i] = ship.sections[i].x - xg;          // x_b
+    yw[i] = 0.5 * ship.sections[i].breadth;  // called y_w in [R815 ch.9]
   }
   const std::vector<double> wt = ch05::length_weights(x);
   const std::vector<double> yw_x = ch05::length_derivative(x, yw);  // dy_w/dx_b
 
   // Speed-independent: equivalent orbital velocities zeta_dot* = zeta_ddot*/(i omega)
   // [manual/theory/ch06_wave_loads.md §6.2].
-  const OrbitalVelocities own =
-      options.orbital != nullptr ? OrbitalVelocities{} : orbital_velocities(ship, forms, conditions, loads, options, options.only);
+  const OrbitalVelocities own = options.orbital != nullptr
+                                    ? OrbitalVelocities{}
+                                    : orbital_velocities(ship, forms, conditions, loads, options, options.only);
   const OrbitalVelocities& ov = options.orbital != nullptr ? *options.orbital : own;
   SEASTRIP_ASSERT(ov.n_headings == nh && ov.n_frequencies == nw && ov.n_sections == n,
                   "added_resistance: orbital velocities on other axes");
 
   std::vector<cd> vz_star(n), vy_star(n), E(n);  // zeta_dot*_z, zeta_dot*_y (with E(x)), E(x)
   std::vector<double> m22(n), m33(n);
-  std::vector<double> qz(n), qy(n), s2(n);        // |V_z|^2, |V_y|^2, s_a^2 per section
+  std::vector<double> qz(n), qy(n), s2(n);  // |V_z|^2, |V_y|^2, s_a^2 per section
   std::size_t n_low = 0;
   for (std::size_t h = 0; h < nh; ++h) {
     if (options.only != nullptr && !options.only->contains(options.only->speed, h)) continue;
@@ -228,10 +229,11 @@ AddedResistance added_resistance(const ch02::Ship& ship, const std::vector<ch03:
     }
   }
   if (n_low > 0) {
-    diag.warning(fmt::format("ch.9 (added resistance): {} entries with |omega_e| below the floor {:.4g} rad/s "
-                             "(following seas); the radiated energy method uses the floored omega_e there "
-                             "(flag WE in the report)",
-                             n_low, out.omega_e_floor));
+    diag.warning(
+        fmt::format("ch.9 (added resistance): {} entries with |omega_e| below the floor {:.4g} rad/s "
+                    "(following seas); the radiated energy method uses the floored omega_e there "
+                    "(flag WE in the report)",
+                    n_low, out.omega_e_floor));
   }
   return out;
 }

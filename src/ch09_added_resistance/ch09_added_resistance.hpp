@@ -67,10 +67,10 @@ const char* name(Method m);
 /// Validity flags of one entry (bit set); the value is always finite.
 enum Flag : unsigned {
   flag_none = 0U,
-  flag_short_wave = 1U,    ///< lambda/L < short_wave_ratio: reflection missing, R_aw under-predicted (both)
-  flag_zero_speed = 2U,    ///< V = 0: radiated energy method outside its basis (no diffraction part)
-  flag_low_encounter = 4U, ///< |omega_e| < ch05 floor: 1/omega_e and the coefficients floored
-  flag_following = 8U,     ///< V > 0, cos mu > 0: radiated energy method unreliable (damping at low omega_e)
+  flag_short_wave = 1U,     ///< lambda/L < short_wave_ratio: reflection missing, R_aw under-predicted (both)
+  flag_zero_speed = 2U,     ///< V = 0: radiated energy method outside its basis (no diffraction part)
+  flag_low_encounter = 4U,  ///< |omega_e| < ch05 floor: 1/omega_e and the coefficients floored
+  flag_following = 8U,      ///< V > 0, cos mu > 0: radiated energy method unreliable (damping at low omega_e)
 };
 /// Flags that concern the radiated energy method only.
 inline constexpr unsigned radiated_energy_only_flags = flag_zero_speed | flag_following;
@@ -78,11 +78,11 @@ inline constexpr unsigned radiated_energy_only_flags = flag_zero_speed | flag_fo
 std::string flag_codes(unsigned flags);
 
 struct Options {
-  bool lateral = true;            ///< radiated energy: include b_yy' V_ya^2 (oblique extension)
-  bool end_terms = true;          ///< as ch05::Options::end_terms (dry transom for V > 0)
-  int n_contour = 24;             ///< Gauss points of the contour integrals; must equal ch06's
-  double short_wave_ratio = 0.5;  ///< flag lambda/L below this [-]
-  const ch07::CaseSelection* only = nullptr;  ///< compute only these cases (nullptr: all)
+  bool lateral = true;                                ///< radiated energy: include b_yy' V_ya^2 (oblique extension)
+  bool end_terms = true;                              ///< as ch05::Options::end_terms (dry transom for V > 0)
+  int n_contour = 24;                                 ///< Gauss points of the contour integrals; must equal ch06's
+  double short_wave_ratio = 0.5;                      ///< flag lambda/L below this [-]
+  const ch07::CaseSelection* only = nullptr;          ///< compute only these cases (nullptr: all)
   const struct OrbitalVelocities* orbital = nullptr;  ///< precomputed speed-independent part (nullptr: compute)
 };
 
@@ -105,11 +105,11 @@ OrbitalVelocities orbital_velocities(const ch02::Ship& ship, const std::vector<c
 
 /// Components of one (speed, heading, omega) entry, per unit wave amplitude squared [N/m^2].
 struct Entry {
-  double radiated_vertical = 0.0;  ///< -(k cos mu/(2 w_e)) int b_zz' V_za^2 dx
-  double radiated_lateral = 0.0;   ///< -(k cos mu/(2 w_e)) int b_yy' V_ya^2 dx
-  double pressure_waterline = 0.0; ///< -(rho g/2) int s_a^2 dy_w/dx dx (+ transom face term)
-  double pressure_pitch = 0.0;     ///< (1/2) rho nabla w_e^2 z_a theta_a cos(eps_z - eps_theta)
-  unsigned flags = flag_none;      ///< Flag bits; radiated-energy-only flags apply to that method only
+  double radiated_vertical = 0.0;   ///< -(k cos mu/(2 w_e)) int b_zz' V_za^2 dx
+  double radiated_lateral = 0.0;    ///< -(k cos mu/(2 w_e)) int b_yy' V_ya^2 dx
+  double pressure_waterline = 0.0;  ///< -(rho g/2) int s_a^2 dy_w/dx dx (+ transom face term)
+  double pressure_pitch = 0.0;      ///< (1/2) rho nabla w_e^2 z_a theta_a cos(eps_z - eps_theta)
+  unsigned flags = flag_none;       ///< Flag bits; radiated-energy-only flags apply to that method only
 
   [[nodiscard]] double radiated_energy() const { return radiated_vertical + radiated_lateral; }
   [[nodiscard]] double integrated_pressure() const { return pressure_waterline + pressure_pitch; }

@@ -40,16 +40,16 @@ enum class JonswapNormalisation {
 
 /// A sea state as defined on a SPECTRUM card (plain data, SI units).
 struct SeaStateSpec {
-  std::string name;                          ///< label used in the report and the CSV files
+  std::string name;  ///< label used in the report and the CSV files
   SpectrumKind kind = SpectrumKind::jonswap;
-  double h13 = 0.0;                          ///< significant wave height H_1/3 [m] (parametric)
-  double period = 0.0;                       ///< characteristic period [s] (parametric)
-  PeriodKind period_kind = PeriodKind::tp;   ///< which period `period` is
-  double gamma = 3.3;                        ///< JONSWAP peak enhancement factor [-]
+  double h13 = 0.0;                         ///< significant wave height H_1/3 [m] (parametric)
+  double period = 0.0;                      ///< characteristic period [s] (parametric)
+  PeriodKind period_kind = PeriodKind::tp;  ///< which period `period` is
+  double gamma = 3.3;                       ///< JONSWAP peak enhancement factor [-]
   JonswapNormalisation normalisation = JonswapNormalisation::exact;
-  std::vector<double> table_omegas;          ///< TABLE: increasing frequencies [rad/s]
-  std::vector<double> table_density;         ///< TABLE: S_zeta at table_omegas [m^2 s/rad]
-  double spreading_n = 0.0;                  ///< exponent n of cos^n spreading; 0 = long-crested
+  std::vector<double> table_omegas;   ///< TABLE: increasing frequencies [rad/s]
+  std::vector<double> table_density;  ///< TABLE: S_zeta at table_omegas [m^2 s/rad]
+  double spreading_n = 0.0;           ///< exponent n of cos^n spreading; 0 = long-crested
 };
 
 /// Spectral moments m_n = int_0^inf omega^n S(omega) d omega.
@@ -62,18 +62,18 @@ struct WaveMoments {
 
 struct WaveSpectrum {
   SeaStateSpec spec;
-  double scale = 0.0;           ///< the factor A of the form (A/omega^5 ...) [unit of the form]
-  double shape_b = 0.0;         ///< exponent constant B of exp(-B/omega^p) (Neumann p = 2, else 4)
-  double omega_p_formula = 0.0; ///< peak frequency by the form's definition [rad/s]
-  double omega_upper = 0.0;     ///< upper limit of the quadrature grid [rad/s]
-  WaveMoments moments;          ///< from the quadrature (tails included for m0..m2)
-  double h13 = 0.0;             ///< 4 sqrt(m0) [m]
-  double omega_peak = 0.0;      ///< numerical peak of S [rad/s]
-  double tp = 0.0;              ///< 2 pi / omega_peak [s]
-  double t1 = 0.0;              ///< 2 pi m0/m1 [s]
-  double t2 = 0.0;              ///< 2 pi sqrt(m0/m2) [s]
-  std::vector<double> omegas;   ///< the run's wave frequencies [rad/s]
-  std::vector<double> density;  ///< S_zeta at omegas [m^2 s/rad]
+  double scale = 0.0;            ///< the factor A of the form (A/omega^5 ...) [unit of the form]
+  double shape_b = 0.0;          ///< exponent constant B of exp(-B/omega^p) (Neumann p = 2, else 4)
+  double omega_p_formula = 0.0;  ///< peak frequency by the form's definition [rad/s]
+  double omega_upper = 0.0;      ///< upper limit of the quadrature grid [rad/s]
+  WaveMoments moments;           ///< from the quadrature (tails included for m0..m2)
+  double h13 = 0.0;              ///< 4 sqrt(m0) [m]
+  double omega_peak = 0.0;       ///< numerical peak of S [rad/s]
+  double tp = 0.0;               ///< 2 pi / omega_peak [s]
+  double t1 = 0.0;               ///< 2 pi m0/m1 [s]
+  double t2 = 0.0;               ///< 2 pi sqrt(m0/m2) [s]
+  std::vector<double> omegas;    ///< the run's wave frequencies [rad/s]
+  std::vector<double> density;   ///< S_zeta at omegas [m^2 s/rad]
 
   /// S_zeta(omega) [m^2 s/rad]; 0 for omega <= 0 (and outside a table's range).
   [[nodiscard]] double at(double omega) const;
@@ -84,8 +84,7 @@ struct WaveSpectrum {
 WaveSpectrum wave_spectrum(const SeaStateSpec& spec, const std::vector<double>& omegas);
 
 /// All sea states of a run, in deck order.
-std::vector<WaveSpectrum> wave_spectra(const std::vector<SeaStateSpec>& specs,
-                                       const std::vector<double>& omegas);
+std::vector<WaveSpectrum> wave_spectra(const std::vector<SeaStateSpec>& specs, const std::vector<double>& omegas);
 
 /// DNV-RP-C205 rule for gamma from H_s and T_p (used by the external check values):
 /// T_p/sqrt(H_s) <= 3.6: 5; >= 5: 1; between: exp(5.75 - 1.15 T_p/sqrt(H_s)).
@@ -102,8 +101,7 @@ double spreading_constant(double n);
 /// the integral of D over the directions each heading collects (midpoint rule in 0.25 deg
 /// steps over |theta| < 90 deg), rescaled to sum to 1 exactly. n = 0 (long-crested): weight 1 at the
 /// heading nearest to the main direction.
-std::vector<double> spreading_weights(const std::vector<double>& headings_rad, double main_heading_rad,
-                                      double n);
+std::vector<double> spreading_weights(const std::vector<double>& headings_rad, double main_heading_rad, double n);
 
 /// Number of quadrature points used for the moments of a spectrum (odd, for Simpson).
 inline constexpr int n_quadrature = 4001;

@@ -81,10 +81,10 @@ struct ResponseKey {
     load,                ///< load `component` at cut `cut` (ch.8) [N, N m]
   };
   Kind kind = Kind::other;
-  Dof dof = Dof::surge;         ///< motion, velocity, acceleration
-  std::size_t point = 0;        ///< point kinds: index into the run's POINTs
-  int axis = 0;                 ///< point_displacement, point_acceleration: 0 x, 1 y, 2 z
-  std::size_t cut = 0;          ///< load: index into ch08::StructuralLoads::cuts
+  Dof dof = Dof::surge;   ///< motion, velocity, acceleration
+  std::size_t point = 0;  ///< point kinds: index into the run's POINTs
+  int axis = 0;           ///< point_displacement, point_acceleration: 0 x, 1 y, 2 z
+  std::size_t cut = 0;    ///< load: index into ch08::StructuralLoads::cuts
   ch08::Component component = ch08::Component::vertical_shear;  ///< load
 
   /// Mode d of G; derivative 0, 1, 2: its displacement, velocity, acceleration.
@@ -106,17 +106,17 @@ class MissingStatistic : public Error {
 
 /// |H| of one response at one speed, per heading, on the wave-frequency grid (plain data).
 struct TransferFunction {
-  ResponseKey key;                   ///< what it is (the adapters below set it; by hand: Kind::other)
-  std::string response;              ///< name, e.g. "heave", "relative motion at FP"
-  std::string unit;                  ///< amplitude per unit wave amplitude, e.g. "m/m", "rad/m"
-  double speed_ms = 0.0;             ///< ship speed V [m/s]
-  std::vector<double> headings_rad;  ///< wave headings mu [rad]; 180 deg = head seas
-  std::vector<double> omegas;        ///< wave frequencies [rad/s], increasing
-  std::vector<double> amplitude;     ///< |H| [flat: heading * n_frequencies() + omega]
-  int derivative = 0;                ///< 0: |H| itself; 1: its velocity (|omega_e| |H|); 2: its acceleration
-                                     ///< (omega_e^2 |H|), applied on the fine grid (exact weights)
-  double omega_e_floor = 0.0;        ///< low-encounter band |omega_e| < this whose share of m0 is reported
-  bool exclude_low_encounter = false;///< leave that band out of the moments (no restoring: surge, sway, yaw)
+  ResponseKey key;                     ///< what it is (the adapters below set it; by hand: Kind::other)
+  std::string response;                ///< name, e.g. "heave", "relative motion at FP"
+  std::string unit;                    ///< amplitude per unit wave amplitude, e.g. "m/m", "rad/m"
+  double speed_ms = 0.0;               ///< ship speed V [m/s]
+  std::vector<double> headings_rad;    ///< wave headings mu [rad]; 180 deg = head seas
+  std::vector<double> omegas;          ///< wave frequencies [rad/s], increasing
+  std::vector<double> amplitude;       ///< |H| [flat: heading * n_frequencies() + omega]
+  int derivative = 0;                  ///< 0: |H| itself; 1: its velocity (|omega_e| |H|); 2: its acceleration
+                                       ///< (omega_e^2 |H|), applied on the fine grid (exact weights)
+  double omega_e_floor = 0.0;          ///< low-encounter band |omega_e| < this whose share of m0 is reported
+  bool exclude_low_encounter = false;  ///< leave that band out of the moments (no restoring: surge, sway, yaw)
   [[nodiscard]] std::size_t n_headings() const { return headings_rad.size(); }
   [[nodiscard]] std::size_t n_frequencies() const { return omegas.size(); }
   [[nodiscard]] double at(std::size_t heading, std::size_t omega) const {
@@ -126,7 +126,7 @@ struct TransferFunction {
 
 /// The water, for omega_e = omega - k(omega) V cos(mu).
 struct Water {
-  double g = 9.81;                                       ///< [m/s^2]
+  double g = 9.81;                                         ///< [m/s^2]
   double depth = std::numeric_limits<double>::infinity();  ///< [m]; infinity = deep
 };
 
@@ -149,15 +149,15 @@ ResponseMoments response_moments(std::span<const double> omegas, std::span<const
 
 struct ResponseStatistics {
   ResponseMoments moments;
-  double significant_amplitude = 0.0;  ///< r_1/3 = 2 sqrt(m0) [unit]
-  double t1 = 0.0;                     ///< 2 pi m0/m1, encounter time [s] (0 if m1 = 0)
-  double t2 = 0.0;                     ///< 2 pi sqrt(m0/m2), encounter time [s] (0 if m2 = 0)
-  double energy_fraction = 0.0;        ///< wave m0 inside the integration range / wave m0 [-]
-  double low_encounter_fraction = 0.0; ///< share of the (unexcluded) m0 from |omega_e| < omega_e_floor [-]
-  bool low_encounter_excluded = false; ///< that band was left out of the moments
-  double band_wave_fraction = 0.0;     ///< wave m0 in the band (the same weights) / wave m0 [-]: the wave
-                                       ///< energy left out when low_encounter_excluded
-  double grid_change = -1.0;           ///< |m0(check grid) - m0| / m0 (issue 17); < 0: not checked [-]
+  double significant_amplitude = 0.0;   ///< r_1/3 = 2 sqrt(m0) [unit]
+  double t1 = 0.0;                      ///< 2 pi m0/m1, encounter time [s] (0 if m1 = 0)
+  double t2 = 0.0;                      ///< 2 pi sqrt(m0/m2), encounter time [s] (0 if m2 = 0)
+  double energy_fraction = 0.0;         ///< wave m0 inside the integration range / wave m0 [-]
+  double low_encounter_fraction = 0.0;  ///< share of the (unexcluded) m0 from |omega_e| < omega_e_floor [-]
+  bool low_encounter_excluded = false;  ///< that band was left out of the moments
+  double band_wave_fraction = 0.0;      ///< wave m0 in the band (the same weights) / wave m0 [-]: the wave
+                                        ///< energy left out when low_encounter_excluded
+  double grid_change = -1.0;            ///< |m0(check grid) - m0| / m0 (issue 17); < 0: not checked [-]
 };
 
 /// r_1/3, T1, T2 from the moments (energy_fraction left 0).
@@ -175,14 +175,14 @@ inline constexpr int n_fine = 2001;  ///< points of the fine wave-frequency grid
 /// S_r(omega) of `tf` at heading index `heading` (long-crested), `derivative` 0/1/2 for the
 /// response, its velocity (|H| |omega_e|) or acceleration (|H| omega_e^2), added to tf.derivative.
 /// tf.exclude_low_encounter: S_r is 0 at the fine points with |omega_e| < tf.omega_e_floor (as in the moments).
-ResponseSpectrum response_spectrum(const TransferFunction& tf, std::size_t heading,
-                                   const ch10::WaveSpectrum& sea, const Water& water, int derivative = 0);
+ResponseSpectrum response_spectrum(const TransferFunction& tf, std::size_t heading, const ch10::WaveSpectrum& sea,
+                                   const Water& water, int derivative = 0);
 
 /// Statistics of one response in one sea state, main wave direction = tf.headings_rad[heading].
 /// Long-crested when sea.spec.spreading_n == 0, otherwise cos^n spreading over tf's headings.
 /// tf.exclude_low_encounter: the fine-grid points with |omega_e| < tf.omega_e_floor get weight 0.
-ResponseStatistics response_statistics(const TransferFunction& tf, std::size_t heading,
-                                       const ch10::WaveSpectrum& sea, const Water& water, int derivative = 0);
+ResponseStatistics response_statistics(const TransferFunction& tf, std::size_t heading, const ch10::WaveSpectrum& sea,
+                                       const Water& water, int derivative = 0);
 
 /// What response_statistics needs besides |H|, for one sea state, one main heading and one family
 /// of transfer functions (the same speed, headings and wave frequencies): the fine grid, S_zeta on
@@ -191,17 +191,17 @@ ResponseStatistics response_statistics(const TransferFunction& tf, std::size_t h
 /// range.  Built once and shared by every response of the family (a run has dozens), it gives the
 /// same numbers, to the last bit, as response_statistics without it.
 struct SpectralGrid {
-  double speed_ms = 0.0;               ///< of the family [m/s]
-  std::vector<double> headings_rad;    ///< of the family [rad]
-  std::vector<double> tf_omegas;       ///< of the family [rad/s]
-  std::size_t heading = 0;             ///< main heading (index into headings_rad)
-  std::vector<double> omegas;          ///< fine grid of wave frequencies [rad/s]
-  std::vector<double> s_zeta;          ///< S_zeta on it [m^2 s/rad]
-  std::vector<std::size_t> cell;       ///< tf_omegas interval of each fine point
-  std::vector<double> fraction;        ///< position in it (< 0: exactly tf_omegas[cell])
-  std::vector<double> weights;         ///< spreading weight per family heading
+  double speed_ms = 0.0;                     ///< of the family [m/s]
+  std::vector<double> headings_rad;          ///< of the family [rad]
+  std::vector<double> tf_omegas;             ///< of the family [rad/s]
+  std::size_t heading = 0;                   ///< main heading (index into headings_rad)
+  std::vector<double> omegas;                ///< fine grid of wave frequencies [rad/s]
+  std::vector<double> s_zeta;                ///< S_zeta on it [m^2 s/rad]
+  std::vector<std::size_t> cell;             ///< tf_omegas interval of each fine point
+  std::vector<double> fraction;              ///< position in it (< 0: exactly tf_omegas[cell])
+  std::vector<double> weights;               ///< spreading weight per family heading
   std::vector<std::vector<double>> omega_e;  ///< [heading][fine point] where weights > 0, signed [rad/s]
-  double energy_fraction = 0.0;        ///< wave m0 inside [tf_omegas.front(), .back()] / wave m0
+  double energy_fraction = 0.0;              ///< wave m0 inside [tf_omegas.front(), .back()] / wave m0
 };
 SpectralGrid spectral_grid(const TransferFunction& family, std::size_t heading, const ch10::WaveSpectrum& sea,
                            const Water& water);
@@ -265,12 +265,11 @@ struct EventStatistics {
 /// Tasaki (1963) swell-up constants (deck card SWELL_UP).
 struct SwellUp {
   double static_coefficient = 0.375;  ///< C_static in Delta f = C_static (B/L_E) V^2/g [-]
-  double dynamic_factor = 1.0;       ///< C_dynamic: s* = C_dynamic s [-] (1 = none)
+  double dynamic_factor = 1.0;        ///< C_dynamic: s* = C_dynamic s [-] (1 = none)
 };
 
 /// Static swell-up Delta f = C_static (B / L_E) V^2 / g [m]. B breadth, L_E length of entrance.
-double static_swell_up(const SwellUp& swell, double breadth, double entrance_length, double speed_ms,
-                       double g);
+double static_swell_up(const SwellUp& swell, double breadth, double entrance_length, double speed_ms, double g);
 
 /// Length of entrance L_E [m]: from the FP (x = lpp) aft to the foremost station whose
 /// waterline breadth reaches 98 % of the largest; x increasing, breadths per station.
@@ -334,11 +333,11 @@ struct EventEntry {
   std::size_t sea_state = 0;
   double speed_ms = 0.0;
   double heading_rad = 0.0;
-  std::size_t speed = 0;    ///< index of speed_ms on the run's speed axis (run_statistics)
-  std::size_t heading = 0;  ///< index of heading_rad on the run's heading axis (run_statistics)
-  std::string point;  ///< name of the point or station
-  std::string event;  ///< "green_water" or "slamming"
-  double level = 0.0; ///< effective freeboard or local draught [m]
+  std::size_t speed = 0;               ///< index of speed_ms on the run's speed axis (run_statistics)
+  std::size_t heading = 0;             ///< index of heading_rad on the run's heading axis (run_statistics)
+  std::string point;                   ///< name of the point or station
+  std::string event;                   ///< "green_water" or "slamming"
+  double level = 0.0;                  ///< effective freeboard or local draught [m]
   double significant_amplitude = 0.0;  ///< 2 sqrt(m0) of the relative motion, no swell-up [m]
   EventStatistics stats;
 };
@@ -400,19 +399,19 @@ Statistics statistics(const std::vector<TransferFunction>& responses, const std:
 
 /// A place where green water or slamming is counted.
 struct EventSite {
-  std::string name;           ///< = TransferFunction::response of its relative motion
-  double x = 0.0;             ///< forward of the AP [m]
-  double level = 0.0;         ///< green water: freeboard above the still water; slamming: depth of the
-                              ///< point below it (local draught) [m]
-  bool green_water = true;    ///< false: slamming (Ochi)
-  bool swell_applies = false; ///< green water: the point lies in the entrance (x >= L_pp - L_E)
+  std::string name;            ///< = TransferFunction::response of its relative motion
+  double x = 0.0;              ///< forward of the AP [m]
+  double level = 0.0;          ///< green water: freeboard above the still water; slamming: depth of the
+                               ///< point below it (local draught) [m]
+  bool green_water = true;     ///< false: slamming (Ochi)
+  bool swell_applies = false;  ///< green water: the point lies in the entrance (x >= L_pp - L_E)
 };
 
 struct EventOptions {
-  SwellUp swell;                             ///< Tasaki constants (deck SWELL_UP)
-  double breadth = 0.0;                      ///< B for the static swell-up [m]
-  double entrance_length = 0.0;              ///< L_E [m]
-  double critical_velocity = 0.0;            ///< Ochi's v_cr [m/s] (deck SLAM_THRESHOLD x sqrt(g L))
+  SwellUp swell;                   ///< Tasaki constants (deck SWELL_UP)
+  double breadth = 0.0;            ///< B for the static swell-up [m]
+  double entrance_length = 0.0;    ///< L_E [m]
+  double critical_velocity = 0.0;  ///< Ochi's v_cr [m/s] (deck SLAM_THRESHOLD x sqrt(g L))
   /// deck SLAM_VELOCITY: true (SUBSTANTIAL) the relative velocity is i omega_e s_P - V theta, false
   /// (LOCAL) i omega_e s_P [manual/theory/ch11_statistics.md §11.6, manual ch.11]
   bool slam_speed_term = true;
@@ -441,8 +440,7 @@ EventEntry event_entry(const ResponseStatistics& relative_stats, const TransferF
 
 /// The vertical relative motion s_P at every point of interest, one per point and speed;
 /// response = point name, unit m/m.
-std::vector<TransferFunction> relative_motion_transfer_functions(const ch07::Rao& rao,
-                                                                 const ch07::PointMotions& points);
+std::vector<TransferFunction> relative_motion_transfer_functions(const ch07::Rao& rao, const ch07::PointMotions& points);
 
 // ---- the program's own frequency grid (issue 17, frequency_grid.cpp) ------------------------
 
@@ -453,19 +451,19 @@ struct Resonance {
   double zeta = 0.0;     ///< B_kk / (2 omega_n (M_kk + A_kk)), roll with the ch.4 damping at 0.02 rad [-]
 };
 /// Every natural frequency of the free heave, roll and pitch on the run's ch.5 coefficients of `speed`.
-std::vector<Resonance> resonances(const ch02::Ship& ship, const ch05::ShipCoefficients& coefficients,
-                                  std::size_t speed, const ch04::ViscousDamping* viscous);
+std::vector<Resonance> resonances(const ch02::Ship& ship, const ch05::ShipCoefficients& coefficients, std::size_t speed,
+                                  const ch04::ViscousDamping* viscous);
 
 /// The wave frequencies at which ch.11 solves the motions of one speed and heading.
 struct FrequencyPlan {
-  std::vector<double> omegas;   ///< the check grid, increasing [rad/s]
-  std::vector<bool> in_base;    ///< the grid the statistics are integrated on (others: the check's midpoints)
-  std::vector<long> deck_index; ///< index into the deck's frequencies, -1: an extra frequency
+  std::vector<double> omegas;    ///< the check grid, increasing [rad/s]
+  std::vector<bool> in_base;     ///< the grid the statistics are integrated on (others: the check's midpoints)
+  std::vector<long> deck_index;  ///< index into the deck's frequencies, -1: an extra frequency
 };
 /// The deck's frequencies, clusters around every image of every resonance, the nodes of the
 /// encounter mapping (omega_e = 0, |omega_e| = band_limit, turning point); see frequency_grid.cpp.
-FrequencyPlan frequency_plan(std::span<const double> deck, const std::vector<Resonance>& resonances,
-                             double speed_ms, double heading_rad, const Water& water, double band_limit);
+FrequencyPlan frequency_plan(std::span<const double> deck, const std::vector<Resonance>& resonances, double speed_ms,
+                             double heading_rad, const Water& water, double band_limit);
 
 /// ch.11's grid puts extra wave frequencies between the deck's, where |omega_e| may exceed the
 /// largest of the deck's points: ch.3's table must reach this factor beyond that largest |omega_e| [-].
@@ -503,14 +501,14 @@ struct RollLinearisation {
 
 /// Inputs of run_statistics() (pointers: optional chapters may be absent).
 struct RunInputs {
-  const ch02::Ship* ship = nullptr;                      ///< required
-  const ch07::Rao* rao = nullptr;                        ///< required: the regular-wave motions of ch.7
-  std::vector<ch07::PointOfInterest> points;             ///< POINT cards
-  const ch08::StructuralLoads* loads = nullptr;          ///< nullptr or empty: no load statistics
+  const ch02::Ship* ship = nullptr;                         ///< required
+  const ch07::Rao* rao = nullptr;                           ///< required: the regular-wave motions of ch.7
+  std::vector<ch07::PointOfInterest> points;                ///< POINT cards
+  const ch08::StructuralLoads* loads = nullptr;             ///< nullptr or empty: no load statistics
   const ch09::AddedResistance* added_resistance = nullptr;  ///< nullptr or empty: no mean added resistance
-  RollLinearisation roll;                                ///< irregular-sea roll linearisation
-  double omega_e_floor = 0.0;                            ///< ch05 floor [rad/s] (see ch07::low_encounter_limit)
-  std::vector<EventSite> sites;                          ///< green water / slamming at the points
+  RollLinearisation roll;                                   ///< irregular-sea roll linearisation
+  double omega_e_floor = 0.0;                               ///< ch05 floor [rad/s] (see ch07::low_encounter_limit)
+  std::vector<EventSite> sites;                             ///< green water / slamming at the points
   EventOptions event_options;
 };
 
@@ -543,7 +541,7 @@ bool irregular_roll_active(const RunInputs& in);
 /// where the weight is 0): the amplitude is that of the converged significant roll (issue 17).
 struct RollIterationResult {
   IrregularRoll roll;
-  ch07::Rao rao;  ///< one speed, on the deck's frequencies (for ch.8 and ch.9)
+  ch07::Rao rao;                    ///< one speed, on the deck's frequencies (for ch.8 and ch.9)
   std::vector<ch07::Rao> case_rao;  ///< per heading: on its case grid's check frequencies (weighted ones)
 };
 /// check_grids[j]: the spectral grid of heading j on its check frequencies (long-crested, this sea).
@@ -584,12 +582,12 @@ std::string cut_label(double x);
 /// frequency grids (filled by the caller: case_plan, ch.5/ch.6 at extra_frequencies, case_grid) and,
 /// without the roll iteration, their motions on those grids (fixed_case_motions).
 struct RunPlan {
-  double band_limit = 0.0;  ///< ch07::low_encounter_limit of the run's ch.5 floor [rad/s]
-  bool solvable = false;    ///< ch.5 and ch.6 given: the motions can be solved again
-  bool iterate = false;     ///< irregular_roll_active()
-  std::vector<char> needed;          ///< [speed * n_headings + heading]: some sea state weights it
-  std::vector<CaseGrid> grids;       ///< [case], filled for the needed ones
-  std::vector<ch07::Rao> fixed;      ///< [case]: motions on the grid when not iterated
+  double band_limit = 0.0;                  ///< ch07::low_encounter_limit of the run's ch.5 floor [rad/s]
+  bool solvable = false;                    ///< ch.5 and ch.6 given: the motions can be solved again
+  bool iterate = false;                     ///< irregular_roll_active()
+  std::vector<char> needed;                 ///< [speed * n_headings + heading]: some sea state weights it
+  std::vector<CaseGrid> grids;              ///< [case], filled for the needed ones
+  std::vector<ch07::Rao> fixed;             ///< [case]: motions on the grid when not iterated
   std::vector<TransferFunction> all_loads;  ///< the regular-wave loads of ch.8 (load_transfer_functions)
 };
 RunPlan plan_run(const RunInputs& in, const std::vector<ch10::WaveSpectrum>& seas);
@@ -600,12 +598,12 @@ void fixed_case_motions(const RunInputs& in, RunPlan& plan, std::size_t c);
 /// state (iterate_irregular_roll) or the fixed ones, on the check grids of the weighted directions.
 struct SeaStateMotions {
   std::size_t sea_state = 0, speed = 0, heading = 0;
-  std::vector<double> weights;                ///< spreading weight per heading of the run
-  std::vector<SpectralGrid> check_grid;       ///< per heading (weighted ones)
-  std::vector<ch07::Rao> case_rao;            ///< per heading: motions on its check grid (weighted ones)
-  std::optional<IrregularRoll> roll;          ///< the iteration record (iterated only)
-  ch07::Rao rao;                              ///< iterated: one speed on the deck's frequencies
-  std::vector<std::size_t> recompute;         ///< headings whose ch.8 / ch.9 must follow rao (iterated only)
+  std::vector<double> weights;           ///< spreading weight per heading of the run
+  std::vector<SpectralGrid> check_grid;  ///< per heading (weighted ones)
+  std::vector<ch07::Rao> case_rao;       ///< per heading: motions on its check grid (weighted ones)
+  std::optional<IrregularRoll> roll;     ///< the iteration record (iterated only)
+  ch07::Rao rao;                         ///< iterated: one speed on the deck's frequencies
+  std::vector<std::size_t> recompute;    ///< headings whose ch.8 / ch.9 must follow rao (iterated only)
   /// The cases ch.8 and ch.9 recompute for these motions (valid while this object lives).
   [[nodiscard]] ch07::CaseSelection selection() const;
 };
@@ -615,7 +613,8 @@ SeaStateMotions sea_state_motions(const RunInputs& in, const RunPlan& plan, cons
 /// resistance. iterated_loads / iterated_added_resistance: ch.8 / ch.9 of motions.selection()
 /// (nullptr or empty: the regular-wave ones of RunInputs).
 Statistics sea_state_statistics(const RunInputs& in, const RunPlan& plan, const std::vector<ch10::WaveSpectrum>& seas,
-                                const Water& water, SeaStateMotions&& motions, const ch08::StructuralLoads* iterated_loads,
+                                const Water& water, SeaStateMotions&& motions,
+                                const ch08::StructuralLoads* iterated_loads,
                                 const ch09::AddedResistance* iterated_added_resistance);
 /// The parts [sea state x speed x heading] in order, events sorted by sea state, site, speed.
 Statistics gather(const RunInputs& in, std::vector<Statistics>&& parts);

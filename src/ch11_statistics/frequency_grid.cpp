@@ -76,8 +76,8 @@ std::vector<double> roots(F&& f, double lo, double hi, int n) {
 
 }  // namespace
 
-std::vector<Resonance> resonances(const ch02::Ship& ship, const ch05::ShipCoefficients& coefficients,
-                                  std::size_t speed, const ch04::ViscousDamping* viscous) {
+std::vector<Resonance> resonances(const ch02::Ship& ship, const ch05::ShipCoefficients& coefficients, std::size_t speed,
+                                  const ch04::ViscousDamping* viscous) {
   std::vector<Resonance> out;
   const auto& v = coefficients.values[speed];
   for (Dof d : {Dof::heave, Dof::roll, Dof::pitch}) {
@@ -186,8 +186,7 @@ std::vector<double> extra_frequencies(const FrequencyPlan& plan) {
   return extra;
 }
 
-CaseGrid case_grid(const RunInputs& in, std::size_t speed, std::size_t heading, FrequencyPlan plan,
-                   const CaseData& x) {
+CaseGrid case_grid(const RunInputs& in, std::size_t speed, std::size_t heading, FrequencyPlan plan, const CaseData& x) {
   SEASTRIP_ASSERT(in.ship != nullptr && in.rao != nullptr && in.roll.coefficients != nullptr && in.roll.loads != nullptr,
                   "case_grid: ship, Rao, ch.5 coefficients and ch.6 loads are required");
   const ch07::Rao& rao = *in.rao;

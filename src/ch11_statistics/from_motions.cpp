@@ -32,8 +32,8 @@ EventEntry event_entry(const ResponseStatistics& st, const TransferFunction& rel
   e.significant_amplitude = st.significant_amplitude;
   if (site.green_water) {
     e.event = "green_water";
-    const double swell = site.swell_applies ? static_swell_up(options.swell, options.breadth,
-                                                              options.entrance_length, relative.speed_ms, g)
+    const double swell = site.swell_applies ? static_swell_up(options.swell, options.breadth, options.entrance_length,
+                                                              relative.speed_ms, g)
                                             : 0.0;
     const double c_dyn = site.swell_applies ? options.swell.dynamic_factor : 1.0;
     e.level = site.level - swell;  // effective freeboard

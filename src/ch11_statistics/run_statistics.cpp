@@ -32,9 +32,9 @@ namespace seastrip::ch11 {
 namespace {
 
 /// Smallest linearisation amplitude: keeps the Ikeda terms defined when roll is not excited (as ch.7).
-constexpr double phi_min = 1e-6;      // [rad]
+constexpr double phi_min = 1e-6;  // [rad]
 /// Absolute floor of the convergence test: tolerance x max(phi_a, phi_scale).
-constexpr double phi_scale = 1e-2;    // [rad] (0.57 deg)
+constexpr double phi_scale = 1e-2;  // [rad] (0.57 deg)
 /// m0 of a response / m0 of the waves at or below which the response is round-off (|H| <= 1e-9 per m).
 constexpr double noise_m0 = 1e-18;
 
@@ -157,7 +157,8 @@ std::vector<TransferFunction> point_transfer_functions(const ch07::Rao& rao, con
         out.push_back(std::move(tf));
       }
       for (int a = 0; a < 2; ++a) {  // felt: with the gravity component of the tilted axes (ch07.2)
-        TransferFunction tf = empty_transfer_function(rao, s, pn + "." + axes[a] + "_acceleration", "m/s^2/m", omega_e_floor);
+        TransferFunction tf = empty_transfer_function(rao, s, pn + "." + axes[a] + "_acceleration", "m/s^2/m",
+                                                      omega_e_floor);
         tf.key = ResponseKey::of_point(ResponseKey::Kind::point_acceleration, p, a);
         fill(tf, rao, s, [&](std::size_t f) { return resp[f].felt_acceleration(a); });
         out.push_back(std::move(tf));
@@ -182,7 +183,8 @@ std::vector<TransferFunction> point_transfer_functions(const ch07::Rao& rao, con
       const double V = rao.speeds_ms[s];
       if (speed_term && V != 0.0) {
         fill(rel, rao, s, [&](std::size_t f) {
-          return std::complex<double>(0.0, rao.omega_e[f]) * resp[f].relative_motion - V * rao.motion[f](idx(Dof::pitch));
+          return std::complex<double>(0.0, rao.omega_e[f]) * resp[f].relative_motion -
+                 V * rao.motion[f](idx(Dof::pitch));
         });
       } else {
         rel.derivative = 1;  // |omega_e| |s_P| on the fine grid, as the other velocities
@@ -328,8 +330,8 @@ RollIterationResult iterate_irregular_roll(const RunInputs& in, std::size_t spee
   RollIterationResult out;
   out.rao = speed_slice(rao, speed);
   const int i4 = idx(Dof::roll);
-  const std::vector<double> weights =
-      ch10::spreading_weights(rao.headings_rad, rao.headings_rad[heading], sea.spec.spreading_n);
+  const std::vector<double> weights = ch10::spreading_weights(rao.headings_rad, rao.headings_rad[heading],
+                                                              sea.spec.spreading_n);
   // Per direction with weight: its base grid (solved in every iteration), the check-only points
   // (solved once at the end) and the spectral grid of its roll; m0 is integrated on the program's
   // grid, not on the deck's.
@@ -535,7 +537,8 @@ SeaStateMotions sea_state_motions(const RunInputs& in, const RunPlan& plan, cons
 }
 
 Statistics sea_state_statistics(const RunInputs& in, const RunPlan& plan, const std::vector<ch10::WaveSpectrum>& seas,
-                                const Water& water, SeaStateMotions&& motions, const ch08::StructuralLoads* iterated_loads,
+                                const Water& water, SeaStateMotions&& motions,
+                                const ch08::StructuralLoads* iterated_loads,
                                 const ch09::AddedResistance* iterated_added_resistance) {
   const ch07::Rao& rao = *in.rao;
   const std::size_t nh = rao.n_headings(), s = motions.sea_state, v = motions.speed, h = motions.heading;
@@ -555,12 +558,13 @@ Statistics sea_state_statistics(const RunInputs& in, const RunPlan& plan, const 
     loads_th = seas[s].spec.spreading_n > 0 ? h : 0;
   }
   const std::vector<TransferFunction>& loads_tfs = iterated.empty() ? plan.all_loads : iterated;
-  const ch09::AddedResistance* ar =
-      in.added_resistance != nullptr && !in.added_resistance->empty() ? in.added_resistance : nullptr;
-  const ch09::AddedResistance* ar_used =
-      ar != nullptr && iterated_added_resistance != nullptr && !iterated_added_resistance->empty()
-          ? iterated_added_resistance
-          : ar;
+  const ch09::AddedResistance* ar = in.added_resistance != nullptr && !in.added_resistance->empty()
+                                        ? in.added_resistance
+                                        : nullptr;
+  const ch09::AddedResistance* ar_used = ar != nullptr && iterated_added_resistance != nullptr &&
+                                                 !iterated_added_resistance->empty()
+                                             ? iterated_added_resistance
+                                             : ar;
   // Motion-derived transfer functions of one case Rao (one speed, one heading): G, points, and the
   // relative motions for the events.
   struct CaseTfs {
@@ -637,8 +641,8 @@ Statistics sea_state_statistics(const RunInputs& in, const RunPlan& plan, const 
           std::optional<ResponseStatistics> vel;
           for (std::size_t m = 0; m < t0.motion.size(); ++m)
             if (t0.motion[m].response == site.name + ".relative_velocity") vel = stats_of(false, m);
-          EventEntry ev = event_entry(stats_of(true, r), t0.relative[r], rao.headings_rad[h], site, s,
-                                      in.event_options, water.g, vel ? &*vel : nullptr);
+          EventEntry ev = event_entry(stats_of(true, r), t0.relative[r], rao.headings_rad[h], site, s, in.event_options,
+                                      water.g, vel ? &*vel : nullptr);
           ev.speed = v;
           ev.heading = h;
           o.events.push_back(std::move(ev));
@@ -745,11 +749,12 @@ void warn_grid_changes(const Statistics& statistics, const std::vector<ch10::Wav
       if (worst == nullptr || e.stats.grid_change > worst->stats.grid_change) worst = &e;
     }
   if (worst != nullptr)
-    diag.warning(fmt::format("ch.11: {} statistics change by more than {:.0f} % of m0 when the spacing of the "
-                             "frequency grid near the resonances is halved; the largest, {:.2f} %, is {} in sea "
-                             "state {} at {:.3f} m/s, heading {:.1f} deg (see FREQUENCY GRID CHECK)",
-                             n, 100.0 * grid_warning_level, 100.0 * worst->stats.grid_change, worst->response,
-                             seas[worst->sea_state].spec.name, worst->speed_ms, rad_to_deg(worst->heading_rad)));
+    diag.warning(
+        fmt::format("ch.11: {} statistics change by more than {:.0f} % of m0 when the spacing of the "
+                    "frequency grid near the resonances is halved; the largest, {:.2f} %, is {} in sea "
+                    "state {} at {:.3f} m/s, heading {:.1f} deg (see FREQUENCY GRID CHECK)",
+                    n, 100.0 * grid_warning_level, 100.0 * worst->stats.grid_change, worst->response,
+                    seas[worst->sea_state].spec.name, worst->speed_ms, rad_to_deg(worst->heading_rad)));
 }
 
 Statistics run_statistics(const RunInputs& in, const std::vector<ch10::WaveSpectrum>& seas, const Water& water) {
@@ -767,8 +772,8 @@ Statistics run_statistics(const RunInputs& in, const std::vector<ch10::WaveSpect
   std::vector<Statistics> part(seas.size() * nv * nh);
   for (std::size_t item = 0; item < part.size(); ++item) {
     const std::size_t s = item / (nv * nh), v = (item / nh) % nv, h = item % nh;
-    part[item] = sea_state_statistics(in, plan, seas, water, sea_state_motions(in, plan, seas, water, s, v, h),
-                                      nullptr, nullptr);
+    part[item] = sea_state_statistics(in, plan, seas, water, sea_state_motions(in, plan, seas, water, s, v, h), nullptr,
+                                      nullptr);
   }
   return gather(in, std::move(part));
 }

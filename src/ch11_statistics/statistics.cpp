@@ -224,7 +224,8 @@ DirectionParts direction_parts(const TransferFunction& tf, const SpectralGrid& g
   DirectionParts p;
   double wave_band = 0.0, wave_inside = 0.0;  // wave m0 on the band's points and on the whole grid
   for (std::size_t i = 0; i < n; ++i) {
-    const double dw = 0.5 * ((i + 1 < n ? grid.omegas[i + 1] : grid.omegas[i]) - (i > 0 ? grid.omegas[i - 1] : grid.omegas[i]));
+    const double dw = 0.5 * ((i + 1 < n ? grid.omegas[i + 1] : grid.omegas[i]) -
+                             (i > 0 ? grid.omegas[i - 1] : grid.omegas[i]));
     const double sr = density[i] * dw, w = std::abs(we[i]);
     p.m0_all += sr;
     p.m0_band += band[i] * sr;
@@ -288,8 +289,7 @@ ResponseStatistics response_statistics(const TransferFunction& tf, const Spectra
   return s;
 }
 
-ResponseSpectrum response_spectrum(const TransferFunction& tf, const SpectralGrid& grid, std::size_t j,
-                                   int derivative) {
+ResponseSpectrum response_spectrum(const TransferFunction& tf, const SpectralGrid& grid, std::size_t j, int derivative) {
   check_family(tf, grid);
   SEASTRIP_ASSERT(j < grid.omega_e.size() && !grid.omega_e[j].empty(), "response_spectrum: direction without weight");
   ResponseSpectrum r;
@@ -450,9 +450,10 @@ const StatisticsEntry& Statistics::at(std::size_t sea, std::size_t speed, std::s
                                       const ResponseKey& key) const {
   for (const auto& e : responses)
     if (e.sea_state == sea && e.speed == speed && e.heading == heading && e.key == key) return e;
-  throw MissingStatistic(fmt::format("ch.11: no statistics of {} in sea state {} at speed {} and heading {} (indices "
-                                     "from 1): the run did not compute them",
-                                     describe(key), sea + 1, speed + 1, heading + 1));
+  throw MissingStatistic(
+      fmt::format("ch.11: no statistics of {} in sea state {} at speed {} and heading {} (indices "
+                  "from 1): the run did not compute them",
+                  describe(key), sea + 1, speed + 1, heading + 1));
 }
 
 bool Statistics::has(std::size_t sea, std::size_t speed) const {

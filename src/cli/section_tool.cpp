@@ -123,8 +123,10 @@ std::vector<ch03::ContourPoint> read_offsets(const std::string& path) {
   if (yz.size() < 2) throw BadArgument{fmt::format("--offsets: {}: expected at least 2 points", path)};
   const double draught = yz.back().second - yz.front().second;
   if (!(draught > 0.0) || !(yz.back().first > 0.0)) {
-    throw BadArgument{fmt::format("--offsets: {}: expected the waterline (last point) above the keel "
-                                  "(first point) and a half-breadth > 0 there", path)};
+    throw BadArgument{
+        fmt::format("--offsets: {}: expected the waterline (last point) above the keel "
+                    "(first point) and a half-breadth > 0 there",
+                    path)};
   }
   std::vector<ch03::ContourPoint> c;
   for (const auto& p : yz) c.push_back({p.first, yz.back().second - p.second});
@@ -132,8 +134,7 @@ std::vector<ch03::ContourPoint> read_offsets(const std::string& path) {
 }
 
 // Breadth, draught and area of a contour (trapezoidal area of the half section, doubled).
-void contour_main_dimensions(const std::vector<ch03::ContourPoint>& c, double& breadth, double& draught,
-                             double& area) {
+void contour_main_dimensions(const std::vector<ch03::ContourPoint>& c, double& breadth, double& draught, double& area) {
   breadth = 2.0 * c.back().x;
   draught = 0.0;
   area = 0.0;
@@ -183,8 +184,7 @@ int run_section_tool(const std::vector<std::string>& args, std::ostream& out, st
                    "method on the offsets (without --offsets: on the exact Lewis contour, 64 segments), irregular "
                    "frequencies removed by an interior lid")
         ->type_name("M");
-    app.add_option("--segments", s_segments, "close-fit: re-sample to N equal panels (default: as given)")
-        ->type_name("N");
+    app.add_option("--segments", s_segments, "close-fit: re-sample to N equal panels (default: as given)")->type_name("N");
     std::vector<std::string> words(args.rbegin(), args.rend());  // CLI11 takes them in reverse order
     for (std::size_t i = 0; i < args.size(); ++i) {  // every option takes a value, which may not look like one
       if (app.get_option_no_throw(args[i]) == nullptr || args[i] == "--help") continue;  // unknown: below
@@ -213,8 +213,8 @@ int run_section_tool(const std::vector<std::string>& args, std::ostream& out, st
     if (app.count("--multipoles") > 0) {
       const double n = parse_number("--multipoles", s_multipoles, "an integer number of multipoles 1 .. 64");
       if (n != std::floor(n) || n < 1 || n > 64) {
-        throw BadArgument{fmt::format("--multipoles: expected an integer number of multipoles 1 .. 64, found '{}'",
-                                      s_multipoles)};
+        throw BadArgument{
+            fmt::format("--multipoles: expected an integer number of multipoles 1 .. 64, found '{}'", s_multipoles)};
       }
       options.n_multipoles = static_cast<int>(n);
     }
@@ -231,8 +231,8 @@ int run_section_tool(const std::vector<std::string>& args, std::ostream& out, st
     if (app.count("--segments") > 0) {
       const double n = parse_number("--segments", s_segments, "an integer number of segments 2 .. 1000");
       if (n != std::floor(n) || n < 2 || n > 1000) {
-        throw BadArgument{fmt::format("--segments: expected an integer number of segments 2 .. 1000, found '{}'",
-                                      s_segments)};
+        throw BadArgument{
+            fmt::format("--segments: expected an integer number of segments 2 .. 1000, found '{}'", s_segments)};
       }
       close_fit_options.n_segments = static_cast<int>(n);
     }
@@ -247,7 +247,8 @@ int run_section_tool(const std::vector<std::string>& args, std::ostream& out, st
     }
     if (breadth < 0.0) throw BadArgument{"--breadth: expected a waterline breadth in m > 0, found nothing"};
     if (draught < 0.0) throw BadArgument{"--draught: expected a draught in m > 0, found nothing"};
-    if (sigma < 0.0) throw BadArgument{"--area-coefficient: expected an area coefficient A/(B T) > 0 [-], found nothing"};
+    if (sigma < 0.0)
+      throw BadArgument{"--area-coefficient: expected an area coefficient A/(B T) > 0 [-], found nothing"};
     if (!have_omega) throw BadArgument{"--omega: expected a list of frequencies in rad/s, found nothing"};
   } catch (const BadArgument& e) {
     err << "seastrip section: " << e.message << "\n";
@@ -266,9 +267,9 @@ int run_section_tool(const std::vector<std::string>& args, std::ostream& out, st
   Diagnostics diag;
   try {
     for (const double w : omegas) {
-      const ch03::SectionHydrodynamics r =
-          close_fit ? ch03::solve_section_close_fit(offsets, w, rho, g, close_fit_options)
-                    : ch03::solve_section(form, w, rho, g, options);
+      const ch03::SectionHydrodynamics r = close_fit
+                                               ? ch03::solve_section_close_fit(offsets, w, rho, g, close_fit_options)
+                                               : ch03::solve_section(form, w, rho, g, options);
       const double xi = w * w * breadth / (2.0 * g);
       auto row = [&](const char* mode, double m, double n, const std::string& ratio) {
         out << fmt::format("{:.10g},{:.10g},{},{:.10g},{:.10g},{}\n", w, xi, mode, m, n, ratio);
@@ -283,14 +284,17 @@ int run_section_tool(const std::vector<std::string>& args, std::ostream& out, st
       // the frequency range and the worst case (issue 18 item 7)
       if (close_fit && r.energy_error > 2e-2) {
         diag.repeated_warning(
-            {}, fmt::format("omega = {:.6g} rad/s: close-fit energy-balance error {:.2g} (use more --segments)", w,
-                            r.energy_error),
+            {},
+            fmt::format("omega = {:.6g} rad/s: close-fit energy-balance error {:.2g} (use more --segments)", w,
+                        r.energy_error),
             Repeat{"close-fit energy-balance error above 0.02 (use more --segments)", "omega", "rad/s", w,
                    "energy-balance error", r.energy_error});
       } else if (!close_fit && (r.energy_error > 1e-3 || r.fit_residual > 1e-2)) {
         diag.repeated_warning(
-            {}, fmt::format("omega = {:.6g} rad/s: multipole fit poor (energy-balance error {:.2g}, relative residual "
-                            "{:.2g}, N = {})", w, r.energy_error, r.fit_residual, r.n_multipoles),
+            {},
+            fmt::format("omega = {:.6g} rad/s: multipole fit poor (energy-balance error {:.2g}, relative residual "
+                        "{:.2g}, N = {})",
+                        w, r.energy_error, r.fit_residual, r.n_multipoles),
             Repeat{"multipole fit poor (energy-balance error above 0.001 or relative residual above 0.01)", "omega",
                    "rad/s", w, "relative residual", r.fit_residual});
       }

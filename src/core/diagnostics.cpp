@@ -6,8 +6,7 @@
 
 namespace seastrip {
 
-void Diagnostics::add(Severity s, const SourceLoc& at, std::string message, std::string card,
-                      int underline) {
+void Diagnostics::add(Severity s, const SourceLoc& at, std::string message, std::string card, int underline) {
   if (s == Severity::error) ++n_errors_;
   if (s == Severity::warning) ++n_warnings_;
   Diagnostic d;
@@ -22,8 +21,7 @@ void Diagnostics::add(Severity s, const SourceLoc& at, std::string message, std:
 void Diagnostics::error(const SourceLoc& at, std::string message, std::string card, int underline) {
   add(Severity::error, at, std::move(message), std::move(card), underline);
 }
-void Diagnostics::warning(const SourceLoc& at, std::string message, std::string card,
-                          int underline) {
+void Diagnostics::warning(const SourceLoc& at, std::string message, std::string card, int underline) {
   add(Severity::warning, at, std::move(message), std::move(card), underline);
 }
 void Diagnostics::note(const SourceLoc& at, std::string message, std::string card, int underline) {
@@ -41,10 +39,8 @@ std::string printable(const std::string& text) {
   out.reserve(text.size());
   for (const char c : text) {
     const auto u = static_cast<unsigned char>(c);
-    if (shown_as_is(u))
-      out += c;
-    else
-      out += fmt::format("\\x{:02X}", u);
+    if (shown_as_is(u)) out += c;
+    else out += fmt::format("\\x{:02X}", u);
   }
   return out;
 }
@@ -93,13 +89,11 @@ void Diagnostics::repeated_warning(const SourceLoc& at, std::string message, con
 }
 
 std::string render(const Diagnostic& d, const std::string& program) {
-  const char* kind = d.severity == Severity::error     ? "error"
-                     : d.severity == Severity::warning ? "warning"
-                                                       : "note";
+  const char* kind = d.severity == Severity::error ? "error" : d.severity == Severity::warning ? "warning" : "note";
   std::string out;
   if (d.where.known()) {
-    out = fmt::format("{}:{}:{}: {}: {}\n", d.where.file, d.where.line,
-                      d.where.column > 0 ? d.where.column : 1, kind, printable(d.message));
+    out = fmt::format("{}:{}:{}: {}: {}\n", d.where.file, d.where.line, d.where.column > 0 ? d.where.column : 1, kind,
+                      printable(d.message));
   } else if (!d.where.file.empty()) {
     out = fmt::format("{}: {}: {}\n", d.where.file, kind, printable(d.message));
   } else {

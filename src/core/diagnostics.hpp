@@ -38,9 +38,9 @@ struct Diagnostic {
   // aggregation (see Repeat): how many occurrences, their range and the worst one
   int count = 1;
   std::string kind, over, unit, measure;
-  double lo = 0.0, hi = 0.0;          ///< range of Repeat::at
+  double lo = 0.0, hi = 0.0;           ///< range of Repeat::at
   double worst_at = 0.0, worst = 0.0;  ///< Repeat::at and Repeat::value of the worst occurrence
-  std::string worst_message;          ///< the full message of the worst occurrence
+  std::string worst_message;           ///< the full message of the worst occurrence
 };
 
 class Diagnostics {

@@ -10,8 +10,7 @@ namespace seastrip {
 enum class Dof : int { surge = 0, sway = 1, heave = 2, roll = 3, pitch = 4, yaw = 5 };
 
 inline constexpr int n_dof = 6;
-inline constexpr std::array<Dof, 6> all_dofs{Dof::surge, Dof::sway, Dof::heave,
-                                             Dof::roll,  Dof::pitch, Dof::yaw};
+inline constexpr std::array<Dof, 6> all_dofs{Dof::surge, Dof::sway, Dof::heave, Dof::roll, Dof::pitch, Dof::yaw};
 
 constexpr int idx(Dof d) { return static_cast<int>(d); }
 

@@ -47,11 +47,11 @@ class DeckError : public Error {
 
 /// Where in the chain a numerical failure happened. Unused fields stay negative / empty.
 struct CalcContext {
-  std::string chapter;     ///< e.g. "ch.3 (2-D potential coefficients)"
-  int section = -1;        ///< station index, 1-based as printed, or -1
-  double omega = -1.0;     ///< wave or oscillation frequency [rad/s], or < 0
+  std::string chapter;          ///< e.g. "ch.3 (2-D potential coefficients)"
+  int section = -1;             ///< station index, 1-based as printed, or -1
+  double omega = -1.0;          ///< wave or oscillation frequency [rad/s], or < 0
   double heading_deg = -999.0;  ///< wave heading [deg], or -999
-  double speed_ms = -1.0;  ///< ship speed [m/s], or < 0
+  double speed_ms = -1.0;       ///< ship speed [m/s], or < 0
 };
 
 std::string describe(const CalcContext& where);

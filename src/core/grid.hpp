@@ -10,10 +10,10 @@
 namespace seastrip {
 
 struct SpeedGrid {
-  std::vector<double> speeds_ms;  ///< ship speeds [m/s]
-  std::vector<double> froude;     ///< Froude numbers V/sqrt(g Lpp) [-], same order
-  std::vector<double> as_given;   ///< the speeds as the deck gave them, in given_unit, same order
-  std::string given_unit = "m/s"; ///< the deck's unit: "kn", "m/s" or "Fn"
+  std::vector<double> speeds_ms;   ///< ship speeds [m/s]
+  std::vector<double> froude;      ///< Froude numbers V/sqrt(g Lpp) [-], same order
+  std::vector<double> as_given;    ///< the speeds as the deck gave them, in given_unit, same order
+  std::string given_unit = "m/s";  ///< the deck's unit: "kn", "m/s" or "Fn"
   [[nodiscard]] std::size_t size() const { return speeds_ms.size(); }
 };
 

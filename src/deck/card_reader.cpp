@@ -21,7 +21,7 @@ std::string read_input_file(const std::filesystem::path& p, std::string& text, i
   std::error_code ec;
   const fs::file_status st = fs::status(p, ec);
   if (fs::exists(st) && !fs::is_regular_file(st)) {
-    const char* what = fs::is_directory(st)       ? "a folder"
+    const char* what = fs::is_directory(st)        ? "a folder"
                        : fs::is_character_file(st) ? "a character device"
                        : fs::is_block_file(st)     ? "a block device"
                        : fs::is_fifo(st)           ? "a pipe"
@@ -30,9 +30,10 @@ std::string read_input_file(const std::filesystem::path& p, std::string& text, i
     return fmt::format("\"{}\" is {}, not a file; only regular files are read", p.string(), what);
   }
   const auto too_large = [&](std::uintmax_t n) {
-    return fmt::format("\"{}\" is larger than the limit of {} bytes (16 MiB) for a deck, INCLUDE or HULL_FILE "
-                       "file{}", p.string(), max_input_file_bytes,
-                       n > 0 ? fmt::format(" ({} bytes)", n) : std::string());
+    return fmt::format(
+        "\"{}\" is larger than the limit of {} bytes (16 MiB) for a deck, INCLUDE or HULL_FILE "
+        "file{}",
+        p.string(), max_input_file_bytes, n > 0 ? fmt::format(" ({} bytes)", n) : std::string());
   };
   if (fs::exists(st)) {
     const std::uintmax_t size = fs::file_size(p, ec);
@@ -198,14 +199,14 @@ struct Reader {
       if (i >= comment) break;
       const std::size_t start = i;
       while (i < comment && line[i] != ' ' && line[i] != '\t' && line[i] != ',') ++i;
-      tokens.push_back(Token{line.substr(start, i - start),
-                             SourceLoc{name, line_no, static_cast<int>(start) + 1}, line_id});
+      tokens.push_back(
+          Token{line.substr(start, i - start), SourceLoc{name, line_no, static_cast<int>(start) + 1}, line_id});
     }
     if (tokens.empty()) return;
     if (starts_number(tokens[0].text)) {
       if (set.cards.empty()) {
-        diag.error(tokens[0].loc, "values before the first keyword; expected a keyword such as TITLE",
-                   line, static_cast<int>(tokens[0].text.size()));
+        diag.error(tokens[0].loc, "values before the first keyword; expected a keyword such as TITLE", line,
+                   static_cast<int>(tokens[0].text.size()));
         return;
       }
       auto& vals = set.cards.back().values;
@@ -232,15 +233,14 @@ struct Reader {
 
   void include(const Card& card, const std::string& line) {
     if (card.values.size() != 1) {
-      diag.error(card.keyword.loc,
-                 fmt::format("INCLUDE expects 1 value (a file name); got {}", card.values.size()), line,
-                 static_cast<int>(card.keyword.text.size()));
+      diag.error(card.keyword.loc, fmt::format("INCLUDE expects 1 value (a file name); got {}", card.values.size()),
+                 line, static_cast<int>(card.keyword.text.size()));
       return;
     }
     const Token& f = card.values[0];
     if (depth >= max_include_depth) {
-      diag.error(f.loc, fmt::format("INCLUDE nested more than {} deep (an include loop?)",
-                                    max_include_depth), line, static_cast<int>(f.text.size()));
+      diag.error(f.loc, fmt::format("INCLUDE nested more than {} deep (an include loop?)", max_include_depth), line,
+                 static_cast<int>(f.text.size()));
       return;
     }
     namespace fs = std::filesystem;
@@ -254,8 +254,8 @@ struct Reader {
       std::string chain;
       for (std::size_t j = k; j < reading.size(); ++j) chain += reading[j].second + " -> ";
       chain += p.string();
-      diag.error(f.loc, fmt::format("INCLUDE cycle: {}; the file is already being read and is not read again",
-                                    chain), line, static_cast<int>(f.text.size()));
+      diag.error(f.loc, fmt::format("INCLUDE cycle: {}; the file is already being read and is not read again", chain),
+                 line, static_cast<int>(f.text.size()));
       return;
     }
     std::string text;
@@ -276,8 +276,9 @@ CardSet read_cards_from_text(const std::string& name, const std::string& text, D
   Reader r{set, diag};
   r.read_text(name, text, true);
   if (set.cards.empty() && diag.n_errors() == 0)
-    diag.error(SourceLoc{name, 0, 0}, "the deck is empty: no cards found (expected at least LPP, BREADTH, "
-                                      "DRAUGHT and STATION cards)");
+    diag.error(SourceLoc{name, 0, 0},
+               "the deck is empty: no cards found (expected at least LPP, BREADTH, "
+               "DRAUGHT and STATION cards)");
   return set;
 }
 

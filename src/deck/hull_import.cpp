@@ -22,7 +22,7 @@ struct HullToken {
 };
 
 struct Lines {
-  std::vector<std::string> text;         ///< every line, line ends removed
+  std::vector<std::string> text;               ///< every line, line ends removed
   std::vector<std::vector<HullToken>> tokens;  ///< value tokens per line (comments removed)
 };
 
@@ -45,8 +45,7 @@ Lines split(const std::string& file, const std::string& text) {
         continue;
       }
       std::size_t j = i;
-      while (j < line.size() && line[j] != ' ' && line[j] != '\t' && line[j] != ',' && line[j] != '#' &&
-             line[j] != '!')
+      while (j < line.size() && line[j] != ' ' && line[j] != '\t' && line[j] != ',' && line[j] != '#' && line[j] != '!')
         ++j;
       HullToken t;
       t.text = line.substr(i, j - i);
@@ -121,10 +120,8 @@ std::vector<StationCard> read_xyz(Reader& r) {
     const bool okx = r.number(t[0], "x", p.x);
     const bool oky = r.number(t[1], "y", p.y);
     const bool okz = r.number(t[2], "z", p.z);
-    if (okx && oky && okz)
-      pts.push_back(p);
-    else
-      ok = false;
+    if (okx && oky && okz) pts.push_back(p);
+    else ok = false;
   }
   if (!ok) return {};
   if (pts.empty()) {
@@ -138,7 +135,8 @@ std::vector<StationCard> read_xyz(Reader& r) {
   while (i < pts.size()) {
     std::size_t j = i;
     while (j < pts.size() && pts[j].x - pts[i].x <= same_x) ++j;
-    std::vector<RawPoint> group(pts.begin() + static_cast<std::ptrdiff_t>(i), pts.begin() + static_cast<std::ptrdiff_t>(j));
+    std::vector<RawPoint> group(pts.begin() + static_cast<std::ptrdiff_t>(i),
+                                pts.begin() + static_cast<std::ptrdiff_t>(j));
     // the station is located at its point that comes first in the file
     SourceLoc first = group.front().loc;
     for (const auto& p : group)
@@ -159,8 +157,8 @@ std::vector<StationCard> read_xyz(Reader& r) {
 struct ListDirected {
   explicit ListDirected(Reader& reader) : r(reader) {}
   Reader& r;
-  std::size_t line = 0;  ///< current record
-  std::size_t tok = 0;   ///< next token on it
+  std::size_t line = 0;         ///< current record
+  std::size_t tok = 0;          ///< next token on it
   std::size_t repeat_left = 0;  ///< copies still to hand out of an "r*c" token
   HullToken repeated;
   const HullToken* last = nullptr;  ///< the last token handed out
@@ -201,7 +199,8 @@ struct ListDirected {
         r.diag.warning(t.loc,
                        fmt::format("\"{}\" and the rest of this line are skipped: PDStrip's reader starts every "
                                    "record (the first line, each section's header, its y and z lists) on a new "
-                                   "line", t.text),
+                                   "line",
+                                   t.text),
                        r.lines.text[t.line], static_cast<int>(std::max<std::size_t>(1, t.text.size())));
         left_over_warned = true;
       }
@@ -291,17 +290,20 @@ std::vector<StationCard> read_pdstrip(Reader& r, const HullImportOptions& option
   if (!integer(*t_nse, "the number of sections nse", 1, 1000, nse_v)) return {};
   if (!fortran_logical(t_sym->text, sym)) {
     r.error(*t_sym, fmt::format("the symmetry flag sym must be a Fortran logical, T or F (.TRUE. or .FALSE.); "
-                                "found \"{}\"", t_sym->text));
+                                "found \"{}\"",
+                                t_sym->text));
     return {};
   }
   if (!fortran_real(*t_tg, tg)) {
     r.error(*t_tg, fmt::format("the reference draught tg must be a number [m]; found \"{}\" (the first record "
-                               "is \"nse sym tg\")", t_tg->text));
+                               "is \"nse sym tg\")",
+                               t_tg->text));
     return {};
   }
   if (!(tg > 0.0)) {
     r.error(*t_tg, fmt::format("the reference draught tg must be > 0 m; found {} (the first record is "
-                               "\"nse sym tg\")", t_tg->text));
+                               "\"nse sym tg\")",
+                               t_tg->text));
     return {};
   }
   in.end_statement();
@@ -372,7 +374,8 @@ std::vector<StationCard> read_pdstrip(Reader& r, const HullImportOptions& option
     if (sym) {
       if (pts.front().y != 0.0) {
         r.error(*tx, fmt::format("{} (x = {}): sym = T (half sections): the first point must lie on the centre "
-                                 "line, y(1) = 0; found y(1) = {}", which, tx->text, pts.front().y));
+                                 "line, y(1) = 0; found y(1) = {}",
+                                 which, tx->text, pts.front().y));
         return {};
       }
       for (const auto& p : pts)
@@ -389,7 +392,8 @@ std::vector<StationCard> read_pdstrip(Reader& r, const HullImportOptions& option
       if (last_starboard == nof || last_starboard + 1 == nof || pts.front().y >= 0.0 || pts.back().y <= 0.0) {
         r.error(*tx, fmt::format("{} (x = {}): sym = F (full sections): the points run from the waterline on "
                                  "starboard (y < 0) round the keel to the waterline on port (y > 0); found y(1) = "
-                                 "{}, y({}) = {}", which, tx->text, pts.front().y, nof, pts.back().y));
+                                 "{}, y({}) = {}",
+                                 which, tx->text, pts.front().y, nof, pts.back().y));
         return {};
       }
       std::vector<RawPoint> port(pts.begin() + static_cast<std::ptrdiff_t>(last_starboard + 1), pts.end());
@@ -407,9 +411,10 @@ std::vector<StationCard> read_pdstrip(Reader& r, const HullImportOptions& option
       for (const auto& p : starboard) worst = std::max(worst, distance_to_polyline(-p.y, p.z, port));
       // 0.5 % of the half-breadth, at least 1 mm: differences of drawing accuracy pass silently
       if (worst > std::max(1e-3, 5e-3 * half_breadth))
-        r.diag.warning(tx->loc, fmt::format("{} (x = {}): the starboard half differs from the port half by up to "
-                                            "{:.3g} m; seastrip's hulls are symmetric: the port half is used",
-                                            which, tx->text, worst),
+        r.diag.warning(tx->loc,
+                       fmt::format("{} (x = {}): the starboard half differs from the port half by up to "
+                                   "{:.3g} m; seastrip's hulls are symmetric: the port half is used",
+                                   which, tx->text, worst),
                        r.lines.text[tx->line], static_cast<int>(tx->text.size()));
       pts = std::move(port);
     }
@@ -419,7 +424,8 @@ std::vector<StationCard> read_pdstrip(Reader& r, const HullImportOptions& option
   if (const HullToken* extra = in.next(); extra != nullptr)
     r.diag.warning(extra->loc,
                    fmt::format("\"{}\" and what follows the last of the {} sections is not read (PDStrip does not "
-                               "read it either; is nse right?)", extra->text, n_sections),
+                               "read it either; is nse right?)",
+                               extra->text, n_sections),
                    r.lines.text[extra->line], static_cast<int>(extra->text.size()));
   // x: the deck's x is forward of the AP; PDStrip's origin is anywhere along the ship
   double x_shift = 0.0;

@@ -86,8 +86,8 @@ bool expect_count(ParseContext& c, const Card& card, std::size_t n, std::string_
   } else {
     const Token& extra = card.values[n];
     error_at(c, extra,
-             fmt::format("{} expects {} value{} ({}); got {}: unexpected \"{}\"", card.name, n,
-                         n == 1 ? "" : "s", what, card.values.size(), extra.text));
+             fmt::format("{} expects {} value{} ({}); got {}: unexpected \"{}\"", card.name, n, n == 1 ? "" : "s", what,
+                         card.values.size(), extra.text));
   }
   return false;
 }
@@ -109,8 +109,8 @@ bool number(ParseContext& c, const Card& card, const Token& t, std::string_view 
 }
 
 /// A number within `r`; `hint` (may be empty) explains the limit.
-bool number_in(ParseContext& c, const Card& card, const Token& t, std::string_view what, const Range& r,
-               double& v, std::string_view hint = {}) {
+bool number_in(ParseContext& c, const Card& card, const Token& t, std::string_view what, const Range& r, double& v,
+               std::string_view hint = {}) {
   if (!number(c, card, t, what, v)) return false;
   if (r.contains(v)) return true;
   error_at(c, t, fmt::format("{}: {} must be {}{}; found {}", card.name, what, r.text(), hint, t.text));
@@ -122,20 +122,17 @@ bool number_in(ParseContext& c, const Card& card, const Token& t, std::string_vi
   return number_in(c, card, t, what, Range{lo, hi, strict_lo, unit}, v);
 }
 
-bool read_list(ParseContext& c, const Card& card, std::size_t first, std::vector<double>& out,
-               std::string_view what, const Range& r) {
+bool read_list(ParseContext& c, const Card& card, std::size_t first, std::vector<double>& out, std::string_view what,
+               const Range& r) {
   if (card.values.size() <= first) {
-    error_at_keyword(c, card,
-                     fmt::format("{} expects at least one value ({} [{}]); got none", card.name, what, r.unit));
+    error_at_keyword(c, card, fmt::format("{} expects at least one value ({} [{}]); got none", card.name, what, r.unit));
     return false;
   }
   bool ok = true;
   for (std::size_t i = first; i < card.values.size(); ++i) {
     double v = 0.0;
-    if (number_in(c, card, card.values[i], fmt::format("{} {}", what, i - first + 1), r, v))
-      out.push_back(v);
-    else
-      ok = false;
+    if (number_in(c, card, card.values[i], fmt::format("{} {}", what, i - first + 1), r, v)) out.push_back(v);
+    else ok = false;
   }
   return ok;
 }
@@ -164,13 +161,11 @@ bool parse_pattern(const KeywordSpec& k, const Card& card, ParseContext& c, Valu
       bool ok = true;
       out.numbers.resize(k.fields.size());
       for (std::size_t i = 0; i < k.fields.size(); ++i)
-        ok = number_in(c, card, card.values[i], k.fields[i].what, k.fields[i].range, out.numbers[i],
-                       k.fields[i].hint) &&
+        ok = number_in(c, card, card.values[i], k.fields[i].what, k.fields[i].range, out.numbers[i], k.fields[i].hint) &&
              ok;
       return ok;
     }
-    case Pattern::list:
-      return read_list(c, card, 0, out.numbers, k.fields[0].what, k.fields[0].range);
+    case Pattern::list: return read_list(c, card, 0, out.numbers, k.fields[0].what, k.fields[0].range);
     case Pattern::choice:
     case Pattern::words: {
       const bool one = k.pattern == Pattern::choice;
@@ -183,8 +178,9 @@ bool parse_pattern(const KeywordSpec& k, const Card& card, ParseContext& c, Valu
         const std::string w = lower(t.text);
         const auto it = std::find(k.choices.begin(), k.choices.end(), w);
         if (it == k.choices.end()) {
-          error_at(c, t, fmt::format("{}: expected {}{}; found \"{}\"", card.name, one ? "" : "one of ",
-                                     or_list(k.choices), t.text));
+          error_at(c, t,
+                   fmt::format("{}: expected {}{}; found \"{}\"", card.name, one ? "" : "one of ", or_list(k.choices),
+                               t.text));
           return false;
         }
         out.choices.push_back(static_cast<int>(it - k.choices.begin()));
@@ -254,8 +250,9 @@ void store_free_modes(Deck& d, const Values& v) {
 
 // Report parts by chapter; `loads` also switches the ch.8 calculation on.
 constexpr std::array<std::string_view, 13> output_words{
-    "all",      "echo",       "lewis",   "coefficients_2d",  "viscous", "coefficients", "wave_loads",
-    "motions",  "loads",      "added_resistance", "spectra", "statistics", "none"};
+    "all",          "echo",       "lewis",   "coefficients_2d", "viscous",
+    "coefficients", "wave_loads", "motions", "loads",           "added_resistance",
+    "spectra",      "statistics", "none"};
 
 void store_output(Deck& d, const Values& v) {
   std::vector<std::string> words;
@@ -311,8 +308,8 @@ void on_station(const Card& card, ParseContext& c) {
     const bool ok_z = number(c, card, card.values[i + 1], "height z", p.z);
     if (ok_y && p.y < 0.0) {
       error_at(c, card.values[i],
-               fmt::format("STATION at x = {}: half-breadth must be >= 0 m (port side); found {}",
-                           card.values[0].text, card.values[i].text));
+               fmt::format("STATION at x = {}: half-breadth must be >= 0 m (port side); found {}", card.values[0].text,
+                           card.values[i].text));
       ok = false;
     }
     ok = ok && ok_y && ok_z;
@@ -354,8 +351,7 @@ void on_speeds(const Card& card, ParseContext& c) {
     r = froude_limits;
   } else {
     error_at(c, card.values[0],
-             fmt::format("SPEEDS: first value must be the unit KNOTS, MS or FROUDE; found \"{}\"",
-                         card.values[0].text));
+             fmt::format("SPEEDS: first value must be the unit KNOTS, MS or FROUDE; found \"{}\"", card.values[0].text));
     return;
   }
   std::vector<double> v;
@@ -371,16 +367,15 @@ void on_omega_range(const Card& card, ParseContext& c) {
   ok = number_in(c, card, card.values[2], "frequency step", omega_limits, s) && ok;
   if (!ok) return;
   if (b < a) {
-    error_at(c, card.values[1], fmt::format("OMEGA_RANGE: last frequency {} rad/s is below the first, {} rad/s",
-                                            b, a));
+    error_at(c, card.values[1], fmt::format("OMEGA_RANGE: last frequency {} rad/s is below the first, {} rad/s", b, a));
     return;
   }
   // Frequencies from, from + step, ... up to `to` (inclusive, with a rounding allowance of 1e-9 steps);
   // never beyond `to` (guards issue 22: OMEGA_RANGE 1 100 66 gave omega = 133).
   const double n = std::floor((b - a) / s + 1e-9);
   if (n + 1 > static_cast<double>(max_frequencies)) {
-    error_at(c, card.values[2], fmt::format("OMEGA_RANGE: step {} rad/s gives {} frequencies; at most {}", s,
-                                            n + 1, max_frequencies));
+    error_at(c, card.values[2],
+             fmt::format("OMEGA_RANGE: step {} rad/s gives {} frequencies; at most {}", s, n + 1, max_frequencies));
     return;
   }
   std::vector<double> v;
@@ -450,8 +445,7 @@ void on_roll_decay(const Card& card, ParseContext& c) {
   for (std::size_t i = 1; i + 1 < n; i += 2) {
     double amp = 0.0, kappa = 0.0;
     ok = number_in(c, card, card.values[i], "mean roll amplitude", "deg", 0.0, true, 60.0, amp) && ok;
-    ok = number_in(c, card, card.values[i + 1], "extinction coefficient kappa", "-", 0.0, false, 1.0, kappa) &&
-         ok;
+    ok = number_in(c, card, card.values[i + 1], "extinction coefficient kappa", "-", 0.0, false, 1.0, kappa) && ok;
     d.points.emplace_back(amp, kappa);
   }
   if (ok) c.deck.roll_decays.push_back(std::move(d));
@@ -489,8 +483,8 @@ void on_resistance(const Card& card, ParseContext& c) {
     const bool ok_v = number_in(c, card, card.values[i], "speed", "m/s", 0.0, false, inf, speed);
     ok = number_in(c, card, card.values[i + 1], "resistance", "kN", 0.0, false, inf, r) && ok && ok_v;
     if (ok_v && speed <= last_speed) {
-      error_at(c, card.values[i], fmt::format("RESISTANCE: speeds must increase; {} m/s follows {} m/s",
-                                              card.values[i].text, last_speed));
+      error_at(c, card.values[i],
+               fmt::format("RESISTANCE: speeds must increase; {} m/s follows {} m/s", card.values[i].text, last_speed));
       ok = false;
     }
     last_speed = speed;
@@ -552,8 +546,8 @@ void on_spectrum(const Card& card, ParseContext& c) {
     } else {
       if (card.values.size() > 3)
         error_at(c, card.values[3],
-                 fmt::format("SPECTRUM {}: BRETSCHNEIDER needs the kind of period, T1, T2 or TP; found \"{}\"",
-                             s.name, card.values[3].text));
+                 fmt::format("SPECTRUM {}: BRETSCHNEIDER needs the kind of period, T1, T2 or TP; found \"{}\"", s.name,
+                             card.values[3].text));
       else
         c.diag.error(card.keyword.loc, fmt::format("SPECTRUM {}: BRETSCHNEIDER needs T1, T2 or TP and a period", s.name),
                      c.cards.text_of(card.keyword), width(card.keyword));
@@ -587,8 +581,9 @@ void on_spectrum(const Card& card, ParseContext& c) {
       const bool a = number_in(c, card, card.values[i], "table frequency", omega_limits, om);
       const bool b = number_in(c, card, card.values[i + 1], "table density", "m^2 s/rad", 0.0, false, inf, sd);
       if (a && !s.table_omegas.empty() && om <= s.table_omegas.back()) {
-        error_at(c, card.values[i], fmt::format("SPECTRUM {}: table frequencies must increase; {} follows {}", s.name,
-                                                card.values[i].text, s.table_omegas.back()));
+        error_at(c, card.values[i],
+                 fmt::format("SPECTRUM {}: table frequencies must increase; {} follows {}", s.name, card.values[i].text,
+                             s.table_omegas.back()));
         ok = false;
       }
       ok = ok && a && b;
@@ -597,14 +592,15 @@ void on_spectrum(const Card& card, ParseContext& c) {
     }
     used = card.values.size();
   } else {
-    error_at(c, card.values[1], fmt::format("SPECTRUM {}: type must be NEUMANN, BRETSCHNEIDER, JONSWAP or TABLE; "
-                                            "found \"{}\"",
-                                            s.name, card.values[1].text));
+    error_at(c, card.values[1],
+             fmt::format("SPECTRUM {}: type must be NEUMANN, BRETSCHNEIDER, JONSWAP or TABLE; "
+                         "found \"{}\"",
+                         s.name, card.values[1].text));
     return;
   }
   if (ok && used < card.values.size()) {
-    error_at(c, card.values[used], fmt::format("SPECTRUM {}: unexpected \"{}\" (forms: {})", s.name,
-                                               card.values[used].text, forms));
+    error_at(c, card.values[used],
+             fmt::format("SPECTRUM {}: unexpected \"{}\" (forms: {})", s.name, card.values[used].text, forms));
     ok = false;
   }
   if (ok) c.deck.spectra.push_back(std::move(s));
@@ -626,8 +622,8 @@ void on_mass_distribution(const Card& card, ParseContext& c) {
   ok = number_in(c, card, card.values[5], "roll radius of gyration k_xx", "m", 0.0, false, inf, m.kxx) && ok;
   if (!ok) return;
   if (m.x_fore <= m.x_aft) {
-    error_at(c, card.values[1], fmt::format("MASS_DISTRIBUTION: x_fore = {} m must be forward of x_aft = {} m",
-                                            m.x_fore, m.x_aft));
+    error_at(c, card.values[1],
+             fmt::format("MASS_DISTRIBUTION: x_fore = {} m must be forward of x_aft = {} m", m.x_fore, m.x_aft));
     return;
   }
   // The mass per metre is linear over the interval; it stays >= 0 for x_g within 1/6 of the length
@@ -656,7 +652,8 @@ void on_hull_file(const Card& card, ParseContext& c) {
   }
   const std::string f = lower(card.values[0].text);
   if (f != "xyz" && f != "pdstrip") {
-    error_at(c, card.values[0], fmt::format("HULL_FILE: format must be XYZ or PDSTRIP; found \"{}\"", card.values[0].text));
+    error_at(c, card.values[0],
+             fmt::format("HULL_FILE: format must be XYZ or PDSTRIP; found \"{}\"", card.values[0].text));
     return;
   }
   HullImportOptions options;
@@ -665,7 +662,8 @@ void on_hull_file(const Card& card, ParseContext& c) {
     if (w == "x_shift") {  // x_deck = x_file + dx (issue 18 item 1)
       double dx = 0.0;
       if (i + 1 >= card.values.size()) {
-        error_at(c, card.values[i], "HULL_FILE: X_SHIFT expects a length dx [m] (x forward of the AP = x in the file + dx)");
+        error_at(c, card.values[i],
+                 "HULL_FILE: X_SHIFT expects a length dx [m] (x forward of the AP = x in the file + dx)");
         return;
       }
       if (!number(c, card, card.values[++i], "X_SHIFT dx [m]", dx)) return;
@@ -676,8 +674,8 @@ void on_hull_file(const Card& card, ParseContext& c) {
     } else if (w == "z_down") {
       options.z = HullZ::down;
     } else if (w != "z_up") {
-      error_at(c, card.values[i], fmt::format("HULL_FILE: expected Z_UP, Z_DOWN or X_SHIFT <dx>; found \"{}\"",
-                                              card.values[i].text));
+      error_at(c, card.values[i],
+               fmt::format("HULL_FILE: expected Z_UP, Z_DOWN or X_SHIFT <dx>; found \"{}\"", card.values[i].text));
       return;
     }
   }
@@ -720,24 +718,24 @@ constexpr std::array<Field, 1> f_lcg{{{"longitudinal position of G forward of th
 constexpr std::array<Field, 3> f_gyradii{{{"roll radius of gyration k_xx", positive_m, "k_xx"},
                                           {"pitch radius of gyration k_yy", positive_m, "k_yy"},
                                           {"yaw radius of gyration k_zz", positive_m, "k_zz"}}};
-constexpr std::array<Field, 1> f_roll_amplitude{
-    {{"roll amplitude for the linearisation", {0.0, 60.0, true, "deg"}}}};
+constexpr std::array<Field, 1> f_roll_amplitude{{{"roll amplitude for the linearisation", {0.0, 60.0, true, "deg"}}}};
 constexpr std::array<Field, 1> f_wave_amplitude{{{"regular wave amplitude zeta_a", positive_m}}};
 constexpr std::array<Field, 1> f_headings{{{"heading", {-360.0, 360.0, false, "deg"}}}};
 constexpr std::array<Field, 1> f_omega{{{"wave frequency omega", omega_limits}}};
 constexpr std::array<Field, 1> f_lambda_l{{{"wave length ratio lambda/L_pp", lambda_l_limits}}};
 constexpr std::array<Field, 1> f_water_depth{{{"water depth h (or DEEP)", positive_m}}};
 constexpr std::array<Field, 2> f_course_keeping{
-    {{"yaw stiffness C_R", {0.0, inf, true, "N m/rad"}, {},
+    {{"yaw stiffness C_R",
+      {0.0, inf, true, "N m/rad"},
+      {},
       " (the autopilot's restoring in yaw; damping alone leaves yaw without restoring; leave the card out for "
       "no course keeping)"},
      {"yaw damping B_R", {0.0, inf, false, "N m s/rad"}}}};
 constexpr std::array<Field, 1> f_cuts{{{"cut position x", any_m}}};
 constexpr std::array<Field, 1> f_torsion_axis{{{"height of the torsion axis above the base line", any_m}}};
 constexpr std::array<Field, 1> f_spreading{{{"spreading exponent n of cos^n", {0.0, 100.0, false, "-"}}}};
-constexpr std::array<Field, 2> f_swell_up{
-    {{"static swell-up coefficient C_static", {0.0, 10.0, false, "-"}, "C_static"},
-     {"dynamic swell-up factor C_dynamic", {0.5, 3.0, false, "-"}, "C_dynamic"}}};
+constexpr std::array<Field, 2> f_swell_up{{{"static swell-up coefficient C_static", {0.0, 10.0, false, "-"}, "C_static"},
+                                           {"dynamic swell-up factor C_dynamic", {0.5, 3.0, false, "-"}, "C_dynamic"}}};
 constexpr std::array<Field, 1> f_slam_threshold{
     {{"slamming velocity coefficient v_cr/sqrt(g L_pp)", {0.0, 1.0, false, "-"}}}};
 
@@ -996,8 +994,9 @@ void parse_card(const KeywordSpec& k, const Card& card, ParseContext& c) {
       if (other.name == k.name || other.exclusive_group != k.exclusive_group) continue;
       auto it = c.first_seen.find(std::string(other.name));
       if (it != c.first_seen.end()) {
-        error_at_keyword(c, card, fmt::format("{} and {} both define the {}; give only one", card.name, other.name,
-                                              k.exclusive_group));
+        error_at_keyword(c, card,
+                         fmt::format("{} and {} both define the {}; give only one", card.name, other.name,
+                                     k.exclusive_group));
         c.diag.note(it->second, fmt::format("{} was given here", other.name));
         return;
       }
@@ -1019,8 +1018,10 @@ std::string default_text_for(const KeywordSpec& k, const Deck& deck) {
     double f = 0.0;
     std::string p;
     if (scaled_word(w, f, p)) {
-      const double base = p == "B" ? deck.breadth.value : p == "LPP" ? deck.lpp.value : p == "T" ? deck.draught.value
-                                                                                                 : std::nan("");
+      const double base = p == "B"     ? deck.breadth.value
+                          : p == "LPP" ? deck.lpp.value
+                          : p == "T"   ? deck.draught.value
+                                       : std::nan("");
       if (std::isnan(base)) throw std::logic_error("keyword table: unknown main particular in \"" + w + "\"");
       out += fmt::format("{} ", f * base);
     } else {
@@ -1053,46 +1054,47 @@ std::string default_description(const KeywordSpec& k) {
 void apply_defaults(Deck& deck, const std::map<std::string, SourceLoc>& given, Diagnostics& diag) {
   // Plain and scaled defaults first; computed ones (OMEGA) need the others (GRAVITY, WATER_DEPTH).
   for (const bool computed : {false, true})
-  for (const auto& k : table) {
-    if ((k.computed_default != nullptr) != computed) continue;
-    if (given.count(std::string(k.name)) != 0) continue;
-    if (k.default_value.empty() && k.computed_default == nullptr) continue;
-    // An exclusive group takes its default only when no card of the group is given.
-    bool group_given = false;
-    for (const auto& other : table)
-      if (!k.exclusive_group.empty() && other.exclusive_group == k.exclusive_group && given.count(std::string(other.name)) != 0)
-        group_given = true;
-    if (group_given) continue;
-    Diagnostics scratch;
-    const std::string text = std::string(k.name) + " " + default_text_for(k, deck) + "\n";
-    CardSet set = read_cards_from_text("<default of " + std::string(k.name) + ">", text, scratch);
-    ParseContext c{deck, scratch, set, {}};
-    c.defaulting = true;
-    for (const Card& card : set.cards) parse_card(k, card, c);
-    if (set.cards.size() != 1)
-      throw std::logic_error("keyword table: the declared default of " + std::string(k.name) + " is not one card");
-    if (scratch.n_errors() != 0) {
-      // A default scaled by this deck's main particulars can leave its limits (e.g. OMEGA for an
-      // L_pp of a few millimetres): the deck must give the card.
-      const auto& first = scratch.all().front();
-      diag.error(SourceLoc{deck.path, 0, 0},
-                 fmt::format("the default of {} ({}) does not fit this deck: {}; give the {} card",
-                             k.name, default_description(k), first.message, k.name));
-      continue;
-    }
-    // For the input echo: the values (6 significant digits), or what a computed default is.
-    std::string shown;
-    if (k.computed_default != nullptr) {
-      shown = std::string(k.without);
-    } else {
-      for (const std::string& w : words_of(default_text_for(k, deck))) {
-        double v = 0.0;
-        if (!shown.empty()) shown += ' ';
-        shown += parse_number(w, v) ? fmt::format("{:.6g}", v) : w;
+    for (const auto& k : table) {
+      if ((k.computed_default != nullptr) != computed) continue;
+      if (given.count(std::string(k.name)) != 0) continue;
+      if (k.default_value.empty() && k.computed_default == nullptr) continue;
+      // An exclusive group takes its default only when no card of the group is given.
+      bool group_given = false;
+      for (const auto& other : table)
+        if (!k.exclusive_group.empty() && other.exclusive_group == k.exclusive_group &&
+            given.count(std::string(other.name)) != 0)
+          group_given = true;
+      if (group_given) continue;
+      Diagnostics scratch;
+      const std::string text = std::string(k.name) + " " + default_text_for(k, deck) + "\n";
+      CardSet set = read_cards_from_text("<default of " + std::string(k.name) + ">", text, scratch);
+      ParseContext c{deck, scratch, set, {}};
+      c.defaulting = true;
+      for (const Card& card : set.cards) parse_card(k, card, c);
+      if (set.cards.size() != 1)
+        throw std::logic_error("keyword table: the declared default of " + std::string(k.name) + " is not one card");
+      if (scratch.n_errors() != 0) {
+        // A default scaled by this deck's main particulars can leave its limits (e.g. OMEGA for an
+        // L_pp of a few millimetres): the deck must give the card.
+        const auto& first = scratch.all().front();
+        diag.error(SourceLoc{deck.path, 0, 0},
+                   fmt::format("the default of {} ({}) does not fit this deck: {}; give the {} card", k.name,
+                               default_description(k), first.message, k.name));
+        continue;
       }
+      // For the input echo: the values (6 significant digits), or what a computed default is.
+      std::string shown;
+      if (k.computed_default != nullptr) {
+        shown = std::string(k.without);
+      } else {
+        for (const std::string& w : words_of(default_text_for(k, deck))) {
+          double v = 0.0;
+          if (!shown.empty()) shown += ' ';
+          shown += parse_number(w, v) ? fmt::format("{:.6g}", v) : w;
+        }
+      }
+      deck.defaults_used.emplace_back(std::string(k.name), shown);
     }
-    deck.defaults_used.emplace_back(std::string(k.name), shown);
-  }
 }
 
 std::string deck_reference_markdown() {
@@ -1107,10 +1109,18 @@ std::string deck_reference_markdown() {
       "(degrees for headings, knots when asked for).\n\n"
       "Axes: x forward from the aft perpendicular, y to port, z up from the base line (keel). "
       "Offsets are given on the port side, from the keel upwards.\n\n"
-      "Limits shared by several cards: wave frequencies omega " + omega_limits.text() + " and wave lengths "
-      "lambda/L_pp " + lambda_l_limits.text() + " whichever of OMEGA, OMEGA_RANGE and LAMBDA_L gives them, at "
-      "most " + std::to_string(max_frequencies) + " frequencies; speeds in any unit of SPEEDS at most a Froude "
-      "number of " + fmt::format("{}", froude_limits.hi) + ".\n\n"
+      "Limits shared by several cards: wave frequencies omega " +
+      omega_limits.text() +
+      " and wave lengths "
+      "lambda/L_pp " +
+      lambda_l_limits.text() +
+      " whichever of OMEGA, OMEGA_RANGE and LAMBDA_L gives them, at "
+      "most " +
+      std::to_string(max_frequencies) +
+      " frequencies; speeds in any unit of SPEEDS at most a Froude "
+      "number of " +
+      fmt::format("{}", froude_limits.hi) +
+      ".\n\n"
       "| keyword | syntax | units | default | chapter | meaning |\n"
       "|---|---|---|---|---|---|\n";
   for (const auto& k : table) {

@@ -74,9 +74,9 @@ struct KeywordSpec {
   std::string_view without{};
   std::string_view doc;
   bool repeatable = false;
-  std::string_view exclusive_group{};  ///< cards of one group exclude each other ("wave frequencies")
-  std::string_view infinity_word{};    ///< a word that stands for +inf (WATER_DEPTH DEEP)
-  void (*store)(Deck&, const Values&) = nullptr;           ///< generic patterns: put the values in the Deck
+  std::string_view exclusive_group{};             ///< cards of one group exclude each other ("wave frequencies")
+  std::string_view infinity_word{};               ///< a word that stands for +inf (WATER_DEPTH DEEP)
+  void (*store)(Deck&, const Values&) = nullptr;  ///< generic patterns: put the values in the Deck
   void (*handler)(const Card&, ParseContext&) = nullptr;  ///< custom pattern
   /// A default computed from the main particulars (OMEGA): deck text, as default_value.
   std::string (*computed_default)(const Deck&) = nullptr;

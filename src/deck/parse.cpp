@@ -55,8 +55,7 @@ Deck finish(Deck deck, const CardSet& cards, Diagnostics& diag) {
   if (!deck.kg.given && !deck.gm.given && c.first_seen.count("KG") == 0 && c.first_seen.count("GM") == 0)
     diag.error(SourceLoc{deck.path, 0, 0}, "missing card KG (height of G above the base line [m]) or GM");
   if (deck.kg.given && deck.gm.given) {
-    diag.error(deck.gm.loc, "KG and GM both given; give one (GM is converted to KG = KM_T - GM)",
-               "", 0);
+    diag.error(deck.gm.loc, "KG and GM both given; give one (GM is converted to KG = KM_T - GM)", "", 0);
     diag.note(deck.kg.loc, "KG was given here");
   }
   if (diag.n_errors() != 0) return deck;
@@ -127,14 +126,15 @@ void frequency_and_speed_limits(const Deck& deck, Sink& out) {
                        : deck.frequency_kind == FrequencyKind::omega_range ? "OMEGA_RANGE"
                                                                            : "LAMBDA_L";
     if (f.size() > max_frequencies)
-      out.error(deck.frequencies.loc, fmt::format("{}: {} wave frequencies given; at most {}", card, f.size(),
-                                                  max_frequencies));
+      out.error(deck.frequencies.loc,
+                fmt::format("{}: {} wave frequencies given; at most {}", card, f.size(), max_frequencies));
     for (std::size_t i = 0; i < f.size(); ++i) {
       const bool is_ratio = deck.frequency_kind == FrequencyKind::wave_length_ratio;
       const double omega = is_ratio ? ch02::wave_frequency(2.0 * pi / (f[i] * L), g, h) : f[i];
       const double ratio = is_ratio ? f[i] : 2.0 * pi / (ch02::wave_number(omega, g, h) * L);
-      const SourceLoc at = deck.frequency_kind == FrequencyKind::omega_range ? deck.frequencies.loc
-                                                                            : value_loc(out.cards, deck.frequencies.loc, i);
+      const SourceLoc at = deck.frequency_kind == FrequencyKind::omega_range
+                               ? deck.frequencies.loc
+                               : value_loc(out.cards, deck.frequencies.loc, i);
       if (!omega_limits.contains(omega)) {
         out.error(at, fmt::format("{}: lambda/L_pp = {} gives omega = {:.6g} rad/s; the wave frequency must be {} "
                                   "(the same limit as OMEGA)",
@@ -292,14 +292,14 @@ void validate(const Deck& deck, const CardSet& cards, Diagnostics& diag) {
   const double L = deck.lpp.value;
   if (deck.stations.size() < 3) {
     out.error(deck.stations.empty() ? SourceLoc{deck.path, 0, 0} : deck.stations.back().loc,
-               fmt::format("the hull needs at least 3 STATION cards; got {}", deck.stations.size()));
+              fmt::format("the hull needs at least 3 STATION cards; got {}", deck.stations.size()));
   }
   for (std::size_t i = 0; i < deck.stations.size(); ++i) {
     const StationCard& s = deck.stations[i];
     if (i > 0 && !(s.x > deck.stations[i - 1].x)) {
       out.error(s.loc, fmt::format("stations must be given in increasing x: station {} at x = {} m is not "
-                                    "forward of station {} at x = {} m",
-                                    i + 1, s.x, i, deck.stations[i - 1].x));
+                                   "forward of station {} at x = {} m",
+                                   i + 1, s.x, i, deck.stations[i - 1].x));
       out.note(deck.stations[i - 1].loc, fmt::format("station {} is here", i));
     }
     double lowest = s.points.front().z;
@@ -308,14 +308,14 @@ void validate(const Deck& deck, const CardSet& cards, Diagnostics& diag) {
       lowest = std::min(lowest, p.z);
       if (k > 0 && p.z < s.points[k - 1].z) {
         out.error(p.loc, fmt::format("station {} (x = {} m): offsets must go from the keel upwards; "
-                                      "point {} at z = {} m is below point {} at z = {} m (a section that "
-                                      "crosses itself?)",
-                                      i + 1, s.x, k + 1, p.z, k, s.points[k - 1].z));
+                                     "point {} at z = {} m is below point {} at z = {} m (a section that "
+                                     "crosses itself?)",
+                                     i + 1, s.x, k + 1, p.z, k, s.points[k - 1].z));
       }
       if (deck.depth.given && p.z > deck.depth.value * (1.0 + 1e-9)) {
         out.error(p.loc, fmt::format("station {} (x = {} m): offset point {} at z = {} m is above the deck "
-                                      "(DEPTH D = {} m)",
-                                      i + 1, s.x, k + 1, p.z, deck.depth.value));
+                                     "(DEPTH D = {} m)",
+                                     i + 1, s.x, k + 1, p.z, deck.depth.value));
         out.note(deck.depth.loc, "DEPTH was set here");
       }
     }
@@ -348,17 +348,17 @@ void validate(const Deck& deck, const CardSet& cards, Diagnostics& diag) {
     }
     if (lowest >= T) {
       out.error(s.loc, fmt::format("station {} (x = {} m) has no wet part: its lowest offset is at z = {} m, "
-                                    "at or above the waterline z = T = {} m",
-                                    i + 1, s.x, lowest, T));
+                                   "at or above the waterline z = T = {} m",
+                                   i + 1, s.x, lowest, T));
     }
   }
   if (!deck.stations.empty()) {
     const double span = deck.stations.back().x - deck.stations.front().x;
     if (span < 0.5 * L || deck.stations.front().x < -0.2 * L || deck.stations.back().x > 1.2 * L)
       out.warning(deck.stations.front().loc,
-                   fmt::format("stations span x = {} .. {} m, which does not look like 0 .. L_pp = {} m; "
-                               "x is measured forward of the aft perpendicular",
-                               deck.stations.front().x, deck.stations.back().x, L));
+                  fmt::format("stations span x = {} .. {} m, which does not look like 0 .. L_pp = {} m; "
+                              "x is measured forward of the aft perpendicular",
+                              deck.stations.front().x, deck.stations.back().x, L));
   }
   if (deck.depth.given && deck.depth.value <= T) {
     out.error(deck.depth.loc, fmt::format("DEPTH D = {} m must exceed the draught T = {} m", deck.depth.value, T));
@@ -369,14 +369,13 @@ void validate(const Deck& deck, const CardSet& cards, Diagnostics& diag) {
   if (deck.water_depth.given && std::isfinite(deck.water_depth.value)) {
     const double h = deck.water_depth.value;
     if (h <= T) {
-      out.error(deck.water_depth.loc,
-                 fmt::format("WATER_DEPTH h = {} m must exceed the draught T = {} m", h, T));
+      out.error(deck.water_depth.loc, fmt::format("WATER_DEPTH h = {} m must exceed the draught T = {} m", h, T));
       out.note(deck.draught.loc, "DRAUGHT was set here");
     } else if (h < 1.4 * T) {
       out.warning(deck.water_depth.loc,
-                   fmt::format("WATER_DEPTH h = {} m leaves a keel clearance of {:.0f} % of the draught; the "
-                               "method (deep-water 2-D coefficients) is meant for 40-50 % or more",
-                               h, 100.0 * (h - T) / T));
+                  fmt::format("WATER_DEPTH h = {} m leaves a keel clearance of {:.0f} % of the draught; the "
+                              "method (deep-water 2-D coefficients) is meant for 40-50 % or more",
+                              h, 100.0 * (h - T) / T));
     }
   }
   frequency_and_speed_limits(deck, out);
@@ -385,9 +384,8 @@ void validate(const Deck& deck, const CardSet& cards, Diagnostics& diag) {
   if (deck.gyradii.given) {
     const auto& k = deck.gyradii.value;
     if (k[0] > deck.breadth.value || k[1] > L || k[2] > L)
-      out.warning(deck.gyradii.loc,
-                   fmt::format("radii of gyration ({}, {}, {}) m look large for B = {} m, L_pp = {} m", k[0], k[1],
-                               k[2], deck.breadth.value, L));
+      out.warning(deck.gyradii.loc, fmt::format("radii of gyration ({}, {}, {}) m look large for B = {} m, L_pp = {} m",
+                                                k[0], k[1], k[2], deck.breadth.value, L));
   }
 }
 

@@ -58,8 +58,7 @@ std::string ch02_part(const Results& r) {
   out += "\n HYDROSTATICS AT EVEN KEEL (integration: quadratic between knuckles on sections, Simpson along x)\n\n";
   for (const auto& it : hydro_items(r)) {
     const double v = it.value;
-    const std::string num = (std::abs(v) >= 1e6 || (std::abs(v) < 1e-3 && v != 0.0)) ? expo(v, 14, 6)
-                                                                                         : fixed(v, 14, 5);
+    const std::string num = (std::abs(v) >= 1e6 || (std::abs(v) < 1e-3 && v != 0.0)) ? expo(v, 14, 6) : fixed(v, 14, 5);
     out += fmt::format("   {:<40} {} {}\n", it.label, num, it.unit);
   }
   const auto& fm = r.ship.loading.free_modes;

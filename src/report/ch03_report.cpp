@@ -11,7 +11,8 @@ const std::string double_rule = std::string(100, '=') + "\n";
 }
 
 std::string ch03_lewis_part(const Results& r) {
-  std::string out = "\n" + double_rule + " 3. LEWIS CONFORMAL MAPPING OF THE SECTIONS (report 815, ch.3)\n" + double_rule;
+  std::string out = "\n" + double_rule + " 3. LEWIS CONFORMAL MAPPING OF THE SECTIONS (report 815, ch.3)\n" +
+                    double_rule;
   out += "\n z = M (zeta + a1/zeta + a3/zeta^3); SIGMA_L is the area coefficient mapped (after clipping)\n\n";
   const Table t({{"STATION", "", 8, 0, 'I'},
                  {"X", "m", 12, 4, 'F'},
@@ -38,8 +39,9 @@ std::string ch03_lewis_part(const Results& r) {
     list += fmt::format(" {}", r.ship.sections[i].number);
   }
   if (!close_fit.empty()) {
-    out += "\n 2-D coefficients (ch.3, ch.4 potential roll damping, ch.5) by Frank's close-fit method on the wet "
-           "contour for stations:";
+    out +=
+        "\n 2-D coefficients (ch.3, ch.4 potential roll damping, ch.5) by Frank's close-fit method on the wet "
+        "contour for stations:";
     out += close_fit;
     out += "\n";
     if (!lewis.empty()) {
@@ -52,9 +54,8 @@ std::string ch03_lewis_part(const Results& r) {
 }
 
 std::string ch03_coefficients_part(const Results& r) {
-  std::string out =
-      "\n" + double_rule + " 3. TWO-DIMENSIONAL POTENTIAL COEFFICIENTS (report 815, ch.3.2-3.4; Ursell-Tasai)\n" +
-      double_rule;
+  std::string out = "\n" + double_rule +
+                    " 3. TWO-DIMENSIONAL POTENTIAL COEFFICIENTS (report 815, ch.3.2-3.4; Ursell-Tasai)\n" + double_rule;
   out += "\n Per unit length; roll and couplings about the waterline point of the section; ship axes.\n";
   const Table t({{"OMEGA", "rad/s", 9, 4, 'F'},
                  {"XI", "-", 9, 4, 'F'},

@@ -32,8 +32,9 @@ std::string ch04_part(const Results& r) {
   const ch04::RollHull& h = v.hull;
   std::string out = "\n" + double_rule + " 4. VISCOUS DAMPING (report 815, ch.4)\n" + double_rule;
 
-  out += "\n 4.1 VISCOUS SURGE DAMPING: N11 = dR/dV of the still-water resistance, acting at the centroid of\n"
-         "     the wetted surface z_R; N15 = N51 = (z_R - z_G) N11, N55 = (z_R - z_G)^2 N11\n\n";
+  out +=
+      "\n 4.1 VISCOUS SURGE DAMPING: N11 = dR/dV of the still-water resistance, acting at the centroid of\n"
+      "     the wetted surface z_R; N15 = N51 = (z_R - z_G) N11, N55 = (z_R - z_G)^2 N11\n\n";
   const Table ts({{"SPEED", "m/s", 9, 3, 'F'},
                   {"R", "kN", 12, 3, 'F'},
                   {"N11", "kN.s/m", 12, 4, 'F'},
@@ -80,9 +81,10 @@ std::string ch04_part(const Results& r) {
   }
 
   if (v.table.empty()) return out + "\n   (no roll damping table)\n";
-  out += "\n Components [kN.m.s/rad]: F friction, E eddy, L lift, W wave (potential, reported only: ch.5 has it),\n"
-         " BKN/BKH bilge keel normal force / hull pressure, DECAY excess of a decay test over its wave part;\n"
-         " VISC = TOTAL - W is what is added to the potential b44. Frequencies omega0 x (0.5 .. 1.5).\n";
+  out +=
+      "\n Components [kN.m.s/rad]: F friction, E eddy, L lift, W wave (potential, reported only: ch.5 has it),\n"
+      " BKN/BKH bilge keel normal force / hull pressure, DECAY excess of a decay test over its wave part;\n"
+      " VISC = TOTAL - W is what is added to the potential b44. Frequencies omega0 x (0.5 .. 1.5).\n";
   const Table tr({{"OMEGA", "rad/s", 7, 3, 'F'},
                   {"W/W0", "-", 5, 2, 'F'},
                   {"AMP", "deg", 5, 1, 'F'},
@@ -121,9 +123,10 @@ std::string ch04_part(const Results& r) {
                        b.lift / 1e3, b.wave / 1e3, b.bilge_keel_normal / 1e3, b.bilge_keel_hull / 1e3,
                        b.decay_excess / 1e3, b.total / 1e3, b.viscous() / 1e3});
       }
-    out += fmt::format("\n SPEED {:.3f} m/s: as fractions of critical damping 2 sqrt((I_xx + a44(omega)) c44) [-];\n"
-                       " B44_HAT = TOTAL/(rho nabla B^2) sqrt(B/(2 g))\n",
-                       v.speeds[si]);
+    out += fmt::format(
+        "\n SPEED {:.3f} m/s: as fractions of critical damping 2 sqrt((I_xx + a44(omega)) c44) [-];\n"
+        " B44_HAT = TOTAL/(rho nabla B^2) sqrt(B/(2 g))\n",
+        v.speeds[si]);
     out += tk.header();
     for (std::size_t oi = 0; oi < v.omegas.size(); ++oi)
       for (std::size_t ai = 0; ai < v.amplitudes.size(); ++ai) {

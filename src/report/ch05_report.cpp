@@ -18,11 +18,11 @@ const std::string double_rule = std::string(100, '=') + "\n";
 struct CoefficientScales {
   double a, b, c, length;
   explicit CoefficientScales(const ch02::Ship& ship)
-      : a(ship.hydrostatics.displacement), b(a * std::sqrt(ship.g / ship.lpp)), c(a * ship.g / ship.lpp),
+      : a(ship.hydrostatics.displacement),
+        b(a * std::sqrt(ship.g / ship.lpp)),
+        c(a * ship.g / ship.lpp),
         length(ship.lpp) {}
-  [[nodiscard]] double factor(int k, int j) const {
-    return (k >= 3 ? length : 1.0) * (j >= 3 ? length : 1.0);
-  }
+  [[nodiscard]] double factor(int k, int j) const { return (k >= 3 ? length : 1.0) * (j >= 3 ? length : 1.0); }
   [[nodiscard]] double A(const ch05::EncounterCoefficients& e, int k, int j) const {
     return printed_value(e.A(k, j), a * factor(k, j));
   }
@@ -40,9 +40,10 @@ std::string ch05_part(const Results& r) {
   std::string out = "\n" + double_rule +
                     " 5. HYDROMECHANIC COEFFICIENTS OF THE SHIP (report 815, ch.5; ordinary strip theory)\n" +
                     double_rule;
-  out += fmt::format("\n About G; 2-D coefficients at |omega_e| (floor {:.4f} rad/s); restoring = exact hydrostatics "
-                     "+ speed terms.\n a_kj, b_kj, c_kj: force in mode k per unit motion in mode j (1 surge ... 6 yaw).\n",
-                     co.omega_e_floor);
+  out += fmt::format(
+      "\n About G; 2-D coefficients at |omega_e| (floor {:.4f} rad/s); restoring = exact hydrostatics "
+      "+ speed terms.\n a_kj, b_kj, c_kj: force in mode k per unit motion in mode j (1 surge ... 6 yaw).\n",
+      co.omega_e_floor);
   const Table tv({{"OMEGA_E", "rad/s", 9, 4, 'F'},
                   {"A33", "kg", 11, 3, 'E'},
                   {"B33", "kg/s", 11, 3, 'E'},
@@ -72,8 +73,7 @@ std::string ch05_part(const Results& r) {
     if (vals.empty()) continue;
     const auto& C = vals.front().C;
     out += fmt::format("\n SPEED {}   C33 = {:.4E} N/m   C44 = {:.4E} N.m   A11 = {:.4E} kg\n",
-                       speed_text(r.conditions.speeds, s), C(i3, i3), C(i4, i4),
-                       vals.front().A(0, 0));
+                       speed_text(r.conditions.speeds, s), C(i3, i3), C(i4, i4), vals.front().A(0, 0));
     out += "\n VERTICAL PLANE (heave, pitch)\n";
     out += tv.header();
     for (const auto& e : vals)
@@ -97,8 +97,8 @@ std::string coefficients_csv(const Results& r) {
     for (const auto& e : co.values[s])
       for (int i = 0; i < 6; ++i)
         for (int j = 0; j < 6; ++j)
-          out += fmt::format("{},{},{},{},{},{},{}\n", csv_number(co.speeds_ms[s]), csv_number(e.omega_e), i + 1,
-                             j + 1, csv_number(sc.A(e, i, j)), csv_number(sc.B(e, i, j)), csv_number(sc.C(e, i, j)));
+          out += fmt::format("{},{},{},{},{},{},{}\n", csv_number(co.speeds_ms[s]), csv_number(e.omega_e), i + 1, j + 1,
+                             csv_number(sc.A(e, i, j)), csv_number(sc.B(e, i, j)), csv_number(sc.C(e, i, j)));
   return out;
 }
 

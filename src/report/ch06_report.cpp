@@ -31,12 +31,13 @@ std::string ch06_part(const Results& r) {
   const auto& wl = r.wave_loads;
   std::string out = "\n" + double_rule +
                     " 6. WAVE EXCITING FORCES AND MOMENTS (report 815, ch.6; relative-motion concept)\n" + double_rule;
-  out += fmt::format("\n Per unit wave amplitude; phase relative to the wave elevation at G, F = Fa cos(omega_e t + eps).\n"
-                     " Equivalent orbital motion: {}; end terms: {}.\n",
-                     r.wave_loads.orbital == ch06::OrbitalVelocity::area_mean
-                         ? "area mean of the orbital acceleration"
-                         : "equivalent elevation (vertical), area mean (horizontal)",
-                     r.wave_loads.end_terms ? "kept" : "dropped");
+  out += fmt::format(
+      "\n Per unit wave amplitude; phase relative to the wave elevation at G, F = Fa cos(omega_e t + eps).\n"
+      " Equivalent orbital motion: {}; end terms: {}.\n",
+      r.wave_loads.orbital == ch06::OrbitalVelocity::area_mean
+          ? "area mean of the orbital acceleration"
+          : "equivalent elevation (vertical), area mean (horizontal)",
+      r.wave_loads.end_terms ? "kept" : "dropped");
   const Table tf({{"OMEGA", "rad/s", 8, 4, 'F'},
                   {"OMEGA_E", "rad/s", 9, 4, 'F'},
                   {"L/LPP", "-", 8, 3, 'F'},
@@ -55,17 +56,18 @@ std::string ch06_part(const Results& r) {
   const double fscale = r.ship.rho * r.ship.g * r.ship.hydrostatics.waterplane_area;
   for (std::size_t s = 0; s < wl.n_speeds(); ++s)
     for (std::size_t h = 0; h < wl.n_headings(); ++h) {
-      out += fmt::format("\n SPEED {}   WAVE HEADING {:.1f} deg\n",
-                         speed_text(r.conditions.speeds, s), rad_to_deg(wl.headings_rad[h]));
+      out += fmt::format("\n SPEED {}   WAVE HEADING {:.1f} deg\n", speed_text(r.conditions.speeds, s),
+                         rad_to_deg(wl.headings_rad[h]));
       out += tf.header();
       for (std::size_t w = 0; w < wl.n_frequencies(); ++w) {
         const auto& F = wl.at(s, h, w);
         const double lam = 2.0 * pi / wl.wave_numbers[w] / r.ship.lpp;
         const double ms = fscale * r.ship.lpp;
-        out += tf.row({wl.omegas[w], wl.omega_e[wl.flat(s, h, w)], lam, printed_amplitude(F(0), fscale), phase_deg(F(0), fscale),
-                       printed_amplitude(F(1), fscale), phase_deg(F(1), fscale), printed_amplitude(F(2), fscale), phase_deg(F(2), fscale),
-                       printed_amplitude(F(3), ms), phase_deg(F(3), ms), printed_amplitude(F(4), ms), phase_deg(F(4), ms), printed_amplitude(F(5), ms),
-                       phase_deg(F(5), ms)});
+        out += tf.row({wl.omegas[w], wl.omega_e[wl.flat(s, h, w)], lam, printed_amplitude(F(0), fscale),
+                       phase_deg(F(0), fscale), printed_amplitude(F(1), fscale), phase_deg(F(1), fscale),
+                       printed_amplitude(F(2), fscale), phase_deg(F(2), fscale), printed_amplitude(F(3), ms),
+                       phase_deg(F(3), ms), printed_amplitude(F(4), ms), phase_deg(F(4), ms),
+                       printed_amplitude(F(5), ms), phase_deg(F(5), ms)});
       }
     }
   return out;

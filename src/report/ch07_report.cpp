@@ -51,18 +51,18 @@ std::string band_note(const Results& r) {
       " floor {:.4f} rad/s) and is no seakeeping result: in reality the helmsman or autopilot and the propeller set\n"
       " it. These values are flagged physical = 0 in rao.csv, marked in the plots, left out of ch.11.{}\n",
       rao.band_limit, ch07::low_encounter_period,
-      rao.course_keeping.active() ? "Surge and sway" : "Surge, sway and yaw",
-      r.coefficients.omega_e_floor,
+      rao.course_keeping.active() ? "Surge and sway" : "Surge, sway and yaw", r.coefficients.omega_e_floor,
       rao.course_keeping.active() ? " Yaw is held\n by the COURSE_KEEPING autopilot (see CONVENTIONS)." : "");
 }
-}
+}  // namespace
 
 std::string ch07_part(const Results& r) {
   const auto& rao = r.rao;
   std::string out = "\n" + double_rule + " 7. TRANSFER FUNCTIONS OF THE SHIP MOTIONS (report 815, ch.7)\n" + double_rule;
-  out += "\n Motions of G per unit wave amplitude: x = x_a cos(omega_e t + eps), eps relative to the wave elevation at G.\n"
-         " Rotations per wave slope k*zeta_a. For omega_e < 0 (following seas) x = x_a cos(|omega_e| t - eps).\n"
-         " Restrained modes are zero. Damping: potential (ch.5) plus viscous surge and roll (ch.4).\n";
+  out +=
+      "\n Motions of G per unit wave amplitude: x = x_a cos(omega_e t + eps), eps relative to the wave elevation at G.\n"
+      " Rotations per wave slope k*zeta_a. For omega_e < 0 (following seas) x = x_a cos(|omega_e| t - eps).\n"
+      " Restrained modes are zero. Damping: potential (ch.5) plus viscous surge and roll (ch.4).\n";
   out += band_note(r);
   if (rao.wave_amplitude > 0.0) {
     int max_it = 0;
@@ -74,10 +74,11 @@ std::string ch07_part(const Results& r) {
         ++n_it;
       }
     }
-    out += fmt::format(" Roll damping linearised by iteration at wave amplitude zeta_a = {:.3f} m: {} solves iterated, "
-                       "mean {:.1f} and at most {} iterations, {} not converged.\n",
-                       rao.wave_amplitude, n_it, n_it > 0 ? static_cast<double>(sum_it) / static_cast<double>(n_it) : 0.0,
-                       max_it, rao.n_not_converged);
+    out += fmt::format(
+        " Roll damping linearised by iteration at wave amplitude zeta_a = {:.3f} m: {} solves iterated, "
+        "mean {:.1f} and at most {} iterations, {} not converged.\n",
+        rao.wave_amplitude, n_it, n_it > 0 ? static_cast<double>(sum_it) / static_cast<double>(n_it) : 0.0, max_it,
+        rao.n_not_converged);
   } else {
     out += " Roll damping linearised at the fixed roll amplitude of ch.4 (no WAVE_AMPLITUDE card).\n";
   }
@@ -98,9 +99,10 @@ std::string ch07_part(const Results& r) {
                  {"EPS", "deg", 7, 1, 'F'}});
   for (std::size_t s = 0; s < rao.n_speeds(); ++s)
     for (std::size_t h = 0; h < rao.n_headings(); ++h) {
-      out += fmt::format("\n SPEED {}   WAVE HEADING {:.1f} deg   (ROLL, PITCH, YAW: "
-                         "amplitude / (k zeta_a))\n",
-                         speed_text(r.conditions.speeds, s), rad_to_deg(rao.headings_rad[h]));
+      out += fmt::format(
+          "\n SPEED {}   WAVE HEADING {:.1f} deg   (ROLL, PITCH, YAW: "
+          "amplitude / (k zeta_a))\n",
+          speed_text(r.conditions.speeds, s), rad_to_deg(rao.headings_rad[h]));
       out += t.header();
       for (std::size_t w = 0; w < rao.n_frequencies(); ++w) {
         const auto& m = rao.at(s, h, w);
@@ -108,14 +110,15 @@ std::string ch07_part(const Results& r) {
         const double lam = 2.0 * pi / k / r.ship.lpp;
         auto a = [&](int j) { return std::abs(m(j)) / (j >= 3 ? k : 1.0); };
         auto p = [&](int j) { return phase_deg(m(j), j >= 3 ? k : 1.0); };
-        std::string row = t.row({rao.omegas[w], rao.omega_e[rao.flat(s, h, w)], lam, a(0), p(0), a(1), p(1), a(2),
-                                 p(2), a(3), p(3), a(4), p(4), a(5), p(5)});
+        std::string row = t.row({rao.omegas[w], rao.omega_e[rao.flat(s, h, w)], lam, a(0), p(0), a(1), p(1), a(2), p(2),
+                                 a(3), p(3), a(4), p(4), a(5), p(5)});
         out += mark_not_physical(rao, s, h, w, std::move(row));
       }
     }
   if (!r.point_motions.points.empty()) {
-    out += "\n LOCAL MOTIONS AT THE POINTS OF INTEREST (report 815, ch.7.2-7.3): see points.csv and "
-           "relative_motions.csv\n";
+    out +=
+        "\n LOCAL MOTIONS AT THE POINTS OF INTEREST (report 815, ch.7.2-7.3): see points.csv and "
+        "relative_motions.csv\n";
     const Table tp({{"POINT", "", 12, 0, 'S'}, {"X", "m", 10, 3, 'F'}, {"Y", "m", 10, 3, 'F'}, {"Z", "m", 10, 3, 'F'}});
     out += "\n";
     out += tp.header();
@@ -133,7 +136,8 @@ std::string ch07_part(const Results& r) {
       for (std::size_t s = 0; s < rao.n_speeds(); ++s)
         for (std::size_t h = 0; h < rao.n_headings(); ++h) {
           out += fmt::format("\n POINT {}   SPEED {}   WAVE HEADING {:.1f} deg (per unit wave amplitude)\n",
-                             r.point_motions.points[i].name, speed_text(r.conditions.speeds, s), rad_to_deg(rao.headings_rad[h]));
+                             r.point_motions.points[i].name, speed_text(r.conditions.speeds, s),
+                             rad_to_deg(rao.headings_rad[h]));
           out += tr.header();
           for (std::size_t w = 0; w < rao.n_frequencies(); ++w) {
             const auto& q = r.point_motions.response[i][rao.flat(s, h, w)];
@@ -153,8 +157,9 @@ std::string rao_csv(const Results& r) {
   // cos(omega_e t + eps) relative to the wave elevation at G; omega_e signed. rao_export.csv uses the
   // same units (issue 18 item 10). physical: 0 in the low-encounter band for a mode without
   // restoring (ch07::Rao::physical), else 1.
-  std::string out = "speed_ms,froude,heading_deg,omega,omega_e,wave_length,dof,amplitude,amplitude_unit,phase_deg,"
-                    "amplitude_deg,physical\n";
+  std::string out =
+      "speed_ms,froude,heading_deg,omega,omega_e,wave_length,dof,amplitude,amplitude_unit,phase_deg,"
+      "amplitude_deg,physical\n";
   const auto& rao = r.rao;
   for (std::size_t s = 0; s < rao.n_speeds(); ++s)
     for (std::size_t h = 0; h < rao.n_headings(); ++h)

@@ -28,13 +28,14 @@ std::string ch08_part(const Results& r) {
   if (L.empty()) return {};
   const auto& md = L.mass;
   const auto& ld = r.ship.loading;
-  std::string out =
-      "\n" + double_rule + " 8. SHEAR FORCES, BENDING AND TORSIONAL MOMENTS (report 815, ch.8)\n" + double_rule;
-  out += "\n Loads on the part of the ship AFT of the cut (external minus inertia), ship axes, per unit wave amplitude.\n"
-         " Shear: resultant, z up / y to port. Vertical bending: about the transverse axis through (x_cut, KG), > 0 sagging.\n"
-         " Lateral bending: int (x_cut - x) q_y dx (> 0 concave to port). Torsion: about the longitudinal axis at the\n"
-         " torsion height, right-handed about +x (starboard down). Phases: load = amplitude cos(omega_e t + eps),\n"
-         " eps relative to the wave elevation at G.\n";
+  std::string out = "\n" + double_rule + " 8. SHEAR FORCES, BENDING AND TORSIONAL MOMENTS (report 815, ch.8)\n" +
+                    double_rule;
+  out +=
+      "\n Loads on the part of the ship AFT of the cut (external minus inertia), ship axes, per unit wave amplitude.\n"
+      " Shear: resultant, z up / y to port. Vertical bending: about the transverse axis through (x_cut, KG), > 0 sagging.\n"
+      " Lateral bending: int (x_cut - x) q_y dx (> 0 concave to port). Torsion: about the longitudinal axis at the\n"
+      " torsion height, right-handed about +x (starboard down). Phases: load = amplitude cos(omega_e t + eps),\n"
+      " eps relative to the wave elevation at G.\n";
   out += fmt::format("\n MASS DISTRIBUTION ({})\n",
                      md.defaulted ? (md.quadratic_default ? "default: rho A_s (c0 + c1 x + c2 x^2) at the height of G"
                                                           : "default: rho A_s (c0 + c1 x) at the height of G")
@@ -47,13 +48,15 @@ std::string ch08_part(const Results& r) {
   out += tm.row({"I_xx point masses + own k_xx [kg m2]", md.ixx, ld.mass * ld.kxx * ld.kxx});
   out += tm.row({"I_yy point masses [kg m2]", md.iyy, ld.mass * ld.kyy * ld.kyy});
   out += tm.row({"I_zz point masses [kg m2]", md.izz, ld.mass * ld.kzz * ld.kzz});
-  out += fmt::format(" Local rotary inertia per unit mass (loading minus point masses): roll {:.4g}, pitch {:.4g}, "
-                     "yaw {:.4g} m2\n",
-                     md.r2_roll, md.r2_pitch, md.r2_yaw);
-  out += fmt::format("\n STILL WATER LOADS (report 815, ch.8.1); equilibrium correction: sinkage {:.4g} m, trim {:.4g} "
-                     "rad (bow down > 0)\n",
-                     printed_value(L.still_water.sinkage, L.moment_scale / L.force_scale),  // scale: L
-                     printed_value(L.still_water.trim, 1.0));
+  out += fmt::format(
+      " Local rotary inertia per unit mass (loading minus point masses): roll {:.4g}, pitch {:.4g}, "
+      "yaw {:.4g} m2\n",
+      md.r2_roll, md.r2_pitch, md.r2_yaw);
+  out += fmt::format(
+      "\n STILL WATER LOADS (report 815, ch.8.1); equilibrium correction: sinkage {:.4g} m, trim {:.4g} "
+      "rad (bow down > 0)\n",
+      printed_value(L.still_water.sinkage, L.moment_scale / L.force_scale),  // scale: L
+      printed_value(L.still_water.trim, 1.0));
   const Table ts({{"X", "m", 10, 3, 'F'}, {"SHEAR", "N", 14, 5, 'E'}, {"BENDING", "N m", 14, 5, 'E'}});
   out += ts.header();
   for (std::size_t i = 0; i < L.still_water.x.size(); ++i)
@@ -67,12 +70,14 @@ std::string ch08_part(const Results& r) {
       best = std::abs(L.cuts[c] - 0.5 * r.ship.lpp);
       cm = c;
     }
-  out += fmt::format("\n DYNAMIC LOADS (report 815, ch.8.2-8.4) at the cut x = {:.3f} m (nearest to L_pp/2); torsion "
-                     "axis {:.3f} m above base; all {} cuts in loads.csv\n",
-                     L.n_cuts() > 0 ? L.cuts[cm] : 0.0, L.torsion_axis, L.n_cuts());
-  out += fmt::format(" End closure (loads just forward of the bow, ~0): max |shear| / (rho g nabla) = {:.2e}, "
-                     "max |moment| / (rho g nabla L_pp) = {:.2e}\n",
-                     L.max_closure_force(), L.max_closure_moment());
+  out += fmt::format(
+      "\n DYNAMIC LOADS (report 815, ch.8.2-8.4) at the cut x = {:.3f} m (nearest to L_pp/2); torsion "
+      "axis {:.3f} m above base; all {} cuts in loads.csv\n",
+      L.n_cuts() > 0 ? L.cuts[cm] : 0.0, L.torsion_axis, L.n_cuts());
+  out += fmt::format(
+      " End closure (loads just forward of the bow, ~0): max |shear| / (rho g nabla) = {:.2e}, "
+      "max |moment| / (rho g nabla L_pp) = {:.2e}\n",
+      L.max_closure_force(), L.max_closure_moment());
   if (L.n_cuts() == 0) return out;
   const Table t({{"OMEGA", "rad/s", 8, 4, 'F'},
                  {"V_SHEAR", "N/m", 11, 4, 'E'},
@@ -87,7 +92,8 @@ std::string ch08_part(const Results& r) {
                  {"EPS", "deg", 7, 1, 'F'}});
   for (std::size_t s = 0; s < L.n_speeds(); ++s)
     for (std::size_t h = 0; h < L.n_headings(); ++h) {
-      out += fmt::format("\n SPEED {}   WAVE HEADING {:.1f} deg\n", speed_text(r.conditions.speeds, s), rad_to_deg(L.headings_rad[h]));
+      out += fmt::format("\n SPEED {}   WAVE HEADING {:.1f} deg\n", speed_text(r.conditions.speeds, s),
+                         rad_to_deg(L.headings_rad[h]));
       out += t.header();
       for (std::size_t w = 0; w < L.n_frequencies(); ++w) {
         const auto& v = L.at(s, h, w, cm);

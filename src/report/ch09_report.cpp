@@ -13,8 +13,7 @@ const std::string double_rule = std::string(100, '=') + "\n";
 
 std::string ch09_part(const Results& r) {
   const auto& ar = r.added_resistance;
-  std::string out =
-      "\n" + double_rule + " 9. ADDED RESISTANCE IN REGULAR WAVES (report 815, ch.9)\n" + double_rule;
+  std::string out = "\n" + double_rule + " 9. ADDED RESISTANCE IN REGULAR WAVES (report 815, ch.9)\n" + double_rule;
   out += fmt::format(
       "\n Mean added resistance per unit wave amplitude squared, R_AW/zeta_a^2 [N/m2] (> 0: extra resistance),\n"
       " and SIGMA = R_AW/(rho g zeta_a^2 B^2/L), rho g B^2/L = {:.6g} N/m2.\n"
@@ -45,9 +44,10 @@ std::string ch09_part(const Results& r) {
                  {"FLAGS", "", 10, 0, 'S'}});
   for (std::size_t s = 0; s < ar.n_speeds(); ++s)
     for (std::size_t h = 0; h < ar.n_headings(); ++h) {
-      out += fmt::format("\n SPEED {}   WAVE HEADING {:.1f} deg   (SIGMA parts: RE_V, RE_LAT, "
-                         "IP_WL, IP_TH)\n",
-                         speed_text(r.conditions.speeds, s), rad_to_deg(ar.headings_rad[h]));
+      out += fmt::format(
+          "\n SPEED {}   WAVE HEADING {:.1f} deg   (SIGMA parts: RE_V, RE_LAT, "
+          "IP_WL, IP_TH)\n",
+          speed_text(r.conditions.speeds, s), rad_to_deg(ar.headings_rad[h]));
       out += t.header();
       for (std::size_t w = 0; w < ar.n_frequencies(); ++w) {
         const auto& e = ar.at(s, h, w);

@@ -107,13 +107,13 @@ std::string band_part(const Results& r) {
       " autopilot, propeller), so the band is LEFT OUT of the moments and response spectra of surge, sway{}, their\n"
       " velocities and x, y at the points (accelerations keep it: omega_e^2 |H| stays bounded). Heave, roll and\n"
       " pitch keep it{}.\n",
-      r.rao.band_limit, r.coefficients.omega_e_floor,
-      ch07::low_encounter_period, ch07::low_encounter_period, ck ? "" : ", yaw",
-      ck ? ", and so does yaw (held by COURSE_KEEPING)" : "");
+      r.rao.band_limit, r.coefficients.omega_e_floor, ch07::low_encounter_period, ch07::low_encounter_period,
+      ck ? "" : ", yaw", ck ? ", and so does yaw (held by COURSE_KEEPING)" : "");
   if (!omitted.empty()) {
-    out += "\n WAVE ENERGY LEFT OUT: OMITTED = share of the wave spectrum's m0 at the wave frequencies whose |omega_e| lies\n"
-           " in the band (directions summed with their spreading weights), per sea state, speed and heading (others: 0).\n"
-           " The statistics of the responses that leave the band out (EXCLUDED yes below) miss this part of the sea.\n";
+    out +=
+        "\n WAVE ENERGY LEFT OUT: OMITTED = share of the wave spectrum's m0 at the wave frequencies whose |omega_e| lies\n"
+        " in the band (directions summed with their spreading weights), per sea state, speed and heading (others: 0).\n"
+        " The statistics of the responses that leave the band out (EXCLUDED yes below) miss this part of the sea.\n";
     const Table w({{"SEA STATE", "", 12, 0, 'S'},
                    {"SPEED", "m/s", 8, 3, 'F'},
                    {"HEADING", "deg", 9, 1, 'F'},
@@ -181,8 +181,8 @@ std::string points_part(const Results& r) {
                                Key::of_point(K::relative_motion, p),       Key::of_point(K::relative_velocity, p)};
           double sig[8]{};
           for (int k = 0; k < 8; ++k) sig[k] = r.statistics.at(s, v, h, keys[k]).stats.significant_amplitude;
-          out += t.row({pts[p].name, rad_to_deg(headings[h]), sig[0], sig[1], sig[2], sig[3], sig[4], sig[5], sig[6],
-                        sig[7]});
+          out += t.row(
+              {pts[p].name, rad_to_deg(headings[h]), sig[0], sig[1], sig[2], sig[3], sig[4], sig[5], sig[6], sig[7]});
         }
     }
   return out;
@@ -226,8 +226,7 @@ std::string ch11_part(const Results& r) {
       " {} leave out the band |omega_e| < {:.4f} rad/s (no restoring; see the band table).\n"
       "{}"
       " Velocities and accelerations of G and the structural loads at the cuts: statistics.csv only.\n",
-      ch11::n_fine, r.rao.course_keeping.active() ? "Surge and sway" : "Surge, sway and yaw",
-      r.rao.band_limit,
+      ch11::n_fine, r.rao.course_keeping.active() ? "Surge and sway" : "Surge, sway and yaw", r.rao.band_limit,
       r.statistics.roll.empty()
           ? ""
           : " Roll damping linearised per sea state at the significant roll amplitude (table below): all motions\n"
@@ -249,8 +248,8 @@ std::string ch11_part(const Results& r) {
     const auto& w = r.spectra[s];
     for (std::size_t v = 0; v < speeds.size(); ++v) {
       if (!r.statistics.has(s, v)) continue;
-      out += fmt::format("\n SEA STATE {} (H1/3 = {:.3f} m, T1 = {:.3f} s)   SPEED {}\n\n",
-                         w.spec.name, w.h13, w.t1, speed_text(speeds, v));
+      out += fmt::format("\n SEA STATE {} (H1/3 = {:.3f} m, T1 = {:.3f} s)   SPEED {}\n\n", w.spec.name, w.h13, w.t1,
+                         speed_text(speeds, v));
       out += t.header();
       for (std::size_t h = 0; h < headings.size(); ++h) {
         double sig[6]{}, t2[6]{}, frac = 0.0;
@@ -261,8 +260,8 @@ std::string ch11_part(const Results& r) {
           t2[m] = e.stats.t2;
           frac = e.stats.energy_fraction;
         }
-        out += t.row({rad_to_deg(headings[h]), sig[0], sig[1], sig[2], sig[3], sig[4], sig[5], t2[2], t2[4], t2[3],
-                      frac});
+        out += t.row(
+            {rad_to_deg(headings[h]), sig[0], sig[1], sig[2], sig[3], sig[4], sig[5], t2[2], t2[4], t2[3], frac});
       }
     }
   }
@@ -272,10 +271,11 @@ std::string ch11_part(const Results& r) {
   out += points_part(r);
   out += added_resistance_part(r);
   if (r.statistics.events.empty()) return out;
-  out += "\n GREEN WATER AND SLAMMING AT THE POINTS (Rayleigh; per oscillation P and number per hour N)\n"
-         " Green water: relative motion above the effective freeboard (static swell-up subtracted and the relative\n"
-         " motion times C_dynamic at points in the entrance; Tasaki 1963). Slamming (Ochi 1964): relative motion\n"
-         " above the depth of the point AND relative velocity above v_cr.\n";
+  out +=
+      "\n GREEN WATER AND SLAMMING AT THE POINTS (Rayleigh; per oscillation P and number per hour N)\n"
+      " Green water: relative motion above the effective freeboard (static swell-up subtracted and the relative\n"
+      " motion times C_dynamic at points in the entrance; Tasaki 1963). Slamming (Ochi 1964): relative motion\n"
+      " above the depth of the point AND relative velocity above v_cr.\n";
   const Table e({{"POINT", "", 12, 0, 'S'},
                  {"EVENT", "", 13, 0, 'S'},
                  {"HEADING", "deg", 9, 1, 'F'},

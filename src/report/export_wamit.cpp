@@ -85,8 +85,9 @@ std::string wamit_export_problem(const deck::Deck& deck) {
 std::vector<OutputFile> render_wamit(const Results& r, const std::string& deck_name, const WamitOptions& options) {
   const std::size_t s0 = zero_speed(r);
   if (s0 == none)
-    throw UsageError("--export wamit: the run has no zero speed (WAMIT's formats have no forward speed); add 0 to "
-                     "SPEEDS");
+    throw UsageError(
+        "--export wamit: the run has no zero speed (WAMIT's formats have no forward speed); add 0 to "
+        "SPEEDS");
   const double rho = r.ship.rho, g = r.ship.g, L = options.ulen;
   const auto& rao = r.rao;
   const auto& cf = r.coefficients;
@@ -95,9 +96,9 @@ std::vector<OutputFile> render_wamit(const Results& r, const std::string& deck_n
     M6 out;
     for (std::size_t i = 0; i < 6; ++i)
       for (std::size_t j = 0; j < 6; ++j)
-        out(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) =
-            m(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) /
-            (extra * std::pow(L, base + rot(i) + rot(j)));
+        out(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = m(static_cast<Eigen::Index>(i),
+                                                                            static_cast<Eigen::Index>(j)) /
+                                                                          (extra * std::pow(L, base + rot(i) + rot(j)));
     return out;
   };
 
@@ -109,7 +110,8 @@ std::vector<OutputFile> render_wamit(const Results& r, const std::string& deck_n
     const M6 a = denoised(scaled(cf.added_mass_infinite, 3, rho));
     for (Eigen::Index i = 0; i < 6; ++i)
       for (Eigen::Index j = 0; j < 6; ++j)
-        if (cf.added_mass_infinite_known(i, j)) f1 += e(0.0) + fmt::format(" {:5d} {:5d}", i + 1, j + 1) + e(a(i, j)) + "\n";
+        if (cf.added_mass_infinite_known(i, j))
+          f1 += e(0.0) + fmt::format(" {:5d} {:5d}", i + 1, j + 1) + e(a(i, j)) + "\n";
   }
   for (std::size_t w = 0; w < rao.n_frequencies(); ++w) {
     const double om = rao.omegas[w];
@@ -165,9 +167,10 @@ std::vector<OutputFile> render_wamit(const Results& r, const std::string& deck_n
   frc += " 0      IDAMP\n 0      ISTIF\n 0      NBETAH\n 0      NFIELD\n";
   // ... a potential control file (.pot: header, HBOT, IRAD IDIFF, NPER, PER, NBETA, BETA, NBODY, GDF,
   // XBODY, IMODE) for the water depth (HBOT; -1 = infinite), the periods and the headings ...
-  std::string pot = fmt::format("seastrip {} {}: potential control file (water depth, periods, headings of the "
-                                "export; there is no panel geometry)\n",
-                                SEASTRIP_VERSION, deck_name);
+  std::string pot = fmt::format(
+      "seastrip {} {}: potential control file (water depth, periods, headings of the "
+      "export; there is no panel geometry)\n",
+      SEASTRIP_VERSION, deck_name);
   pot += fmt::format("{}      HBOT [m] (-1: infinite depth)\n",
                      e(std::isfinite(r.conditions.water_depth) ? r.conditions.water_depth : -1.0));
   pot += " 1 1      IRAD IDIFF\n";
@@ -175,9 +178,10 @@ std::vector<OutputFile> render_wamit(const Results& r, const std::string& deck_n
   for (std::size_t w = 0; w < rao.n_frequencies(); ++w) pot += e(2.0 * pi / rao.omegas[w]);
   pot += fmt::format("\n {}      NBETA\n", rao.n_headings());
   for (std::size_t h = 0; h < rao.n_headings(); ++h) pot += e(rad_to_deg(rao.headings_rad[h]));
-  pot += fmt::format("\n 1      NBODY\n {}.gdf\n{}{}{}{}      XBODY (body origin G in the global system)\n"
-                     " 1 1 1 1 1 1      IMODE\n",
-                     deck_name, e(0.0), e(0.0), e(0.0), e(0.0));
+  pot += fmt::format(
+      "\n 1      NBODY\n {}.gdf\n{}{}{}{}      XBODY (body origin G in the global system)\n"
+      " 1 1 1 1 1 1      IMODE\n",
+      deck_name, e(0.0), e(0.0), e(0.0), e(0.0));
   // ... and a mass matrix file (.mmx layout: "Gravity: g Length scale: ULEN", the body's centre of
   // gravity and volume, then "I J M_ij C_ij D_ij" with IALTFRC = 2: dimensional mass, no external
   // stiffness or damping).
@@ -191,9 +195,8 @@ std::vector<OutputFile> render_wamit(const Results& r, const std::string& deck_n
   for (Eigen::Index i = 0; i < 6; ++i)
     for (Eigen::Index j = 0; j < 6; ++j)
       mmx += fmt::format(" {:5d} {:5d}", i + 1, j + 1) + e(mass(i, j)) + e(0.0) + e(0.0) + "\n";
-  return {{deck_name + ".1", f1},     {deck_name + ".3", f3},     {deck_name + ".4", f4},
-          {deck_name + ".hst", hst},  {deck_name + ".frc", frc}, {deck_name + ".pot", pot},
-          {deck_name + ".mmx", mmx}};
+  return {{deck_name + ".1", f1},    {deck_name + ".3", f3},    {deck_name + ".4", f4},   {deck_name + ".hst", hst},
+          {deck_name + ".frc", frc}, {deck_name + ".pot", pot}, {deck_name + ".mmx", mmx}};
 }
 
 std::string rao_export_csv(const Results& r) {

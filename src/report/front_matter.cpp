@@ -35,15 +35,16 @@ std::string banner(const Results& r, const deck::Deck& deck, const ReportOptions
 }
 
 std::string conventions_block(const Results& r) {
-  std::string out = "\n CONVENTIONS\n"
-         "   Axes     : right-handed; x forward, y to port, z up. Input offsets: x from the aft perpendicular,\n"
-         "              z from the base line. Motions are those of the centre of gravity G.\n"
-         "   Rotations: roll positive starboard down, pitch positive bow down, yaw positive bow to port.\n"
-         "   Heading  : mu = 180 deg head seas, 90 deg beam seas from starboard, 0 deg following seas.\n"
-         "   Phases   : x = x_a cos(omega_e t + eps); eps in deg, relative to the wave elevation at G.\n"
-         "   Units    : SI (m, kg, s, N); angles printed in deg, computed in rad.\n"
-         "   2-D axes : Tasai's section axes (y down) are used inside ch.3 only; coefficients are printed\n"
-         "              in ship axes, per unit length, roll about the waterline point of the section.\n";
+  std::string out =
+      "\n CONVENTIONS\n"
+      "   Axes     : right-handed; x forward, y to port, z up. Input offsets: x from the aft perpendicular,\n"
+      "              z from the base line. Motions are those of the centre of gravity G.\n"
+      "   Rotations: roll positive starboard down, pitch positive bow down, yaw positive bow to port.\n"
+      "   Heading  : mu = 180 deg head seas, 90 deg beam seas from starboard, 0 deg following seas.\n"
+      "   Phases   : x = x_a cos(omega_e t + eps); eps in deg, relative to the wave elevation at G.\n"
+      "   Units    : SI (m, kg, s, N); angles printed in deg, computed in rad.\n"
+      "   2-D axes : Tasai's section axes (y down) are used inside ch.3 only; coefficients are printed\n"
+      "              in ship axes, per unit length, roll about the waterline point of the section.\n";
   const ch07::CourseKeeping& ck = r.rao.course_keeping;
   out += fmt::format(
       "   Low omega_e: |omega_e| < {:.4f} rad/s = max(0.05 sqrt(g/L_pp), 2 pi/{:.0f} s) (following and quartering seas\n"

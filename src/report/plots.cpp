@@ -54,12 +54,12 @@ std::string quoted(const std::string& s) {
 struct Curve {
   Curve(int c, std::string t, std::string s = "linespoints", int d = 1, std::string e = {})
       : column(c), title(std::move(t)), style(std::move(s)), dash(d), expr(std::move(e)) {}
-  int column = 0;       ///< y column in the data file (1-based); x is Panel::x_column
+  int column = 0;  ///< y column in the data file (1-based); x is Panel::x_column
   std::string title;
   std::string style = "linespoints";
-  int dash = 1;         ///< gnuplot dashtype
-  std::string expr;     ///< non-empty: gnuplot "using" y expression instead of `column`
-  int x_column = 0;     ///< > 0: this curve's own x column (e.g. omega_e, which depends on the heading)
+  int dash = 1;      ///< gnuplot dashtype
+  std::string expr;  ///< non-empty: gnuplot "using" y expression instead of `column`
+  int x_column = 0;  ///< > 0: this curve's own x column (e.g. omega_e, which depends on the heading)
 };
 
 struct Panel {
@@ -71,15 +71,15 @@ struct Panel {
 
 /// Okabe & Ito (2008) colour-blind-safe palette, assigned to the curves of a panel in order (issue
 /// 18 item 12: gnuplot's default red/green pairs are hard to tell apart).
-constexpr const char* palette[] = {"#0072B2", "#D55E00", "#009E73", "#CC79A7", "#E69F00", "#56B4E9", "#000000",
-                                   "#F0E442"};
+constexpr const char* palette[] = {"#0072B2", "#D55E00", "#009E73", "#CC79A7",
+                                   "#E69F00", "#56B4E9", "#000000", "#F0E442"};
 
 struct Figure {
-  std::string name;   ///< stem of the .dat/.gp/.png/.svg files
+  std::string name;  ///< stem of the .dat/.gp/.png/.svg files
   std::string title;
-  std::string data;   ///< complete .dat text
+  std::string data;  ///< complete .dat text
   std::vector<Panel> panels;
-  double x_max = 0.0;  ///< > 0: every panel's x axis ends there (e.g. lambda/L = 3 for added resistance)
+  double x_max = 0.0;   ///< > 0: every panel's x axis ends there (e.g. lambda/L = 3 for added resistance)
   bool paired = false;  ///< curves come in pairs (one heading, two methods): one colour per pair
 };
 
@@ -110,8 +110,8 @@ std::string script(const Figure& f) {
       const std::string dash = c.style.find("lines") != std::string::npos ? fmt::format(" dashtype {}", c.dash) : "";
       const std::string y = c.expr.empty() ? std::to_string(c.column) : "(" + c.expr + ")";
       s += fmt::format("{}'{}.dat' using {}:{} with {}{} linecolor rgb '{}' title {}", i == 0 ? "" : ", \\\n       ",
-                       f.name, c.x_column > 0 ? c.x_column : p.x_column, y, c.style, dash, palette[(f.paired ? i / 2 : i) % std::size(palette)],
-                       quoted(c.title));
+                       f.name, c.x_column > 0 ? c.x_column : p.x_column, y, c.style, dash,
+                       palette[(f.paired ? i / 2 : i) % std::size(palette)], quoted(c.title));
     }
     s += "\n";
   }
@@ -201,7 +201,11 @@ void rao_figures(const Results& r, std::vector<Figure>& out) {
       f.name = fmt::format("rao_{}_{}", name(d), speed_tag(r.conditions.speeds, s));
       f.title = fmt::format("{} RAO, {}", name(d), speed_label(r.conditions.speeds, s));
       f.data = std::move(data);
-      Panel amp{"omega [rad/s]", rot ? fmt::format("{} amplitude [deg/m]", name(d)) : fmt::format("{} amplitude [m/m]", name(d)), 1, {}, false};
+      Panel amp{"omega [rad/s]",
+                rot ? fmt::format("{} amplitude [deg/m]", name(d)) : fmt::format("{} amplitude [m/m]", name(d)),
+                1,
+                {},
+                false};
       Panel pha{"omega [rad/s]", "phase lead [deg]", 1, {}, false};
       for (std::size_t h = 0; h < rao.n_headings(); ++h) {
         // a response that is zero at every frequency (roll in head seas) is not drawn, nor its phase
@@ -268,8 +272,9 @@ void coefficient_figures(const Results& r, std::vector<Figure>& out) {
       const auto& c = sc.values[i][w];
       const double om = c.omega;
       data += fmt::format("{} {} {} {} {} {} {} {}\n", num(c.xi), num(om), num(c.sway.added_mass / ra),
-                          num(c.sway.damping / (ra * om)), num(c.heave.added_mass / ra), num(c.heave.damping / (ra * om)),
-                          num(c.roll.added_mass / rab2), num(c.roll.damping / (rab2 * om)));
+                          num(c.sway.damping / (ra * om)), num(c.heave.added_mass / ra),
+                          num(c.heave.damping / (ra * om)), num(c.roll.added_mass / rab2),
+                          num(c.roll.damping / (rab2 * om)));
     }
     Figure f;
     f.name = fmt::format("coefficients_2d_station{}_x{:g}m", sec.number, std::round(sec.x * 1e3) / 1e3);
@@ -318,8 +323,8 @@ void spectrum_figures(const Results& r, std::vector<Figure>& out) {
     Panel p{"omega [rad/s]", "S_zeta [m^2 s/rad]", 1, {}, false};
     for (std::size_t i = 0; i < r.spectra.size(); ++i)
       p.curves.push_back({static_cast<int>(2 + i),
-                          fmt::format("{} (H1/3 = {} m, Tp = {} s)", r.spectra[i].spec.name, fmt::format("{:.2f}", r.spectra[i].h13),
-                                      fmt::format("{:.2f}", r.spectra[i].tp)),
+                          fmt::format("{} (H1/3 = {} m, Tp = {} s)", r.spectra[i].spec.name,
+                                      fmt::format("{:.2f}", r.spectra[i].h13), fmt::format("{:.2f}", r.spectra[i].tp)),
                           "lines", 1});
     f.panels = {p};
     out.push_back(std::move(f));
@@ -329,40 +334,39 @@ void spectrum_figures(const Results& r, std::vector<Figure>& out) {
   // its own frequency grid, the motions of the roll linearised per sea state).
   for (const ch11::SpectrumRecord& rec : r.statistics.spectra) {
     const std::size_t i = rec.sea_state, s = rec.speed, h = rec.heading;
-        const auto& sp = r.spectra[i];
-        std::string data = fmt::format(
-            "# response spectra S_r(omega) = |H(omega)|^2 S_zeta(omega) per WAVE frequency, sea state {}, {}, {}\n"
-            "# the densities ch.11 integrates (its own frequency grid, roll linearised in this sea state);\n"
-            "# translations [m^2 s/rad], rotations [deg^2 s/rad]; 0 where |omega_e| < {:.4f} rad/s for surge,\n"
-            "# sway (and yaw without course keeping): left out as in ch.11\n"
-            "# omega[rad/s] S_zeta surge sway heave roll pitch yaw\n",
-            sp.spec.name, speed_label(rao.speeds_ms[s], rao.froude[s]), heading_label(rao.headings_rad[h]),
-            rao.band_limit);
-        const auto& dens = rec.density;
-        const std::size_t n = dens.front().omegas.size();
-        for (std::size_t k = 0; k < n; ++k) {  // every node of the grid
-          const double om = dens.front().omegas[k];
-          data += num(om);
-          col(data, sp.at(om));
-          for (Dof d : all_dofs) {
-            const double c = is_rotation(d) ? rad_to_deg(1.0) * rad_to_deg(1.0) : 1.0;
-            col(data, c * dens[static_cast<std::size_t>(idx(d))].density[k]);
-          }
-          data += "\n";
-        }
-        Figure f;
-        f.name = fmt::format("response_spectra_{}_{}_{}", file_safe(sp.spec.name), speed_tag(r.conditions.speeds, s),
-                             heading_tag(rao.headings_rad[h]));
-        f.title = fmt::format("response spectra, sea state {}, {}, {}", sp.spec.name,
-                              speed_label(rao.speeds_ms[s], rao.froude[s]), heading_label(rao.headings_rad[h]));
-        f.data = std::move(data);
-        Panel t{"omega [rad/s]", "S [m^2 s/rad]", 1, {}, false};
-        t.curves = {{3, "surge", "lines", 1}, {4, "sway", "lines", 1}, {5, "heave", "lines", 1}};
-        Panel q{"omega [rad/s]", "S [deg^2 s/rad]", 1, {}, false};
-        q.curves = {{6, "roll", "lines", 1}, {7, "pitch", "lines", 1}, {8, "yaw", "lines", 1}};
-        f.panels = {t, q};
-        out.push_back(std::move(f));
+    const auto& sp = r.spectra[i];
+    std::string data = fmt::format(
+        "# response spectra S_r(omega) = |H(omega)|^2 S_zeta(omega) per WAVE frequency, sea state {}, {}, {}\n"
+        "# the densities ch.11 integrates (its own frequency grid, roll linearised in this sea state);\n"
+        "# translations [m^2 s/rad], rotations [deg^2 s/rad]; 0 where |omega_e| < {:.4f} rad/s for surge,\n"
+        "# sway (and yaw without course keeping): left out as in ch.11\n"
+        "# omega[rad/s] S_zeta surge sway heave roll pitch yaw\n",
+        sp.spec.name, speed_label(rao.speeds_ms[s], rao.froude[s]), heading_label(rao.headings_rad[h]), rao.band_limit);
+    const auto& dens = rec.density;
+    const std::size_t n = dens.front().omegas.size();
+    for (std::size_t k = 0; k < n; ++k) {  // every node of the grid
+      const double om = dens.front().omegas[k];
+      data += num(om);
+      col(data, sp.at(om));
+      for (Dof d : all_dofs) {
+        const double c = is_rotation(d) ? rad_to_deg(1.0) * rad_to_deg(1.0) : 1.0;
+        col(data, c * dens[static_cast<std::size_t>(idx(d))].density[k]);
       }
+      data += "\n";
+    }
+    Figure f;
+    f.name = fmt::format("response_spectra_{}_{}_{}", file_safe(sp.spec.name), speed_tag(r.conditions.speeds, s),
+                         heading_tag(rao.headings_rad[h]));
+    f.title = fmt::format("response spectra, sea state {}, {}, {}", sp.spec.name,
+                          speed_label(rao.speeds_ms[s], rao.froude[s]), heading_label(rao.headings_rad[h]));
+    f.data = std::move(data);
+    Panel t{"omega [rad/s]", "S [m^2 s/rad]", 1, {}, false};
+    t.curves = {{3, "surge", "lines", 1}, {4, "sway", "lines", 1}, {5, "heave", "lines", 1}};
+    Panel q{"omega [rad/s]", "S [deg^2 s/rad]", 1, {}, false};
+    q.curves = {{6, "roll", "lines", 1}, {7, "pitch", "lines", 1}, {8, "yaw", "lines", 1}};
+    f.panels = {t, q};
+    out.push_back(std::move(f));
+  }
 }
 
 // ---- loads ----------------------------------------------------------------------------------
@@ -408,7 +412,8 @@ void load_figures(const Results& r, std::vector<Figure>& out) {
     Panel m{"x forward of the AP [m]", "vertical bending moment [MN m/m]", 1, {}, false};
     Panel d{"x forward of the AP [m]", "vertical shear force [MN/m]", 1, {}, false};
     for (std::size_t h = 0; h < L.n_headings(); ++h) {
-      const std::string t = fmt::format("{}, omega = {} rad/s", heading_label(L.headings_rad[h]), num(L.omegas[peak[h]]));
+      const std::string t = fmt::format("{}, omega = {} rad/s", heading_label(L.headings_rad[h]),
+                                        num(L.omegas[peak[h]]));
       m.curves.push_back({static_cast<int>(2 + 2 * h), t, "linespoints", 1});
       d.curves.push_back({static_cast<int>(3 + 2 * h), t, "linespoints", 1});
     }
@@ -439,8 +444,8 @@ void added_resistance_figures(const Results& r, std::vector<Figure>& out) {
           // values ch.9 flags as outside the method's basis (following seas and zero speed for the
           // radiated energy method, omega_e below the floor) are NaN, which gnuplot does not draw, so
           // that they cannot set the y range (issue 18 item 12); added_resistance.csv has them all
-          const unsigned bad = a.at(s, h, w).flags_of(m) & (ch09::flag_following | ch09::flag_zero_speed |
-                                                             ch09::flag_low_encounter);
+          const unsigned bad = a.at(s, h, w).flags_of(m) &
+                               (ch09::flag_following | ch09::flag_zero_speed | ch09::flag_low_encounter);
           col(data, bad ? std::numeric_limits<double>::quiet_NaN() : a.sigma(m, s, h, w));
         }
       data += "\n";
@@ -451,12 +456,12 @@ void added_resistance_figures(const Results& r, std::vector<Figure>& out) {
     f.data = std::move(data);
     Panel p{"lambda / L [-]", "sigma_aw = R_aw / (rho g zeta_a^2 B^2 / L) [-]", 1, {}, false};
     f.paired = true;  // a heading's two methods: one colour, solid and dashed
-    f.x_max = 3.0;  // the default frequencies span lambda/L 0.3 ... 3; longer waves add nothing to see
+    f.x_max = 3.0;    // the default frequencies span lambda/L 0.3 ... 3; longer waves add nothing to see
     for (std::size_t h = 0; h < a.n_headings(); ++h) {
-      p.curves.push_back({static_cast<int>(3 + 2 * h), heading_label(a.headings_rad[h]) + ", radiated energy",
-                          "linespoints", 1});
-      p.curves.push_back({static_cast<int>(4 + 2 * h), heading_label(a.headings_rad[h]) + ", integrated pressure",
-                          "linespoints", 2});
+      p.curves.push_back(
+          {static_cast<int>(3 + 2 * h), heading_label(a.headings_rad[h]) + ", radiated energy", "linespoints", 1});
+      p.curves.push_back(
+          {static_cast<int>(4 + 2 * h), heading_label(a.headings_rad[h]) + ", integrated pressure", "linespoints", 2});
     }
     f.panels = {p};
     out.push_back(std::move(f));
@@ -542,8 +547,7 @@ GnuplotRun run_gnuplot(const fs::path& plots_dir, const std::vector<OutputFile>&
   auto reap_one = [&]() {
     int status = 0;
     pid_t done = -1;
-    while ((done = ::waitpid(-1, &status, 0)) < 0 && errno == EINTR) {
-    }
+    while ((done = ::waitpid(-1, &status, 0)) < 0 && errno == EINTR) {}
     if (done < 0) {  // no child left to wait for (should not happen): count the rest as failed
       run.failed += static_cast<int>(running.size());
       running.clear();

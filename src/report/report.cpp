@@ -94,8 +94,8 @@ std::string diagnostics_part(const Diagnostics& diag) {
 
 }  // namespace
 
-std::vector<OutputFile> render_outputs(const Results& results, const deck::Deck& deck,
-                                       const Diagnostics& diag, const ReportOptions& options) {
+std::vector<OutputFile> render_outputs(const Results& results, const deck::Deck& deck, const Diagnostics& diag,
+                                       const ReportOptions& options) {
   std::string out = banner(results, deck, options);
   out += conventions_block(results);
   // The summary, then one part per report chapter, selected by the OUTPUT card (default: all but
@@ -135,7 +135,7 @@ std::vector<OutputFile> render_outputs(const Results& results, const deck::Deck&
     files.push_back({"loads.csv", loads_csv(results)});
     files.push_back({"still_water_loads.csv", still_water_loads_csv(results)});
   }
-  files.push_back({"added_resistance.csv", added_resistance_csv(results)});  // ch.9
+  files.push_back({"added_resistance.csv", added_resistance_csv(results)});              // ch.9
   if (!results.spectra.empty()) files.push_back({"spectra.csv", spectra_csv(results)});  // ch.10-11
   if (!results.statistics.responses.empty()) files.push_back({"statistics.csv", statistics_csv(results)});
   if (!results.statistics.events.empty()) files.push_back({"events.csv", events_csv(results)});
@@ -189,9 +189,10 @@ void write_atomically(const fs::path& dir, const std::vector<OutputFile>& files)
     staged.emplace_back(tmp, final_path);
     if (const int err = write_synced(tmp, f.content); err != 0) {
       cleanup();
-      throw IoError(fmt::format("{}: cannot write: {} (while writing its temporary copy {}); no file of this "
-                                "run was put in place",
-                                final_path.string(), std::strerror(err), tmp.filename().string()));
+      throw IoError(
+          fmt::format("{}: cannot write: {} (while writing its temporary copy {}); no file of this "
+                      "run was put in place",
+                      final_path.string(), std::strerror(err), tmp.filename().string()));
     }
   }
   // 2. rename each into place, then fsync the folder (the new names on disk)

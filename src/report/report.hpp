@@ -25,8 +25,8 @@ struct OutputFile {
 };
 
 /// Everything a run writes, rendered in memory.
-std::vector<OutputFile> render_outputs(const Results& results, const deck::Deck& deck,
-                                       const Diagnostics& diag, const ReportOptions& options);
+std::vector<OutputFile> render_outputs(const Results& results, const deck::Deck& deck, const Diagnostics& diag,
+                                       const ReportOptions& options);
 
 /// Create `dir` if needed and check that it can be written. Throws IoError before any computing.
 /// Returns the folders it made, outermost first (for remove_empty_folders when the run fails).

@@ -30,15 +30,17 @@ namespace fs = std::filesystem;
 // SHA-256 after FIPS 180-4 (2015), sections 4.1.2 (functions), 4.2.2 (constants), 5.1.1 (padding),
 // 6.2.2 (compression). Used for the manifest only (an integrity check, not a security measure).
 namespace {
-constexpr std::array<std::uint32_t, 64> sha_k = {
-    0x428a2f98, 0x71374491, 0xb5c0fbcf, 0xe9b5dba5, 0x3956c25b, 0x59f111f1, 0x923f82a4, 0xab1c5ed5,
-    0xd807aa98, 0x12835b01, 0x243185be, 0x550c7dc3, 0x72be5d74, 0x80deb1fe, 0x9bdc06a7, 0xc19bf174,
-    0xe49b69c1, 0xefbe4786, 0x0fc19dc6, 0x240ca1cc, 0x2de92c6f, 0x4a7484aa, 0x5cb0a9dc, 0x76f988da,
-    0x983e5152, 0xa831c66d, 0xb00327c8, 0xbf597fc7, 0xc6e00bf3, 0xd5a79147, 0x06ca6351, 0x14292967,
-    0x27b70a85, 0x2e1b2138, 0x4d2c6dfc, 0x53380d13, 0x650a7354, 0x766a0abb, 0x81c2c92e, 0x92722c85,
-    0xa2bfe8a1, 0xa81a664b, 0xc24b8b70, 0xc76c51a3, 0xd192e819, 0xd6990624, 0xf40e3585, 0x106aa070,
-    0x19a4c116, 0x1e376c08, 0x2748774c, 0x34b0bcb5, 0x391c0cb3, 0x4ed8aa4a, 0x5b9cca4f, 0x682e6ff3,
-    0x748f82ee, 0x78a5636f, 0x84c87814, 0x8cc70208, 0x90befffa, 0xa4506ceb, 0xbef9a3f7, 0xc67178f2};
+constexpr std::array<std::uint32_t, 64> sha_k = {0x428a2f98, 0x71374491, 0xb5c0fbcf, 0xe9b5dba5, 0x3956c25b, 0x59f111f1,
+                                                 0x923f82a4, 0xab1c5ed5, 0xd807aa98, 0x12835b01, 0x243185be, 0x550c7dc3,
+                                                 0x72be5d74, 0x80deb1fe, 0x9bdc06a7, 0xc19bf174, 0xe49b69c1, 0xefbe4786,
+                                                 0x0fc19dc6, 0x240ca1cc, 0x2de92c6f, 0x4a7484aa, 0x5cb0a9dc, 0x76f988da,
+                                                 0x983e5152, 0xa831c66d, 0xb00327c8, 0xbf597fc7, 0xc6e00bf3, 0xd5a79147,
+                                                 0x06ca6351, 0x14292967, 0x27b70a85, 0x2e1b2138, 0x4d2c6dfc, 0x53380d13,
+                                                 0x650a7354, 0x766a0abb, 0x81c2c92e, 0x92722c85, 0xa2bfe8a1, 0xa81a664b,
+                                                 0xc24b8b70, 0xc76c51a3, 0xd192e819, 0xd6990624, 0xf40e3585, 0x106aa070,
+                                                 0x19a4c116, 0x1e376c08, 0x2748774c, 0x34b0bcb5, 0x391c0cb3, 0x4ed8aa4a,
+                                                 0x5b9cca4f, 0x682e6ff3, 0x748f82ee, 0x78a5636f, 0x84c87814, 0x8cc70208,
+                                                 0x90befffa, 0xa4506ceb, 0xbef9a3f7, 0xc67178f2};
 
 constexpr std::uint32_t rotr(std::uint32_t x, int n) { return (x >> n) | (x << (32 - n)); }
 
@@ -65,7 +67,14 @@ void sha_block(std::array<std::uint32_t, 8>& h, const unsigned char* p) {
     b = a;
     a = t1 + t2;
   }
-  h[0] += a; h[1] += b; h[2] += c; h[3] += d; h[4] += e; h[5] += f; h[6] += g; h[7] += k;
+  h[0] += a;
+  h[1] += b;
+  h[2] += c;
+  h[3] += d;
+  h[4] += e;
+  h[5] += f;
+  h[6] += g;
+  h[7] += k;
 }
 }  // namespace
 
@@ -193,7 +202,8 @@ std::string render_manifest(const fs::path& folder, const fs::path& deck_path) {
     const std::string rel = e.path().lexically_relative(folder).generic_string();
     if (rel != manifest_name) files.emplace_back(rel, e.path());
   }
-  if (ec) throw IoError(fmt::format("{}: cannot list the run's files for the manifest: {}", folder.string(), ec.message()));
+  if (ec)
+    throw IoError(fmt::format("{}: cannot list the run's files for the manifest: {}", folder.string(), ec.message()));
   std::sort(files.begin(), files.end());
   bool ok = false;
   const std::string deck_text = read_all(deck_path, ok);
@@ -217,7 +227,7 @@ std::string render_manifest(const fs::path& folder, const fs::path& deck_path) {
 RunFolder::RunFolder(const fs::path& dir) : dir_(dir) {
   std::error_code ec;
   target_ = fs::absolute(dir, ec).lexically_normal();
-  if (!target_.has_filename()) target_ = target_.parent_path();  // "out/" -> "out"
+  if (!target_.has_filename()) target_ = target_.parent_path();           // "out/" -> "out"
   if (fs::is_symlink(target_, ec)) target_ = fs::canonical(target_, ec);  // replace what the link points to
   if (target_.empty() || target_ == target_.root_path() || target_.filename() == "..")
     throw IoError(fmt::format("{}: cannot be used as an output folder", dir.string()));
@@ -225,9 +235,10 @@ RunFolder::RunFolder(const fs::path& dir) : dir_(dir) {
   const fs::path cwd = fs::current_path(ec);
   const fs::path inside = ec ? fs::path("..") : cwd.lexically_relative(target_);
   if (!inside.empty() && *inside.begin() != "..")
-    throw IoError(fmt::format("{}: the output folder cannot be the current folder or one that holds it (the run "
-                              "replaces the whole folder); give a new folder with --out",
-                              dir.string()));
+    throw IoError(
+        fmt::format("{}: the output folder cannot be the current folder or one that holds it (the run "
+                    "replaces the whole folder); give a new folder with --out",
+                    dir.string()));
   const fs::path parent = target_.parent_path();
   const std::string name = target_.filename().string();
   const long own = static_cast<long>(::getpid());
@@ -252,10 +263,11 @@ RunFolder::RunFolder(const fs::path& dir) : dir_(dir) {
     if (!fs::is_directory(target_, ec))
       throw IoError(fmt::format("{}: output path exists and is not a folder", dir.string()));
     if (!fs::is_empty(target_, ec) && !fs::is_regular_file(target_ / manifest_name, ec))
-      throw IoError(fmt::format("{}: the output folder holds files that are not a seastrip run (it has no {}); "
-                                "seastrip replaces the whole folder, so it writes only into a new or empty "
-                                "folder or one of its own runs: choose another --out or empty this one",
-                                dir.string(), manifest_name));
+      throw IoError(
+          fmt::format("{}: the output folder holds files that are not a seastrip run (it has no {}); "
+                      "seastrip replaces the whole folder, so it writes only into a new or empty "
+                      "folder or one of its own runs: choose another --out or empty this one",
+                      dir.string(), manifest_name));
   }
   for (fs::path p = parent; !p.empty() && !fs::exists(p, ec); p = p.parent_path()) {
     made_.insert(made_.begin(), p);
@@ -286,9 +298,10 @@ void RunFolder::write(const std::vector<OutputFile>& files, const fs::path& sub)
   for (const auto& f : files) {
     const int err = ec ? ec.value() : write_synced(staging_ / sub / f.name, f.content);
     if (err != 0)
-      throw IoError(fmt::format("{}: cannot write: {} (while writing the run into the temporary folder {}); "
-                                "the output folder was not changed",
-                                (dir_ / sub / f.name).string(), std::strerror(err), staging_.filename().string()));
+      throw IoError(
+          fmt::format("{}: cannot write: {} (while writing the run into the temporary folder {}); "
+                      "the output folder was not changed",
+                      (dir_ / sub / f.name).string(), std::strerror(err), staging_.filename().string()));
     kill_point("staged");
   }
 }
@@ -303,9 +316,10 @@ void RunFolder::commit(const fs::path& deck_path) {
     if (e.is_directory(ec)) folders.push_back(e.path());
   for (auto it = folders.rbegin(); it != folders.rend() && err == 0; ++it) err = sync_folder(*it);
   if (err != 0)
-    throw IoError(fmt::format("{}: cannot write: {} (while writing the run into the temporary folder {}); "
-                              "the output folder was not changed",
-                              (dir_ / manifest_name).string(), std::strerror(err), staging_.filename().string()));
+    throw IoError(
+        fmt::format("{}: cannot write: {} (while writing the run into the temporary folder {}); "
+                    "the output folder was not changed",
+                    (dir_ / manifest_name).string(), std::strerror(err), staging_.filename().string()));
   kill_point("manifest");
 
   const fs::path parent = target_.parent_path();

@@ -51,9 +51,9 @@ class RunFolder {
   void commit(const std::filesystem::path& deck_path);
 
  private:
-  std::filesystem::path dir_;       ///< as given (for messages)
-  std::filesystem::path target_;    ///< the folder replaced (symbolic links resolved)
-  std::filesystem::path staging_;   ///< target_'s sibling .NAME.tmp-PID
+  std::filesystem::path dir_;                ///< as given (for messages)
+  std::filesystem::path target_;             ///< the folder replaced (symbolic links resolved)
+  std::filesystem::path staging_;            ///< target_'s sibling .NAME.tmp-PID
   std::vector<std::filesystem::path> made_;  ///< parent folders this run created, outermost first
   bool committed_ = false;
 };

@@ -21,12 +21,13 @@ std::string period_text(const ch07::NaturalPeriod& p) {
 std::string summary_part(const Results& r) {
   const ch07::MotionSummary& sm = r.motion_summary;
   std::string out = "\n SUMMARY OF THE TRANSFER FUNCTIONS (report 815, ch.7; details in part 7)\n";
-  out += " Peak: the largest amplitude over the run's wave frequencies, per unit wave amplitude; ROLL, PITCH,\n"
-         " YAW per wave slope k zeta_a [rad/rad] as in part 7. 'end' = at the first or last frequency (the\n"
-         " maximum may lie outside the run). Responses that are zero at every frequency are left out.\n"
-         " Natural periods: undamped and uncoupled, T = 2 pi / omega_n, omega_n^2 = c_ii / (m_ii + a_ii(omega_n))\n"
-         " with a_ii at the encounter frequency (ch.5); * = omega_n outside the run's encounter frequencies\n"
-         " (a_ii of the nearest one); - = no restoring.\n";
+  out +=
+      " Peak: the largest amplitude over the run's wave frequencies, per unit wave amplitude; ROLL, PITCH,\n"
+      " YAW per wave slope k zeta_a [rad/rad] as in part 7. 'end' = at the first or last frequency (the\n"
+      " maximum may lie outside the run). Responses that are zero at every frequency are left out.\n"
+      " Natural periods: undamped and uncoupled, T = 2 pi / omega_n, omega_n^2 = c_ii / (m_ii + a_ii(omega_n))\n"
+      " with a_ii at the encounter frequency (ch.5); * = omega_n outside the run's encounter frequencies\n"
+      " (a_ii of the nearest one); - = no restoring.\n";
   const Table t({{"HEADING", "deg", 9, 1, 'F'},
                  {"MOTION", "", 8, 0, 'S'},
                  {"PEAK", "", 10, 4, 'F'},

@@ -33,11 +33,11 @@ class Table {
   struct Cell {
     double number = 0.0;
     std::string text;
-    Cell(double v) : number(v) {}                    // NOLINT(google-explicit-constructor)
-    Cell(int v) : number(v) {}                       // NOLINT(google-explicit-constructor)
+    Cell(double v) : number(v) {}                            // NOLINT(google-explicit-constructor)
+    Cell(int v) : number(v) {}                               // NOLINT(google-explicit-constructor)
     Cell(std::size_t v) : number(static_cast<double>(v)) {}  // NOLINT
-    Cell(std::string s) : text(std::move(s)) {}      // NOLINT(google-explicit-constructor)
-    Cell(const char* s) : text(s) {}                 // NOLINT(google-explicit-constructor)
+    Cell(std::string s) : text(std::move(s)) {}              // NOLINT(google-explicit-constructor)
+    Cell(const char* s) : text(s) {}                         // NOLINT(google-explicit-constructor)
   };
   [[nodiscard]] std::string row(std::initializer_list<Cell> cells) const;
   [[nodiscard]] std::string rule() const;

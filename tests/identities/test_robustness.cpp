@@ -78,7 +78,8 @@ TEST_CASE("identity: robustness sweep over every deck at extreme but legal condi
     const auto d = deck::read_deck(deck.string(), diag);
     REQUIRE(diag.n_errors() == 0);
     std::ostringstream depth;
-    depth << "WATER_DEPTH " << 1.2 * d.draught.value << "\nSPEEDS FROUDE 0 0.3\nHEADINGS 180 90 0 45\n" << long_to_short;
+    depth << "WATER_DEPTH " << 1.2 * d.draught.value << "\nSPEEDS FROUDE 0 0.3\nHEADINGS 180 90 0 45\n"
+          << long_to_short;
     run_variant(deck, depth.str(), "water depth 1.2 T");
     // Frank close-fit sections instead of Lewis forms (SECTION_METHOD), at speed, several headings.
     // (kept small: a close-fit solve costs about a hundred multipole solves)

@@ -86,8 +86,8 @@ std::vector<std::string> text_tokens(const std::string& s) {
     cur.clear();
   };
   for (char c : s) {
-    if (c == ' ' || c == '\t' || c == '=' || c == ',' || c == ':' || c == ';' || c == '(' || c == ')' ||
-        c == '[' || c == ']' || c == '|') {
+    if (c == ' ' || c == '\t' || c == '=' || c == ',' || c == ':' || c == ';' || c == '(' || c == ')' || c == '[' ||
+        c == ']' || c == '|') {
       flush();
     } else {
       cur += c;
@@ -223,8 +223,7 @@ bool read_tolerances(const std::string& path, Tol& tol) {
           while (std::getline(gs, g, '+'))
             if (!g.empty()) r.group.push_back(g);
         } else {
-          bad(i, "'column' takes rtol=, atol=, range=, phase[=AMPCOL], negligible=, group=C1+C2; found '" + kv +
-                     "'");
+          bad(i, "'column' takes rtol=, atol=, range=, phase[=AMPCOL], negligible=, group=C1+C2; found '" + kv + "'");
         }
       }
       if (r.negligible > 0 && !r.phase) bad(i, "'negligible=' applies only to a 'phase' column");
@@ -243,9 +242,9 @@ bool ends_with(const std::string& s, const std::string& tail) {
 /// The per-cell tolerance of a CSV file, worked out once from the reference.
 struct CellRule {
   double rtol = 0, atol = 0;
-  std::vector<double> floor;      // per line: range floor (0 when none)
+  std::vector<double> floor;  // per line: range floor (0 when none)
   bool phase = false;
-  std::vector<char> skip;         // per line: phase of a negligible amplitude
+  std::vector<char> skip;  // per line: phase of a negligible amplitude
   std::string name;
 };
 
@@ -261,7 +260,8 @@ std::vector<CellRule> csv_rules(const std::vector<std::string>& ref, const Tol& 
   };
   auto value = [&](std::size_t i, int c, double& v) {
     double h = 0;
-    return c >= 0 && static_cast<std::size_t>(c) < rows[i].size() && as_number(rows[i][static_cast<std::size_t>(c)], v, h);
+    return c >= 0 && static_cast<std::size_t>(c) < rows[i].size() &&
+           as_number(rows[i][static_cast<std::size_t>(c)], v, h);
   };
   std::vector<CellRule> out(header.size());
   for (std::size_t c = 0; c < header.size(); ++c) {
@@ -428,7 +428,8 @@ int main(int argc, char** argv) {
         }
         if (d > allowed) {
           if (!report)
-            std::fprintf(stderr, "%s:%zu: token %zu%s%s: reference %s, computed %s, |diff| %.3e, rel %.3e, allowed %.3e\n",
+            std::fprintf(stderr,
+                         "%s:%zu: token %zu%s%s: reference %s, computed %s, |diff| %.3e, rel %.3e, allowed %.3e\n",
                          name, i + 1, k + 1, cr ? " " : "", cr ? cr->name.c_str() : "", a[k].c_str(), b[k].c_str(), d,
                          rel, allowed);
           ++failed;
@@ -455,8 +456,9 @@ int main(int argc, char** argv) {
     }
     return 0;
   }
-  std::printf("numcompare %s: %ld numbers compared, %ld skipped (phase of a negligible amplitude), %ld lines ignored, "
-              "%ld failed, max rel diff %.3e\n",
-              name, compared, skipped, ignored_lines, failed, max_rel);
+  std::printf(
+      "numcompare %s: %ld numbers compared, %ld skipped (phase of a negligible amplitude), %ld lines ignored, "
+      "%ld failed, max rel diff %.3e\n",
+      name, compared, skipped, ignored_lines, failed, max_rel);
   return failed == 0 ? 0 : 1;
 }

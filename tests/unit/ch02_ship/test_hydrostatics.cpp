@@ -165,7 +165,8 @@ TEST_CASE("ch02: dispersion relation and encounter frequency") {
 
 TEST_CASE("ch02: the wigley3 deck reproduces the analytic hydrostatics to 1e-3") {
   Diagnostics diag;
-  const auto deck = deck::read_deck((std::filesystem::path(SEASTRIP_SOURCE_DIR) / "decks/wigley3/wigley3.dat").string(), diag);
+  const auto deck = deck::read_deck((std::filesystem::path(SEASTRIP_SOURCE_DIR) / "decks/wigley3/wigley3.dat").string(),
+                                    diag);
   REQUIRE(diag.n_errors() == 0);
   const auto ship = ch02::build_ship(deck, diag);
   const auto exact = ch02::hydrostatics(wigley_sections(201, 11), L, B, T, 1000.0, 0.170);

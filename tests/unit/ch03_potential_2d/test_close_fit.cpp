@@ -43,8 +43,7 @@ std::vector<std::vector<std::string>> read_rows(const std::string& name) {
 }
 
 double energy_balance_error(const ModeCoefficients& m, double omega) {
-  const double radiated = rho * g * g * m.wave_amplitude_ratio * m.wave_amplitude_ratio /
-                          (omega * omega * omega);
+  const double radiated = rho * g * g * m.wave_amplitude_ratio * m.wave_amplitude_ratio / (omega * omega * omega);
   return std::fabs(m.damping / radiated - 1.0);
 }
 
@@ -150,8 +149,7 @@ TEST_CASE("ch03: close-fit agrees with the multipole method on exact Lewis conto
       }
     }
   }
-  MESSAGE("close-fit vs multipole, 64 panels: heave " << worst_heave << ", others "
-                                                      << worst_other << " of scale");
+  MESSAGE("close-fit vs multipole, 64 panels: heave " << worst_heave << ", others " << worst_other << " of scale");
 }
 
 TEST_CASE("ch03: close-fit converges with the number of segments") {
@@ -203,8 +201,7 @@ TEST_CASE("ch03: close-fit adaptive quadrature of the wave part") {
   // discretisation itself is ~1e-3).  Lewis contours, a rectangle (sharp corners) and xi up to 8.
   auto scale = [](double m, double n, double w) { return std::hypot(m, n / w); };
   std::vector<std::vector<ContourPoint>> shapes = {lewis_offsets(lewis_of(1.25, 0.9), 64),
-                                                   lewis_offsets(lewis_of(0.6, 0.7), 48),
-                                                   rectangle(2.0, 1.0)};
+                                                   lewis_offsets(lewis_of(0.6, 0.7), 48), rectangle(2.0, 1.0)};
   CloseFitOptions adaptive, full;
   adaptive.n_segments = full.n_segments = 0;
   full.adaptive_quadrature = false;
@@ -279,9 +276,8 @@ TEST_CASE("ch03: close-fit is smooth through the first irregular frequency of a 
                              bad_hi = at(xi_irr + 0.01, no_lid);
   const double bad_mean = 0.5 * (bad_lo.heave.damping + bad_hi.heave.damping);
   CHECK(std::fabs(bad.heave.damping / bad_mean - 1.0) >= 0.1);
-  MESSAGE("rectangle B/T=2 at xi_irr = " << xi_irr << ": N33 with lid " << mid.heave.damping
-                                         << " (neighbours' mean " << n_mean << "), without lid "
-                                         << bad.heave.damping);
+  MESSAGE("rectangle B/T=2 at xi_irr = " << xi_irr << ": N33 with lid " << mid.heave.damping << " (neighbours' mean "
+                                         << n_mean << "), without lid " << bad.heave.damping);
 }
 
 TEST_CASE("ch03: close-fit rectangle B/T = 2 against the published added masses of a square") {
@@ -314,11 +310,9 @@ TEST_CASE("ch03: close-fit rectangle B/T = 2 against the published added masses 
   // And the damping vanishes in both limits (no waves): below 0.1 % of rho a^2 omega scale.
   CHECK(std::fabs(low.sway.damping) <= 1e-3 * rho * a * a * low.omega);
   CHECK(std::fabs(high.heave.damping) <= 1e-3 * rho * a * a * high.omega);
-  MESSAGE("rectangle B/T=2: M22'(xi=1e-4) = " << low.sway.added_mass << ", M33'(xi=100) = "
-                                               << high.heave.added_mass << " (published "
-                                               << m_translation << "), M44'(xi=100) = "
-                                               << high.roll.added_mass << " (published "
-                                               << i_rotation << ") [rho = 1, a = 1]");
+  MESSAGE("rectangle B/T=2: M22'(xi=1e-4) = "
+          << low.sway.added_mass << ", M33'(xi=100) = " << high.heave.added_mass << " (published " << m_translation
+          << "), M44'(xi=100) = " << high.roll.added_mass << " (published " << i_rotation << ") [rho = 1, a = 1]");
 }
 
 TEST_CASE("ch03: close-fit semicircle sway against Vugts (1968) theory curves") {
@@ -387,8 +381,9 @@ TEST_CASE("ch03: close-fit through seastrip section --offsets --method") {
     f << "# rectangle B = 2 m, T = 1 m\n0 0\n1, 0\n1 1\n";
   }
   std::ostringstream out, err;
-  const int rc = seastrip::cli::run_section_tool(
-      {"--offsets", path.string(), "--omega", "2", "--method", "close-fit", "--segments", "32", "--rho", "1"}, out, err);
+  const int rc = seastrip::cli::run_section_tool({"--offsets", path.string(), "--omega", "2", "--method", "close-fit",
+                                                  "--segments", "32", "--rho", "1"},
+                                                 out, err);
   CHECK(rc == 0);
   CloseFitOptions opt;
   opt.n_segments = 32;
@@ -409,7 +404,8 @@ TEST_CASE("ch03: close-fit through seastrip section --offsets --method") {
   const SectionHydrodynamics l = solve_section(f, 2.0, 1.0, 9.81);
   CHECK(out2.str().find(fmt_heave(l.heave.added_mass)) != std::string::npos);
   std::ostringstream out3, err3;
-  CHECK(seastrip::cli::run_section_tool({"--offsets", path.string(), "--omega", "2", "--method", "frank"}, out3, err3) == 2);
+  CHECK(seastrip::cli::run_section_tool({"--offsets", path.string(), "--omega", "2", "--method", "frank"}, out3,
+                                        err3) == 2);
   std::filesystem::remove(path);
 }
 

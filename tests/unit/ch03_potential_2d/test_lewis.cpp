@@ -40,7 +40,9 @@ TEST_CASE("ch03: Lewis semicircle has a1 = a3 = 0") {
 
 TEST_CASE("ch03: Lewis coefficients of the check points of the theory note (check 1)") {
   // (H0, sigma) -> (a1, a3), to the 4 printed digits of the check values (Journee 1988 relations).
-  struct Row { double h0, sigma, a1, a3; };
+  struct Row {
+    double h0, sigma, a1, a3;
+  };
   for (const Row r : {Row{1.0, 1.0, 0.0, -0.1404}, Row{0.6, 0.8, -0.2478, -0.0087}, Row{1.6, 0.95, 0.2076, -0.1005}}) {
     const double D = 1.0, Bs = 2 * r.h0 * D;
     const auto f = lewis_form(Bs, D, r.sigma * Bs * D);

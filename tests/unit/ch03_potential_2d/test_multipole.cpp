@@ -39,8 +39,7 @@ using seastrip::test::read_csv;
 
 // Energy balance N' = rho g^2 (eta/s)^2/omega^3 of one mode, as a relative error.
 double energy_balance_error(const ModeCoefficients& m, double omega) {
-  const double radiated = rho * g * g * m.wave_amplitude_ratio * m.wave_amplitude_ratio /
-                          (omega * omega * omega);
+  const double radiated = rho * g * g * m.wave_amplitude_ratio * m.wave_amplitude_ratio / (omega * omega * omega);
   return std::fabs(m.damping / radiated - 1.0);
 }
 
@@ -54,12 +53,9 @@ TEST_CASE("ch03: progressive-wave function, Porter series and exponential integr
     double re_u, im_u, re_w, im_w;
   };
   const Ref refs[] = {
-      {0.5, -0.3, 0.5002730415925784, -0.43408343460981834},
-      {3, -2, 0.35388807372749906, 0.31567894594335468},
-      {0, -12, -1.6923806351001361, -2.5687880351170239},
-      {30, -5, 0.033523879233337113, 0.0057949690066146388},
-      {20, -0.5, 0.052760597660360429, 0.001397902632214653},
-      {2, -60, -0.12931819993507133, 0.42159325552151735},
+      {0.5, -0.3, 0.5002730415925784, -0.43408343460981834},     {3, -2, 0.35388807372749906, 0.31567894594335468},
+      {0, -12, -1.6923806351001361, -2.5687880351170239},        {30, -5, 0.033523879233337113, 0.0057949690066146388},
+      {20, -0.5, 0.052760597660360429, 0.001397902632214653},    {2, -60, -0.12931819993507133, 0.42159325552151735},
       {150, -10, 0.0066816129587084533, 0.00044847145267379444},
   };
   for (const auto& r : refs) {
@@ -108,8 +104,8 @@ TEST_CASE("ch03: energy balance and fit residual, sway heave roll") {
       CHECK(energy_balance_error(r.roll, w) <= tol);
       CHECK(r.energy_error <= tol);
       CHECK(r.fit_residual <= 1e-3);
-      worst = std::max({worst, energy_balance_error(r.heave, w), energy_balance_error(r.sway, w),
-                        energy_balance_error(r.roll, w)});
+      worst = std::max(
+          {worst, energy_balance_error(r.heave, w), energy_balance_error(r.sway, w), energy_balance_error(r.roll, w)});
     }
   }
   MESSAGE("largest energy-balance error: " << worst);
@@ -121,8 +117,8 @@ TEST_CASE("ch03: sway-roll reciprocity M24' = M42', N24' = N42'") {
   // the sway weight), so their agreement measures the fit; achieved ~1e-7 relative.  Required:
   // 1e-5 relative to rho B^3 |M42'|-scale (= 5 digits).
   double worst = 0.0;
-  for (const auto& pair_ : {std::pair{0.6, 0.8}, std::pair{1.6, 0.95}, std::pair{1.0, 0.95},
-                                  std::pair{2.0, 0.7}, std::pair{0.8, 0.6}}) {
+  for (const auto& pair_ :
+       {std::pair{0.6, 0.8}, std::pair{1.6, 0.95}, std::pair{1.0, 0.95}, std::pair{2.0, 0.7}, std::pair{0.8, 0.6}}) {
     const double h0 = pair_.first, sigma = pair_.second;
     const LewisForm f = form_of(h0, sigma);
     for (const double xi : {0.05, 0.5, 1.0, 2.0, 5.0}) {
@@ -225,8 +221,7 @@ TEST_CASE("ch03: theory-note check values (Checks 5, 6, 7, 9)") {
     CHECK(r.roll_sway_damping == 0.0);
   }
   // Check 6: semicircle sway
-  const std::pair<double, double> c22[] = {{0.001, 1.001}, {0.5, 0.993}, {1.0, 0.382},
-                                           {2.0, 0.189}, {20.0, 0.363}};
+  const std::pair<double, double> c22[] = {{0.001, 1.001}, {0.5, 0.993}, {1.0, 0.382}, {2.0, 0.189}, {20.0, 0.363}};
   for (const auto& pair_ : c22) {
     const double xi = pair_.first, c = pair_.second;
     CAPTURE(xi);
@@ -269,8 +264,7 @@ TEST_CASE("ch03: theory-note check values (Checks 5, 6, 7, 9)") {
 TEST_CASE("ch03: limits of high and low frequency") {
   // xi -> infinity: M33' -> Lewis' M33'(inf).  The approach is slow (~ 1/xi: 2 % at xi = 20 for
   // the semicircle); required: the difference shrinks from xi = 20 to 50 and is below 1.5 % at 50.
-  for (const auto& pair_ : {std::pair{1.0, pi / 4.0}, std::pair{1.0, 1.0}, std::pair{1.6, 0.95},
-                                  std::pair{0.6, 0.8}}) {
+  for (const auto& pair_ : {std::pair{1.0, pi / 4.0}, std::pair{1.0, 1.0}, std::pair{1.6, 0.95}, std::pair{0.6, 0.8}}) {
     const double h0 = pair_.first, sigma = pair_.second;
     const LewisForm f = form_of(h0, sigma);
     const double m_inf = heave_added_mass_infinite_frequency(f, rho);
@@ -297,8 +291,7 @@ TEST_CASE("ch03: convergence with the number of multipoles") {
   // N = 10 and 20 agree to >= 4 digits for xi_b <= 2 (theory note check 10): relative
   // difference <= 1e-4 of each coefficient, or 1e-6 of the mode scale rho B^k where the
   // coefficient itself passes through zero (sway added mass changes sign for some forms).
-  for (const auto& pair_ : {std::pair{1.0, 0.7}, std::pair{0.6, 0.8}, std::pair{1.6, 0.95},
-                                  std::pair{1.0, pi / 4.0}}) {
+  for (const auto& pair_ : {std::pair{1.0, 0.7}, std::pair{0.6, 0.8}, std::pair{1.6, 0.95}, std::pair{1.0, pi / 4.0}}) {
     const double h0 = pair_.first, sigma = pair_.second;
     const LewisForm f = form_of(h0, sigma);
     for (const double xi : {0.05, 0.5, 1.0, 2.0}) {
@@ -341,11 +334,11 @@ TEST_CASE("ch03: finite results over the accepted Lewis region and frequencies")
     for (const double xi : {1e-4, 1e-3, 0.05, 0.3, 1.0, 3.0, 8.0, 15.0, 30.0}) {
       SectionHydrodynamics r;
       REQUIRE_NOTHROW(r = solve_section(f, omega_of(xi, f.breadth), rho, g));
-      const double v[] = {r.sway.added_mass, r.sway.damping, r.sway.wave_amplitude_ratio,
-                          r.heave.added_mass, r.heave.damping, r.heave.wave_amplitude_ratio,
-                          r.roll.added_mass, r.roll.damping, r.roll.wave_amplitude_ratio,
+      const double v[] = {r.sway.added_mass,      r.sway.damping,      r.sway.wave_amplitude_ratio,
+                          r.heave.added_mass,     r.heave.damping,     r.heave.wave_amplitude_ratio,
+                          r.roll.added_mass,      r.roll.damping,      r.roll.wave_amplitude_ratio,
                           r.sway_roll_added_mass, r.sway_roll_damping, r.roll_sway_added_mass,
-                          r.roll_sway_damping, r.fit_residual, r.energy_error};
+                          r.roll_sway_damping,    r.fit_residual,      r.energy_error};
       for (const double x : v) CHECK(std::isfinite(x));
       CHECK(r.heave.added_mass > 0.0);
       // damping >= 0 wherever the fit is good; extreme forms may give a tiny negative value
@@ -374,8 +367,8 @@ TEST_CASE("ch03: seastrip section tool") {
   using seastrip::cli::run_section_tool;
   {
     std::ostringstream out, err;
-    const int rc = run_section_tool({"--breadth", "10", "--draught", "4", "--area-coefficient", "0.9",
-                                     "--omega", "0.2:1.0:0.2"},
+    const int rc = run_section_tool({"--breadth", "10", "--draught", "4", "--area-coefficient", "0.9", "--omega",
+                                     "0.2:1.0:0.2"},
                                     out, err);
     CHECK(rc == 0);
     std::istringstream lines(out.str());
@@ -389,18 +382,16 @@ TEST_CASE("ch03: seastrip section tool") {
   }
   {
     std::ostringstream out, err;
-    CHECK(run_section_tool({"--breadth", "10", "--draught", "-4", "--area-coefficient", "0.9",
-                            "--omega", "1"},
-                           out, err) == 2);
+    CHECK(run_section_tool({"--breadth", "10", "--draught", "-4", "--area-coefficient", "0.9", "--omega", "1"}, out,
+                           err) == 2);
     CHECK(err.str().find("--draught") != std::string::npos);
     CHECK(err.str().find("'-4'") != std::string::npos);
     CHECK(err.str().find(" m ") != std::string::npos);
   }
   {
     std::ostringstream out, err;
-    CHECK(run_section_tool({"--breadth", "10", "--draught", "4", "--area-coefficient", "1.6",
-                            "--omega", "1,2"},
-                           out, err) == 0);
+    CHECK(run_section_tool({"--breadth", "10", "--draught", "4", "--area-coefficient", "1.6", "--omega", "1,2"}, out,
+                           err) == 0);
     CHECK(err.str().find("seastrip section: warning:") != std::string::npos);
   }
   {

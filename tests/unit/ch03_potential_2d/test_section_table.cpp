@@ -76,9 +76,11 @@ TEST_CASE("ch03: the interpolated table agrees with direct solves within 0.1 % o
       double mx = 0.0, err = 0.0;
       for (std::size_t j = 0; j < omegas.size(); ++j) {
         CHECK(rep.values[i][j].sway.added_mass == a[j][i].m22);
-        CHECK(rep.values[i][j].xi == doctest::Approx(ch03::solve_section(c.lewis[i], omegas[j], c.ship.rho, c.ship.g).xi).epsilon(1e-12));
+        CHECK(rep.values[i][j].xi ==
+              doctest::Approx(ch03::solve_section(c.lewis[i], omegas[j], c.ship.rho, c.ship.g).xi).epsilon(1e-12));
         mx = std::max(mx, std::abs(ref.values[i][j].heave.wave_amplitude_ratio));
-        err = std::max(err, std::abs(rep.values[i][j].heave.wave_amplitude_ratio - ref.values[i][j].heave.wave_amplitude_ratio));
+        err = std::max(err, std::abs(rep.values[i][j].heave.wave_amplitude_ratio -
+                                     ref.values[i][j].heave.wave_amplitude_ratio));
       }
       if (mx > 0.0) CHECK(err / mx < 1e-3);
     }
@@ -159,7 +161,8 @@ TEST_CASE("ch04 reads ch.3's table: omega0 and the wave part agree with direct s
   REQUIRE(vi.table.size() == vd.table.size());
   double bmax = 0.0;
   for (const auto& p : vd.table) bmax = std::max(bmax, std::abs(p.b.wave));
-  for (std::size_t k = 0; k < vi.table.size(); ++k) CHECK(std::abs(vi.table[k].b.wave - vd.table[k].b.wave) < 1e-3 * bmax);
+  for (std::size_t k = 0; k < vi.table.size(); ++k)
+    CHECK(std::abs(vi.table[k].b.wave - vd.table[k].b.wave) < 1e-3 * bmax);
   // ROLL_DAMPING NONE: no table is read (none given), no omega0, no roll table; the surge terms stay.
   o.method = ch04::RollDampingMethod::none;
   CHECK(ch04::frequency_range(c.ship, o).empty());

@@ -113,8 +113,7 @@ TEST_CASE("ch04: Kato friction, hand case and Ikeda's closed form") {
   // Kato's radius for a semicircle of radius R about its waterline point: (0.887 + 0.145 pi/4) pi R/pi
   // = 1.0009 R (C_B = pi/4, S/L = pi R); lowering G by delta reduces it by 2 delta/pi.
   CHECK(ch04::friction_radius(pi / 4.0, pi * 3.0, 1.0, 0.0) == doctest::Approx(3.0 * 1.00089).epsilon(1e-4));
-  CHECK(ch04::friction_radius(pi / 4.0, pi * 3.0, 1.0, 0.5) ==
-        doctest::Approx(3.0 * 1.00089 - 1.0 / pi).epsilon(1e-4));
+  CHECK(ch04::friction_radius(pi / 4.0, pi * 3.0, 1.0, 0.5) == doctest::Approx(3.0 * 1.00089 - 1.0 / pi).epsilon(1e-4));
   // speed factor 1 + 4.1 V/(omega L): V = 5, omega = 0.5, L = 100 -> 1.41
   CHECK(ch04::friction_speed_factor(5.0, 0.5, 100.0) == doctest::Approx(1.41));
 }
@@ -215,9 +214,9 @@ TEST_CASE("ch04: bilge keel normal force and hull pressure, hand case") {
   CHECK(p.hull == doctest::Approx(355431.0).epsilon(1e-5));
   // f^2 (chosen) rather than f: at sigma = 1 (f = 1.3) the normal force term at large KC goes with
   // f^2 C_D; the ratio of two sections differing only in f is f^2 in the drag-dominated limit
-  const ch04::BilgeKeelSection s1{8.0, 1.25, 0.5, 1.6};   // f = 1 + 0.3 e^-80 = 1
-  const ch04::BilgeKeelSection s2{8.0, 1.25, 1.0, 1.6};   // f = 1.3
-  const double big_phi = 10.0;  // KC -> large: C_D -> 2.40, independent of f
+  const ch04::BilgeKeelSection s1{8.0, 1.25, 0.5, 1.6};  // f = 1 + 0.3 e^-80 = 1
+  const ch04::BilgeKeelSection s2{8.0, 1.25, 1.0, 1.6};  // f = 1.3
+  const double big_phi = 10.0;                           // KC -> large: C_D -> 2.40, independent of f
   const double n1 = ch04::bilge_keel_per_length(fl, s1, 1.0, 0.4, 0.5, big_phi).normal;
   const double n2 = ch04::bilge_keel_per_length(fl, s2, 1.0, 0.4, 0.5, big_phi).normal;
   const double cd1 = 22.5 * 0.4 / (pi * 1.0 * ch04::bilge_keel_radius(s1, 1.0) * big_phi) + 2.4;
@@ -325,8 +324,8 @@ TEST_CASE("ch04: the wave part follows SECTION_METHOD (close-fit sections)") {
   Diagnostics diag;
   ShipCase c = make_case(1.0, 1.1883e-6);
   ch04::Options o;
-  const ch04::RollHull cf =
-      ch04::roll_hull(c.ship, c.lewis, direct_table(c.ship, c.lewis, ch03::SectionMethod::close_fit), o, diag);
+  const ch04::RollHull cf = ch04::roll_hull(c.ship, c.lewis,
+                                            direct_table(c.ship, c.lewis, ch03::SectionMethod::close_fit), o, diag);
   const double w = 0.5;
   const ch04::RollPotential lewis = ch04::roll_potential(c.hull, w), close = ch04::roll_potential(cf, w);
   // independent strip integral of the close-fit values, about G (z_G = -OG)
@@ -334,8 +333,9 @@ TEST_CASE("ch04: the wave part follows SECTION_METHOD (close-fit sections)") {
   std::vector<double> b(cf.x.size(), 0.0);
   for (std::size_t i = 0; i < cf.x.size(); ++i) {
     if (c.lewis[i].is_degenerate()) continue;
-    const ch03::SectionHydrodynamics sh = ch03::solve_ship_section(
-        c.ship.sections[i], c.lewis[i], ch03::SectionMethod::close_fit, w, c.ship.rho, c.ship.g);
+    const ch03::SectionHydrodynamics sh = ch03::solve_ship_section(c.ship.sections[i], c.lewis[i],
+                                                                   ch03::SectionMethod::close_fit, w, c.ship.rho,
+                                                                   c.ship.g);
     b[i] = sh.roll.damping + zg * (sh.roll_sway_damping + sh.sway_roll_damping) + zg * zg * sh.sway.damping;
   }
   CHECK(close.b44 == doctest::Approx(ch02::integrate_along_length(cf.x, b)).epsilon(1e-12));
@@ -343,8 +343,9 @@ TEST_CASE("ch04: the wave part follows SECTION_METHOD (close-fit sections)") {
   CHECK(close.b44 != doctest::Approx(lewis.b44).epsilon(1e-6));
   CHECK(std::abs(close.b44 / lewis.b44 - 1.0) < 0.3);
   CHECK(std::abs(close.a44 / lewis.a44 - 1.0) < 0.3);
-  MESSAGE("Series 60 (bilge keels) at 0.5 rad/s: B44 wave Lewis " << lewis.b44 << ", close-fit " << close.b44
-          << " N m s/rad; A44 Lewis " << lewis.a44 << ", close-fit " << close.a44 << " kg m2");
+  MESSAGE("Series 60 (bilge keels) at 0.5 rad/s: B44 wave Lewis "
+          << lewis.b44 << ", close-fit " << close.b44 << " N m s/rad; A44 Lewis " << lewis.a44 << ", close-fit "
+          << close.a44 << " kg m2");
 }
 
 TEST_CASE("ch04: B44_hat is invariant under Froude scaling") {
@@ -364,7 +365,8 @@ TEST_CASE("ch04: B44_hat is invariant under Froude scaling") {
   for (double v : {0.0, 5.0}) {
     for (double amp : {2.0, 10.0}) {
       const auto F = ch04::ikeda_roll_damping(full.hull, v, w0, deg_to_rad(amp));
-      const auto M = ch04::ikeda_roll_damping(model.hull, v * std::sqrt(lambda), w0 / std::sqrt(lambda), deg_to_rad(amp));
+      const auto M = ch04::ikeda_roll_damping(model.hull, v * std::sqrt(lambda), w0 / std::sqrt(lambda),
+                                              deg_to_rad(amp));
       const auto N = ch04::ikeda_roll_damping(model_nu.hull, v * std::sqrt(lambda), w0 / std::sqrt(lambda),
                                               deg_to_rad(amp));
       CAPTURE(v);
@@ -398,8 +400,8 @@ TEST_CASE("ch04: magnitude against the simplified Ikeda regression value") {
   const ShipCase c = make_case(1.0, 1.1883e-6);
   const double omega = 0.6 / std::sqrt(c.hull.breadth / (2.0 * c.ship.g));
   const auto b = ch04::ikeda_roll_damping(c.hull, 0.0, omega, deg_to_rad(10.0));
-  const double hat =
-      b.total / (c.ship.rho * c.hull.volume * c.hull.breadth * c.hull.breadth) * std::sqrt(c.hull.breadth / (2.0 * c.ship.g));
+  const double hat = b.total / (c.ship.rho * c.hull.volume * c.hull.breadth * c.hull.breadth) *
+                     std::sqrt(c.hull.breadth / (2.0 * c.ship.g));
   CAPTURE(hat);
   CHECK(hat > ref / 4.0);
   CHECK(hat < ref * 4.0);
@@ -426,8 +428,8 @@ TEST_CASE("ch04: decay route recovers b1 and b2 of a synthetic free-rolling test
   // extremes found by parabolic interpolation of phi at the sign changes of phi'; extinction pairs
   // (manual/theory/ch04_viscous_damping.md §4.2.2), a least-squares line, then b1, b2. The linearisation error is O(kappa^2).
   const double I = 9.7e8, c = 1.95e8, w0 = std::sqrt(c / I);
-  const double b1 = 2.0 * 0.01 * I * w0;                   // kappa1 = 0.01
-  const double b2 = 3.0 * pi / 8.0 * 2.0 * 0.08 * I;       // kappa2 = 0.08 /rad
+  const double b1 = 2.0 * 0.01 * I * w0;              // kappa1 = 0.01
+  const double b2 = 3.0 * pi / 8.0 * 2.0 * 0.08 * I;  // kappa2 = 0.08 /rad
   auto rhs = [&](double p, double v) { return -(b1 * v + b2 * v * std::abs(v) + c * p) / I; };
   double p = deg_to_rad(20.0), v = 0.0;
   const double dt = 2.0 * pi / w0 / 2000.0;
@@ -480,7 +482,8 @@ TEST_CASE("ch04: surge linearisation of a quadratic resistance curve") {
   const double h = 1e-4;
   const double s = ch04::ittc57_resistance_and_slope(fl, 4000.0, 130.0, 0.2, 6.0).second;
   const double fd = (ch04::ittc57_resistance_and_slope(fl, 4000.0, 130.0, 0.2, 6.0 + h).first -
-                     ch04::ittc57_resistance_and_slope(fl, 4000.0, 130.0, 0.2, 6.0 - h).first) / (2.0 * h);
+                     ch04::ittc57_resistance_and_slope(fl, 4000.0, 130.0, 0.2, 6.0 - h).first) /
+                    (2.0 * h);
   CHECK(s == doctest::Approx(fd).epsilon(1e-7));
   // slightly less than 2 R/V (C_F falls with Re)
   const double r6 = ch04::ittc57_resistance_and_slope(fl, 4000.0, 130.0, 0.2, 6.0).first;

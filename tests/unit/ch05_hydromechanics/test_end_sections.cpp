@@ -28,7 +28,8 @@ int end_term_warnings(const std::string& deck, bool end_terms) {
   (void)ch05::ship_coefficients(c.ship, c.lewis, test::table_for(c), c.conditions, o, diag);
   const std::string text = diag.render(1000);
   int n = 0;
-  for (std::size_t at = text.find("as a dry transom"); at != std::string::npos; at = text.find("as a dry transom", at + 1))
+  for (std::size_t at = text.find("as a dry transom"); at != std::string::npos;
+       at = text.find("as a dry transom", at + 1))
     ++n;
   return n;
 }

@@ -12,8 +12,8 @@
 using namespace seastrip;
 
 namespace {
-const int i1 = idx(Dof::surge), i2 = idx(Dof::sway), i3 = idx(Dof::heave), i4 = idx(Dof::roll),
-          i5 = idx(Dof::pitch), i6 = idx(Dof::yaw);
+const int i1 = idx(Dof::surge), i2 = idx(Dof::sway), i3 = idx(Dof::heave), i4 = idx(Dof::roll), i5 = idx(Dof::pitch),
+          i6 = idx(Dof::yaw);
 
 /// Natural scale of a_kj: rho nabla times L^(number of rotational indices) (Capytaine-style).
 double scale(const ch02::Ship& s, int k, int j) {
@@ -22,14 +22,17 @@ double scale(const ch02::Ship& s, int k, int j) {
 }
 
 test::Case wigley_case(const char* speeds) {
-  return test::make_case(test::wigley_deck(
-      3.0, 0.3, 0.1875, fmt::format("KG 0.17\nGYRADII 0.105 0.75 0.75\nSPEEDS FROUDE {}\nHEADINGS 180 90\n"
-                                    "LAMBDA_L 0.5 1 2\n", speeds)));
+  return test::make_case(
+      test::wigley_deck(3.0, 0.3, 0.1875,
+                        fmt::format("KG 0.17\nGYRADII 0.105 0.75 0.75\nSPEEDS FROUDE {}\nHEADINGS 180 90\n"
+                                    "LAMBDA_L 0.5 1 2\n",
+                                    speeds)));
 }
 }  // namespace
 
 TEST_CASE("ch05: zero-speed added mass and damping matrices are symmetric") {
-  for (const auto& c : {wigley_case("0"), test::make_case(test::box_deck(100, 20, 5, 21, "KG 5\nOMEGA 0.4 0.8 1.2\n"))}) {
+  for (const auto& c :
+       {wigley_case("0"), test::make_case(test::box_deck(100, 20, 5, 21, "KG 5\nOMEGA 0.4 0.8 1.2\n"))}) {
     Diagnostics diag;
     const auto co = ch05::ship_coefficients(c.ship, c.lewis, test::table_for(c), c.conditions, {}, diag);
     for (const auto& e : co.values[0])
@@ -191,7 +194,8 @@ TEST_CASE("ch05: surge distribution of a hull with zero end areas is unchanged (
   REQUIRE(a.back() == 0.0);
   const auto slope = ch03::station_derivative(x, a);
   double norm = 0.0;
-  for (std::size_t i = 1; i < x.size(); ++i) norm += 0.5 * (std::abs(slope[i]) + std::abs(slope[i - 1])) * (x[i] - x[i - 1]);
+  for (std::size_t i = 1; i < x.size(); ++i)
+    norm += 0.5 * (std::abs(slope[i]) + std::abs(slope[i - 1])) * (x[i] - x[i - 1]);
   const auto w = ch03::surge_distribution(x, a);
   for (std::size_t i = 0; i < x.size(); ++i) CHECK(w[i] == doctest::Approx(std::abs(slope[i]) / norm).epsilon(1e-14));
 }

@@ -37,7 +37,8 @@ TEST_CASE("ch06: long waves at zero speed give the hydrostatic heave force rho g
 }
 
 TEST_CASE("ch06: head seas give exactly no lateral loads, beam seas no pitch on a symmetric hull") {
-  const auto r = run(test::wigley_deck(3, 0.3, 0.1875, "KG 0.17\nSPEEDS FROUDE 0 0.3\nHEADINGS 180 0 90\nLAMBDA_L 0.5 1 2\n"));
+  const auto r = run(
+      test::wigley_deck(3, 0.3, 0.1875, "KG 0.17\nSPEEDS FROUDE 0 0.3\nHEADINGS 180 0 90\nLAMBDA_L 0.5 1 2\n"));
   const double zs = r.c.ship.rho * r.c.ship.g * r.c.ship.hydrostatics.waterplane_area;
   for (std::size_t s = 0; s < 2; ++s)
     for (std::size_t w = 0; w < 3; ++w) {
@@ -62,7 +63,8 @@ TEST_CASE("ch06: mirrored headings mu and 180 - mu give the same heave force at 
     for (std::size_t h = 0; h < 4; h += 2) {
       const auto& a = r.wl.at(0, h, w);
       const auto& b = r.wl.at(0, h + 1, w);
-      for (Dof d : {Dof::heave, Dof::roll, Dof::sway}) CHECK(std::abs(a(idx(d))) == doctest::Approx(std::abs(b(idx(d)))).epsilon(1e-9));
+      for (Dof d : {Dof::heave, Dof::roll, Dof::sway})
+        CHECK(std::abs(a(idx(d))) == doctest::Approx(std::abs(b(idx(d)))).epsilon(1e-9));
       CHECK(std::abs(a(idx(Dof::surge))) == doctest::Approx(std::abs(b(idx(Dof::surge)))).epsilon(1e-9));
     }
 }
@@ -76,8 +78,9 @@ TEST_CASE("ch06: contour and area forms of the heave Froude-Krylov force agree")
   for (double k : {0.01, 0.1, 0.5, 1.0}) {
     for (double mu : {pi, 2.0, pi / 2}) {
       const auto e = ch06::section_excitation(f, k, std::sqrt(9.81 * k), mu, INFINITY, 1025.0, 9.81, {});
-      const std::complex<double> rhs = 1025.0 * 9.81 * 2.0 * 5.0 * (std::sin(k * 5.0 * std::sin(mu)) /
-                                       (k * 5.0 * std::sin(mu))) + 1025.0 * A * e.acc_z;
+      const std::complex<double> rhs = 1025.0 * 9.81 * 2.0 * 5.0 *
+                                           (std::sin(k * 5.0 * std::sin(mu)) / (k * 5.0 * std::sin(mu))) +
+                                       1025.0 * A * e.acc_z;
       CHECK(std::abs(e.z_fk - rhs) <= 1e-9 * 1025.0 * 9.81 * 10.0);
     }
   }

@@ -34,8 +34,7 @@ std::string barge(const std::string& extra) {
   std::string line, out;
   while (std::getline(in, line)) {
     bool drop = false;
-    for (const char* k : {"SPEEDS", "HEADINGS", "OMEGA", "OUTPUT", "POINT"})
-      drop = drop || line.rfind(k, 0) == 0;
+    for (const char* k : {"SPEEDS", "HEADINGS", "OMEGA", "OUTPUT", "POINT"}) drop = drop || line.rfind(k, 0) == 0;
     if (!drop) out += line + "\n";
   }
   return out + extra;
@@ -100,8 +99,9 @@ TEST_CASE("ch07: COURSE_KEEPING: yaw at omega_e -> 0 is the static balance N_w /
     const double m = r->ship.loading.mass_matrix(i2, i2);
     const std::complex<double> F2 = r->wave_loads.force[r->wave_loads.flat(0, 0, w0)](i2);
     const std::complex<double> p = r->rao.at(0, 0, w0)(i6);
-    const double bound = (std::abs(F2) + wf * std::abs(c.B(i2, i6)) * std::abs(p) + wf * wf * std::abs(c.A(i2, i6)) *
-                          std::abs(p)) / (wf * wf * (m + c.A(i2, i2)) - wf * std::abs(c.B(i2, i2)));
+    const double bound = (std::abs(F2) + wf * std::abs(c.B(i2, i6)) * std::abs(p) +
+                          wf * wf * std::abs(c.A(i2, i6)) * std::abs(p)) /
+                         (wf * wf * (m + c.A(i2, i2)) - wf * std::abs(c.B(i2, i2)));
     CHECK(std::abs(r->rao.at(0, 0, w0)(i2)) <= bound * (1.0 + 1e-6));
     CHECK(std::isfinite(std::abs(r->rao.at(0, 0, w0)(i2))));
   }
@@ -153,12 +153,14 @@ TEST_CASE("ch07: case_equations assembles the one system ch.7, ch.11's re-solve 
       for (int j = 0; j < 6; ++j)
         Ks(i) += std::complex<double>(-wq * wq * (r.coefficients.mass(i, j) + eq.coefficients.A(i, j)) +
                                           eq.coefficients.C(i, j),
-                                      wq * eq.coefficients.B(i, j)) * s(j);
+                                      wq * eq.coefficients.B(i, j)) *
+                 s(j);
     CHECK((Ks - F).cwiseAbs().maxCoeff() <= 1e-9 * F.cwiseAbs().maxCoeff());
     // ch.7's motions are this solve at the amplitude they were linearised at (exactly: one code path)
     const double used = r.rao.roll_amplitude[r.rao.flat(0, 0, w)];
-    const ch07::Vector6cd m =
-        ch07::solve_case(r.ship, r.coefficients, ch07::case_equations(r.ship, r.coefficients, o, 0, 0, w, we, used), F, {"test"});
+    const ch07::Vector6cd m = ch07::solve_case(r.ship, r.coefficients,
+                                               ch07::case_equations(r.ship, r.coefficients, o, 0, 0, w, we, used), F,
+                                               {"test"});
     CHECK((m - r.rao.at(0, 0, w)).cwiseAbs().maxCoeff() == 0.0);
   }
   // ch.8 applies the same system: with the rudder couple in the lateral bending the loads still
@@ -176,7 +178,10 @@ TEST_CASE("ch07: the low-encounter band is marked in the report and rao.csv (gua
   CHECK(rep_kept.find("NOT PHYSICAL: SURGE SWAY\n") != std::string::npos);
   CHECK(rep_kept.find("NOT PHYSICAL: SURGE SWAY YAW") == std::string::npos);
   const std::string csv = report::rao_csv(free);
-  CHECK(csv.rfind("speed_ms,froude,heading_deg,omega,omega_e,wave_length,dof,amplitude,amplitude_unit,phase_deg,amplitude_deg,physical\n", 0) == 0);
+  CHECK(
+      csv.rfind(
+          "speed_ms,froude,heading_deg,omega,omega_e,wave_length,dof,amplitude,amplitude_unit,phase_deg,amplitude_deg,physical\n",
+          0) == 0);
   // Rows at omega = 0.7215: sway and yaw flagged 0, heave 1; at omega = 0.2 all 1.
   std::istringstream in(csv);
   std::string line;
@@ -193,8 +198,9 @@ TEST_CASE("ch07: the low-encounter band is marked in the report and rao.csv (gua
   CHECK(flagged == 3);
 }
 
-TEST_CASE("ch11: a following-sea case states the wave energy left out, = the spectrum over the band "
-          "(guards issue 26 item 2)") {
+TEST_CASE(
+    "ch11: a following-sea case states the wave energy left out, = the spectrum over the band "
+    "(guards issue 26 item 2)") {
   // Bretschneider H1/3 = 3.35 m, Tp = 9 s: S = (B H^2/4) w^-5 exp(-B/w^4), B = 1.25 (2 pi/Tp)^4, whose
   // integral is known in closed form: int_a^b S dw / m0 = exp(-B/b^4) - exp(-B/a^4) (m0 = H^2/16).
   const std::string grid = "SPEEDS MS 15.7\nHEADINGS 30\nOMEGA_RANGE 0.2 2.0 0.02\n";
@@ -208,7 +214,8 @@ TEST_CASE("ch11: a following-sea case states the wave energy left out, = the spe
   // a w^2 - w + L = 0 above 1/(2a) to the root of a w^2 - w - L = 0 (the one below 1/(2a) is
   // L (1 + O(a L)) = 0.105 rad/s, under the grid's 0.2 rad/s).
   const double L = r.rao.band_limit, a = 15.7 * std::cos(deg_to_rad(30.0)) / 9.81;
-  const double wb = (1.0 + std::sqrt(1.0 - 4.0 * a * L)) / (2.0 * a), wc = (1.0 + std::sqrt(1.0 + 4.0 * a * L)) / (2.0 * a);
+  const double wb = (1.0 + std::sqrt(1.0 - 4.0 * a * L)) / (2.0 * a),
+               wc = (1.0 + std::sqrt(1.0 + 4.0 * a * L)) / (2.0 * a);
   const double B = 1.25 * std::pow(2.0 * pi / 9.0, 4.0);
   const double exact = std::exp(-B / std::pow(wc, 4.0)) - std::exp(-B / std::pow(wb, 4.0));
   // The statistics leave out whole fine-grid nodes (2001 points on 0.2-2.0 rad/s, dw = 9e-4): the

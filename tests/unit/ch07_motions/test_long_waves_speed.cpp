@@ -78,7 +78,8 @@ TEST_CASE("ch07: long head and bow-quartering waves at speed: heave -> 1, pitch 
   }
 }
 
-TEST_CASE("ch07: long beam waves on the Series 60 at 0 and 10 kn: roll/(k zeta_a) (1 - (omega/omega0)^2) -> 1 and heave -> 1") {
+TEST_CASE(
+    "ch07: long beam waves on the Series 60 at 0 and 10 kn: roll/(k zeta_a) (1 - (omega/omega0)^2) -> 1 and heave -> 1") {
   // guards issue 16 item 7 (and item 4 at 10 kn): the Froude-Krylov roll moment must come from the geometry of the
   // restoring c44 = rho g nabla GM_T (the offsets), not from the (clipped) Lewis contours, or the
   // static balance of long waves is broken (was 1.024 at GM 2.3 m, 1.09 at GM 0.3 m).

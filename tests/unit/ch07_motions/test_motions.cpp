@@ -62,8 +62,9 @@ TEST_CASE("ch07: head and following seas give no lateral motions of a symmetric 
 }
 
 TEST_CASE("ch07: fore-aft symmetric hull at zero speed: |X(mu)| = |X(180 - mu)| for heave and roll") {
-  const auto r = run(test::wigley_deck(3, 0.6, 0.1875, "KG 0.1\nGYRADII 0.21 0.75 0.75\nHEADINGS 30 150 60 120\n"
-                                                       "LAMBDA_L 0.5 0.8 1 1.5 3\n"));
+  const auto r = run(test::wigley_deck(3, 0.6, 0.1875,
+                                       "KG 0.1\nGYRADII 0.21 0.75 0.75\nHEADINGS 30 150 60 120\n"
+                                       "LAMBDA_L 0.5 0.8 1 1.5 3\n"));
   for (std::size_t w = 0; w < 5; ++w)
     for (std::size_t h = 0; h < 4; h += 2)
       for (Dof d : {Dof::heave, Dof::roll, Dof::sway}) {
@@ -95,14 +96,14 @@ TEST_CASE("ch07: every solved motion satisfies its equations of motion") {
         REQUIRE(x.allFinite());
         Eigen::Matrix<std::complex<double>, 6, 6> K;
         for (int i = 0; i < 6; ++i)
-          for (int j = 0; j < 6; ++j)
-            K(i, j) = {-om * om * (r.co.mass(i, j) + c.A(i, j)) + c.C(i, j), om * c.B(i, j)};
+          for (int j = 0; j < 6; ++j) K(i, j) = {-om * om * (r.co.mass(i, j) + c.A(i, j)) + c.C(i, j), om * c.B(i, j)};
         Eigen::Matrix<double, 6, 1> d;
         for (int i = 0; i < 6; ++i) d(i) = std::abs(K(i, i)) > 0.0 ? 1.0 / std::sqrt(std::abs(K(i, i))) : 1.0;
         const Eigen::Matrix<std::complex<double>, 6, 6> Ks = d.asDiagonal() * K * d.asDiagonal();
         const ch07::Vector6cd y = d.cwiseInverse().asDiagonal() * x, Fs = d.asDiagonal() * F;
         const double res = (Ks * y - Fs).cwiseAbs().maxCoeff();
-        const double scale = Ks.cwiseAbs().rowwise().sum().maxCoeff() * y.cwiseAbs().maxCoeff() + Fs.cwiseAbs().maxCoeff();
+        const double scale = Ks.cwiseAbs().rowwise().sum().maxCoeff() * y.cwiseAbs().maxCoeff() +
+                             Fs.cwiseAbs().maxCoeff();
         if (scale > 0.0) worst = std::max(worst, res / scale);
       }
   MESSAGE("largest normwise backward error: " << worst);
@@ -128,7 +129,8 @@ TEST_CASE("ch07: a singular system throws CalcError naming the chapter") {
                   CalcError);
   // restrained modes are removed: only heave free with c33 > 0 at omega_e = 0 is regular
   zero.C(2, 2) = 1.0;
-  const auto s = ch07::solve_motion(ch05::Matrix6d::Zero(), zero, 0.0, f, {false, false, true, false, false, false}, where);
+  const auto s = ch07::solve_motion(ch05::Matrix6d::Zero(), zero, 0.0, f, {false, false, true, false, false, false},
+                                    where);
   CHECK(s(2).real() == doctest::Approx(1.0));
   CHECK(std::abs(s(0)) == 0.0);
 }

@@ -78,9 +78,10 @@ TEST_CASE("ch08: the loads vanish just forward of the bow for every deck in deck
 TEST_CASE("ch08: a uniform box barge with uniform weight has no still-water loads") {
   // Buoyancy rho g A and weight g m' are equal at every x: D = M = 0 to round-off (1e-12 of scale).
   const double mass_t = 1.025 * 100 * 20 * 5;
-  const auto r = run_text(barge(100, 20, 5, 21, fmt::format("KG 4\nGYRADII 7 28.8675 28.8675\nHEADINGS 180\n"
-                                                            "OMEGA 0.5\nMASS_DISTRIBUTION 0 100 {} 50 4 7\n",
-                                                            mass_t)));
+  const auto r = run_text(barge(100, 20, 5, 21,
+                                fmt::format("KG 4\nGYRADII 7 28.8675 28.8675\nHEADINGS 180\n"
+                                            "OMEGA 0.5\nMASS_DISTRIBUTION 0 100 {} 50 4 7\n",
+                                            mass_t)));
   const auto& L = r.structural_loads;
   CHECK(max_abs(L.still_water.shear) < 1e-12 * L.force_scale);
   CHECK(max_abs(L.still_water.bending) < 1e-12 * L.moment_scale);
@@ -93,10 +94,11 @@ TEST_CASE("ch08: still water hand calculation: weight at the ends hogs the barge
   // M(50) = rho g A [int_0^50 (50 - x) dx - 5 int_0^10 (50 - x) dx] = rho g A (1250 - 2250)
   //       = -1000 rho g A (hogging, theory note check 5); D(50) = 0 by symmetry.
   const double half_t = 0.5 * 1.025 * 100 * 20 * 5;
-  const auto r = run_text(barge(100, 20, 5, 21, fmt::format("KG 4\nGYRADII 7 45 45\nHEADINGS 180\nOMEGA 0.5\n"
-                                                            "MASS_DISTRIBUTION 0 10 {0} 5 4 7\n"
-                                                            "MASS_DISTRIBUTION 90 100 {0} 95 4 7\n",
-                                                            half_t)));
+  const auto r = run_text(barge(100, 20, 5, 21,
+                                fmt::format("KG 4\nGYRADII 7 45 45\nHEADINGS 180\nOMEGA 0.5\n"
+                                            "MASS_DISTRIBUTION 0 10 {0} 5 4 7\n"
+                                            "MASS_DISTRIBUTION 90 100 {0} 95 4 7\n",
+                                            half_t)));
   const auto& sw = r.structural_loads.still_water;
   const double rgA = 1025.0 * 9.81 * 100.0;
   REQUIRE(sw.x[10] == doctest::Approx(50.0));
@@ -116,8 +118,10 @@ TEST_CASE("ch08: still water with LCG != LCB closes at both ends (guards issue 1
   // (LCG 50.3) and 213 MN m (LCG 51.0) at the FP, i.e. 6e-3 and 2e-2 of rho g nabla L.
   for (const double lcg : {50.3, 51.0}) {
     CAPTURE(lcg);
-    const auto r = run_text(barge(100, 20, 5, 21, fmt::format("KG 4\nLCG {}\nGYRADII 7 25 25\nHEADINGS 180\n"
-                                                              "OMEGA 0.5\nOUTPUT loads\n", lcg)));
+    const auto r = run_text(barge(100, 20, 5, 21,
+                                  fmt::format("KG 4\nLCG {}\nGYRADII 7 25 25\nHEADINGS 180\n"
+                                              "OMEGA 0.5\nOUTPUT loads\n",
+                                              lcg)));
     const auto& sw = r.structural_loads.still_water;
     const double rgV = 1025.0 * 9.81 * 100 * 20 * 5, rgVL = rgV * 100.0;
     REQUIRE(sw.shear.size() == 21);
@@ -138,8 +142,9 @@ TEST_CASE("ch08: still water with LCG != LCB closes at both ends (guards issue 1
 TEST_CASE("ch08: head seas give no lateral loads and no torsion") {
   // Port-starboard symmetry: the antisymmetric motions and wave loads vanish (sin(k y sin 180 deg)
   // is 1e-16 k y), so the lateral loads are round-off: 1e-12 of rho g nabla (L).
-  const auto r = run_text(barge(100, 20, 5, 21, "KG 6\nGYRADII 7 25 25\nSPEEDS MS 0 5\nHEADINGS 180\n"
-                                                "OMEGA 0.3 0.5 0.7 0.9\nOUTPUT loads\n"));
+  const auto r = run_text(barge(100, 20, 5, 21,
+                                "KG 6\nGYRADII 7 25 25\nSPEEDS MS 0 5\nHEADINGS 180\n"
+                                "OMEGA 0.3 0.5 0.7 0.9\nOUTPUT loads\n"));
   const auto& L = r.structural_loads;
   double vert = 0.0;
   for (const auto& v : L.values) {
@@ -165,10 +170,11 @@ TEST_CASE("ch08: long head waves: midship bending of a uniform barge -> -F0 k^2 
   // the quadratic. Tolerance 0.3 %.
   const double L = 100, B = 20, T = 5;
   const double mass_t = 1.025 * L * B * T;
-  const auto r = run_text(barge(L, B, T, 41, fmt::format("KG 2.5\nGYRADII 7 28.8675 28.8675\nHEADINGS 180\n"
-                                                         "LAMBDA_L 40\nCUTS 50\n"
-                                                         "MASS_DISTRIBUTION 0 100 {} 50 2.5 7\n",
-                                                         mass_t)));
+  const auto r = run_text(barge(L, B, T, 41,
+                                fmt::format("KG 2.5\nGYRADII 7 28.8675 28.8675\nHEADINGS 180\n"
+                                            "LAMBDA_L 40\nCUTS 50\n"
+                                            "MASS_DISTRIBUTION 0 100 {} 50 2.5 7\n",
+                                            mass_t)));
   const auto& Ld = r.structural_loads;
   REQUIRE(Ld.n_cuts() == 1);
   const double k = r.rao.wave_numbers[0];
@@ -189,9 +195,8 @@ TEST_CASE("ch08: an inconsistent MASS_DISTRIBUTION is an error, a small differen
   const double mass_t = 1.025 * 100 * 20 * 5;
   Diagnostics diag;
   const std::string base = barge(100, 20, 5, 21, "KG 4\nGYRADII 7 25 25\nHEADINGS 180\nOMEGA 0.5\n");
-  const deck::Deck bad = deck::read_deck_from_text("t.dat", base + fmt::format("MASS_DISTRIBUTION 0 100 {} 50 4 7\n",
-                                                                                0.9 * mass_t),
-                                                   diag);
+  const deck::Deck bad =
+      deck::read_deck_from_text("t.dat", base + fmt::format("MASS_DISTRIBUTION 0 100 {} 50 4 7\n", 0.9 * mass_t), diag);
   REQUIRE(diag.n_errors() == 0);
   CHECK_THROWS_AS(run_case(bad, diag), CalcError);
   CHECK(diag.n_errors() == 1);
@@ -210,8 +215,9 @@ TEST_CASE("ch08: a case selection returns its own cases only, equal to those of 
   // result used to hold every speed x heading x frequency x cut, zero-filled outside the selection,
   // so that ch.11's time grew with headings^2. Now it holds one speed and the selected headings, in
   // the selection's order; the values are the same arithmetic as the whole run's: exactly equal.
-  const Results r = run_text(barge(100.0, 20.0, 5.0, 11, "KG 6\nGYRADII 7 25 25\nOUTPUT loads\nCUTS 30 50\n"
-                                                        "SPEEDS MS 0 4\nHEADINGS 180 135 90 45 0\nOMEGA 0.4 0.6 0.8\n"));
+  const Results r = run_text(barge(100.0, 20.0, 5.0, 11,
+                                   "KG 6\nGYRADII 7 25 25\nOUTPUT loads\nCUTS 30 50\n"
+                                   "SPEEDS MS 0 4\nHEADINGS 180 135 90 45 0\nOMEGA 0.4 0.6 0.8\n"));
   ch08::Options o;
   o.viscous = &r.viscous;
   o.cuts = {30.0, 50.0};
@@ -220,8 +226,8 @@ TEST_CASE("ch08: a case selection returns its own cases only, equal to those of 
   sel.headings = {3, 0};
   o.only = &sel;
   Diagnostics quiet;
-  const ch08::StructuralLoads part =
-      ch08::structural_loads(r.ship, r.conditions, r.lewis, r.coefficients, r.rao, o, quiet);
+  const ch08::StructuralLoads part = ch08::structural_loads(r.ship, r.conditions, r.lewis, r.coefficients, r.rao, o,
+                                                            quiet);
   const ch08::StructuralLoads& all = r.structural_loads;
   REQUIRE(part.n_speeds() == 1);
   REQUIRE(part.n_headings() == 2);

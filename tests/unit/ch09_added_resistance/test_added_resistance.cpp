@@ -35,8 +35,8 @@ Run run(const std::string& deck, const ch09::Options& options = {}) {
   return r;
 }
 // Wigley III (Journee 1992) as decks/wigley3: L = 3 m, B = 0.3 m, T = 0.1875 m, free in heave and pitch.
-const std::string wigley3 =
-    test::wigley_deck(3.0, 0.3, 0.1875, "KG 0.170\nGYRADII 0.105 0.75 0.75\nFREE_MODES heave pitch\n");
+const std::string wigley3 = test::wigley_deck(3.0, 0.3, 0.1875,
+                                              "KG 0.170\nGYRADII 0.105 0.75 0.75\nFREE_MODES heave pitch\n");
 const std::string wigley3_grid = "LAMBDA_L 0.417 0.5 0.55 0.64 0.75 0.857 1.0 1.25 1.5 1.75 2.0 2.5 3.0\n";
 
 /// Rectangular sections of draught T and breadth B (1 - x/L): a transom stern and a wedge bow.
@@ -126,8 +126,9 @@ TEST_CASE("ch09: a symmetric hull at zero speed in beam seas gives no longitudin
   // Wigley hull (fore-aft symmetric, G at midship), all modes free, V = 0, mu = 90: cos mu = 6e-17 makes the
   // radiated energy method vanish; the waterline term integrates s_a^2(x) (even in x) against dy_w/dx (odd)
   // and the pitch term has theta = 0 by symmetry. Round-off: 1e-9 of rho g B^2/L (peak values are O(10)).
-  const auto r = run(test::wigley_deck(3, 0.6, 0.1875, "KG 0.1\nGYRADII 0.21 0.75 0.75\nHEADINGS 90\n"
-                                                       "LAMBDA_L 0.5 0.75 1 1.5 2 3\n"));
+  const auto r = run(test::wigley_deck(3, 0.6, 0.1875,
+                                       "KG 0.1\nGYRADII 0.21 0.75 0.75\nHEADINGS 90\n"
+                                       "LAMBDA_L 0.5 0.75 1 1.5 2 3\n"));
   for (std::size_t w = 0; w < r.ar.n_frequencies(); ++w)
     for (Method m : ch09::all_methods) {
       INFO("omega ", r.ar.omegas[w], " method ", ch09::name(m));
@@ -143,8 +144,9 @@ TEST_CASE("ch09: hand check of Boese's waterline term on a restrained wedge with
   // with a dry transom (V > 0). At V = 0 the transom face is wetted and closes the waterline: its term
   // +(rho g/2)[s_a^2 y_w]_A^F = -(rho g/2)(B/2) cancels it (a body in an undisturbed wave has no mean force).
   // Motions are zero, so the pitch term is zero. Round-off: 1e-9 relative.
-  const auto r = run(wedge_deck(100, 20, 5, 21, "KG 4\nGYRADII 7 25 25\nFREE_MODES surge\nSPEEDS FROUDE 0 0.2\n"
-                                                "HEADINGS 180\nLAMBDA_L 0.5 1 2\n"));
+  const auto r = run(wedge_deck(100, 20, 5, 21,
+                                "KG 4\nGYRADII 7 25 25\nFREE_MODES surge\nSPEEDS FROUDE 0 0.2\n"
+                                "HEADINGS 180\nLAMBDA_L 0.5 1 2\n"));
   const double hand = 1025.0 * 9.81 * 20.0 / 4.0;
   for (std::size_t w = 0; w < 3; ++w) {
     CHECK(r.ar.at(1, 0, w).pressure_waterline == doctest::Approx(hand).epsilon(1e-9));
@@ -158,8 +160,9 @@ TEST_CASE("ch09: hand check of the radiated energy integral on a restrained box 
   // seas: V_z = -zeta_dot*_z has the same modulus at every section (|E(x)| = 1, equal sections) and
   // b_zz' = N33', so R_aw/zeta_a^2 = (k/(2 omega)) L N33' |zeta_ddot*_z/omega|^2 with N33' of ch05 and the
   // orbital acceleration of ch06 for one section. Equal up to round-off (1e-10).
-  const auto r = run(test::box_deck(100, 20, 5, 21, "KG 4\nGYRADII 7 25 25\nFREE_MODES surge\nHEADINGS 180\n"
-                                                    "LAMBDA_L 0.5 1 2\n"));
+  const auto r = run(test::box_deck(100, 20, 5, 21,
+                                    "KG 4\nGYRADII 7 25 25\nFREE_MODES surge\nHEADINGS 180\n"
+                                    "LAMBDA_L 0.5 1 2\n"));
   for (std::size_t w = 0; w < 3; ++w) {
     const double k = r.ar.wave_numbers[w], omega = r.ar.omegas[w];
     // the orbital acceleration on the section's own contour, as ch.6 and ch.9 (issue 16 item 7)

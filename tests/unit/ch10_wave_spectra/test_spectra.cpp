@@ -193,8 +193,7 @@ TEST_CASE("ch10: a table spectrum gets its parameters from its own moments") {
 
 TEST_CASE("ch10: invalid sea states are calculation errors with the sea state's name") {
   CHECK_THROWS_AS(ch10::wave_spectrum(make(SpectrumKind::neumann, 0.0, PeriodKind::t2, 8.0), no_grid), CalcError);
-  CHECK_THROWS_AS(ch10::wave_spectrum(make(SpectrumKind::jonswap, 3.0, PeriodKind::tp, 8.0, 0.5), no_grid),
-                  CalcError);
+  CHECK_THROWS_AS(ch10::wave_spectrum(make(SpectrumKind::jonswap, 3.0, PeriodKind::tp, 8.0, 0.5), no_grid), CalcError);
   SeaStateSpec t;
   t.kind = SpectrumKind::table;
   t.table_omegas = {0.5, 0.4};

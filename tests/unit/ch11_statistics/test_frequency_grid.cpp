@@ -58,10 +58,14 @@ Results series60_beam(double step) {
 }  // namespace
 
 TEST_CASE("ch11 grid: series60 in beam seas gives the same statistics for every deck step (issue 17)") {
-  const std::vector<std::string> responses = {"roll",          "heave",
-                                              "pitch",         "roll_velocity",
-                                              "roll_acceleration", "bow_deck.z_acceleration",
-                                              "bow_deck.relative_motion", "keel_slam.relative_motion"};
+  const std::vector<std::string> responses = {"roll",
+                                              "heave",
+                                              "pitch",
+                                              "roll_velocity",
+                                              "roll_acceleration",
+                                              "bow_deck.z_acceleration",
+                                              "bow_deck.relative_motion",
+                                              "keel_slam.relative_motion"};
   std::map<std::string, double> ref;  // response @ sea -> significant amplitude at step 0.005
   const Results fine = series60_beam(0.005);
   REQUIRE(fine.spectra.size() == 3);
@@ -122,8 +126,7 @@ TEST_CASE("ch11 grid: a single-degree-of-freedom oscillator in white noise from 
     return ch11::response_statistics(tf, 0, sea, water).moments.m0;
   };
   // The program's grid: the deck's points and the cluster around the (here known) resonance.
-  const ch11::FrequencyPlan plan =
-      ch11::frequency_plan(deck, {{Dof::roll, wn, zeta}}, 0.0, pi / 2.0, water, 0.0);
+  const ch11::FrequencyPlan plan = ch11::frequency_plan(deck, {{Dof::roll, wn, zeta}}, 0.0, pi / 2.0, water, 0.0);
   std::vector<double> base, check = plan.omegas;
   for (std::size_t i = 0; i < plan.omegas.size(); ++i)
     if (plan.in_base[i]) base.push_back(plan.omegas[i]);
@@ -146,11 +149,11 @@ TEST_CASE("ch11 grid: following seas put the omega_e = 0, band-edge and turning-
     return false;
   };
   const double g = 9.81;
-  CHECK(has(g / v));                                              // omega_e = 0
-  CHECK(has(g / (2.0 * v)));                                      // turning point, omega_e = g / (4 V)
+  CHECK(has(g / v));                                                        // omega_e = 0
+  CHECK(has(g / (2.0 * v)));                                                // turning point, omega_e = g / (4 V)
   CHECK(has((1.0 + std::sqrt(1.0 - 4.0 * v * band / g)) * g / (2.0 * v)));  // omega_e = +band, above omega*
   CHECK(has((1.0 + std::sqrt(1.0 + 4.0 * v * band / g)) * g / (2.0 * v)));  // omega_e = -band
-  for (double w : deck) CHECK(has(w));                           // the deck's points stay
+  for (double w : deck) CHECK(has(w));                                      // the deck's points stay
 }
 
 TEST_CASE("ch11 grid: the plotted response spectra integrate to the printed m0 (issue 17)") {

@@ -86,8 +86,9 @@ const ch11::StatisticsEntry* find(const Results& r, std::size_t sea, double spee
   return nullptr;
 }
 
-const std::string sea_cards = "SPECTRUM mid BRETSCHNEIDER 3.0 TP 9.0\nSPECTRUM long JONSWAP 2.0 12.0\n"
-                              "POINT bow 98 0 9\nPOINT side 50 8 6\n";
+const std::string sea_cards =
+    "SPECTRUM mid BRETSCHNEIDER 3.0 TP 9.0\nSPECTRUM long JONSWAP 2.0 12.0\n"
+    "POINT bow 98 0 9\nPOINT side 50 8 6\n";
 
 }  // namespace
 
@@ -189,11 +190,25 @@ TEST_CASE("ch11: a run gives velocities, accelerations, point responses and load
     for (double mu : {180.0, 90.0, 45.0, 0.0}) {
       CAPTURE(sea);
       CAPTURE(mu);
-      for (const char* name : {"heave", "heave_velocity", "heave_acceleration", "roll_velocity", "surge_acceleration",
-                               "bow.x", "bow.y", "bow.z", "bow.x_acceleration", "bow.y_acceleration",
-                               "bow.z_acceleration", "bow.relative_motion", "bow.relative_velocity",
-                               "side.relative_motion", "loads.x=50.0.vertical_shear", "loads.x=50.0.vertical_bending",
-                               "loads.x=50.0.lateral_shear", "loads.x=50.0.lateral_bending", "loads.x=50.0.torsion",
+      for (const char* name : {"heave",
+                               "heave_velocity",
+                               "heave_acceleration",
+                               "roll_velocity",
+                               "surge_acceleration",
+                               "bow.x",
+                               "bow.y",
+                               "bow.z",
+                               "bow.x_acceleration",
+                               "bow.y_acceleration",
+                               "bow.z_acceleration",
+                               "bow.relative_motion",
+                               "bow.relative_velocity",
+                               "side.relative_motion",
+                               "loads.x=50.0.vertical_shear",
+                               "loads.x=50.0.vertical_bending",
+                               "loads.x=50.0.lateral_shear",
+                               "loads.x=50.0.lateral_bending",
+                               "loads.x=50.0.torsion",
                                "loads.x=32.5.vertical_bending"})
         CHECK_MESSAGE(find(r, sea, v, mu, name) != nullptr, name);
       const auto* z = find(r, sea, v, mu, "heave");
@@ -233,7 +248,7 @@ TEST_CASE("ch11: the irregular-sea roll iteration converges to the significant r
   const auto& roll = r.statistics.roll;
   REQUIRE(roll.size() == 2 * 2 * 4);  // sea states x speeds x headings
   REQUIRE(r15.statistics.roll.size() == roll.size());
-  const double tol = 1e-3;            // ch07::MotionOptions::tolerance, used by the iteration
+  const double tol = 1e-3;  // ch07::MotionOptions::tolerance, used by the iteration
   bool beam_seen = false;
   for (std::size_t k = 0; k < roll.size(); ++k) {
     const auto& e = roll[k];
@@ -263,8 +278,8 @@ TEST_CASE("ch11: the irregular-sea roll iteration converges to the significant r
   o.viscous = &r.viscous;
   for (std::size_t s = 0; s < r.rao.n_speeds(); ++s)
     for (std::size_t h = 0; h < r.rao.n_headings(); ++h) {
-      const ch07::Rao one =
-          ch07::motions_at_roll_amplitude(r.ship, r.coefficients, r.wave_loads, o, s, h, r.viscous.roll_amplitude);
+      const ch07::Rao one = ch07::motions_at_roll_amplitude(r.ship, r.coefficients, r.wave_loads, o, s, h,
+                                                            r.viscous.roll_amplitude);
       REQUIRE(one.n_frequencies() == r.rao.n_frequencies());
       for (std::size_t w = 0; w < one.n_frequencies(); ++w)
         for (int j = 0; j < 6; ++j) {
@@ -297,7 +312,8 @@ TEST_CASE("ch11: loads and added resistance in irregular seas follow the iterate
   REQUIRE(it != nullptr);
   ch07::MotionOptions o;
   o.viscous = &r.viscous;
-  const ch07::Rao one = ch07::motions_at_roll_amplitude(r.ship, r.coefficients, r.wave_loads, o, v, h, it->roll_amplitude);
+  const ch07::Rao one = ch07::motions_at_roll_amplitude(r.ship, r.coefficients, r.wave_loads, o, v, h,
+                                                        it->roll_amplitude);
   ch07::Rao motions = r.rao;
   for (std::size_t w = 0; w < r.rao.n_frequencies(); ++w) {
     motions.motion[r.rao.flat(v, h, w)] = one.motion[w];
@@ -310,8 +326,8 @@ TEST_CASE("ch11: loads and added resistance in irregular seas follow the iterate
   // ch.9 for that case, and its mean in the sea state
   ch09::Options o9;
   o9.only = &sel;
-  const ch09::AddedResistance ar =
-      ch09::added_resistance(r.ship, r.lewis, r.conditions, r.coefficients, r.wave_loads, motions, o9, quiet);
+  const ch09::AddedResistance ar = ch09::added_resistance(r.ship, r.lewis, r.conditions, r.coefficients, r.wave_loads,
+                                                          motions, o9, quiet);
   const ch10::WaveSpectrum& spec = r.spectra[sea];
   for (ch09::Method m : ch09::all_methods) {
     std::vector<double> raw(ar.n_frequencies()), raw_regular(ar.n_frequencies());
@@ -336,8 +352,10 @@ TEST_CASE("ch11: loads and added resistance in irregular seas follow the iterate
   o8.viscous = &r.viscous;
   o8.cuts = {30.0};
   o8.only = &sel;
-  const ch08::StructuralLoads loads = ch08::structural_loads(r.ship, r.conditions, r.lewis, r.coefficients, motions, o8, quiet);
-  const std::vector<ch11::TransferFunction> tfs = ch11::load_transfer_functions(loads, ch07::low_encounter_limit(r.coefficients.omega_e_floor), v);
+  const ch08::StructuralLoads loads = ch08::structural_loads(r.ship, r.conditions, r.lewis, r.coefficients, motions, o8,
+                                                             quiet);
+  const std::vector<ch11::TransferFunction> tfs =
+      ch11::load_transfer_functions(loads, ch07::low_encounter_limit(r.coefficients.omega_e_floor), v);
   const ch11::TransferFunction* torsion = nullptr;
   for (const auto& tf : tfs)
     if (tf.response == "loads.x=30.0.torsion") torsion = &tf;
@@ -424,7 +442,8 @@ TEST_CASE("ch11: slamming relative velocity has the -V theta term (guards issue 
   const double p_hand = std::exp(-d * d / (2.0 * sm->stats.moments.m0) - vcr * vcr / (2.0 * sv->stats.moments.m0));
   CHECK(ev->stats.probability == doctest::Approx(p_hand).epsilon(1e-9));
   CHECK(ev->stats.per_hour ==
-        doctest::Approx(3600.0 / (2.0 * pi) * std::sqrt(sm->stats.moments.m2 / sm->stats.moments.m0) * p_hand).epsilon(1e-9));
+        doctest::Approx(3600.0 / (2.0 * pi) * std::sqrt(sm->stats.moments.m2 / sm->stats.moments.m0) * p_hand)
+            .epsilon(1e-9));
   // LOCAL: the velocity's m0 is m2 of the relative motion (same fine grid), as before session 3.
   const auto* qm = find(q, 0, V, 180.0, "keel.relative_motion");
   const auto* qv = find(q, 0, V, 180.0, "keel.relative_velocity");

@@ -31,8 +31,8 @@ ch10::WaveSpectrum bretschneider(double h, double tp) {
 }
 
 /// |H| = value everywhere, headings in degrees, omegas lo..hi in n points.
-ch11::TransferFunction constant_tf(double value, double speed, std::vector<double> headings_deg, double lo,
-                                   double hi, int n) {
+ch11::TransferFunction constant_tf(double value, double speed, std::vector<double> headings_deg, double lo, double hi,
+                                   int n) {
   ch11::TransferFunction tf;
   tf.response = "unit";
   tf.unit = "m/m";
@@ -341,7 +341,7 @@ TEST_CASE("ch11: the green-water and slamming sites of the POINTs (moved from th
   CHECK_FALSE(sites[1].swell_applies);  // aft of the entrance
   CHECK_FALSE(sites[2].green_water);
   CHECK(sites[2].level == doctest::Approx(4.0));
-  CHECK_FALSE(sites[3].green_water);    // on the still-water line: slamming, depth 0
+  CHECK_FALSE(sites[3].green_water);  // on the still-water line: slamming, depth 0
   CHECK(sites[3].level == 0.0);
   CHECK(sites[0].name == "bow_deck");
 }

@@ -59,8 +59,9 @@ TEST_CASE("diagnostics: seastrip section at high xi writes one fit warning, not 
   // a wide, shallow section (B/T = 15) at 570 frequencies: the fit is poor at the lowest five; before
   // the aggregation each gave its own line
   std::ostringstream out, err;
-  const int rc = seastrip::cli::run_section_tool(
-      {"--breadth", "30", "--draught", "2", "--area-coefficient", "0.95", "--omega", "0.05:10:0.0175"}, out, err);
+  const int rc = seastrip::cli::run_section_tool({"--breadth", "30", "--draught", "2", "--area-coefficient", "0.95",
+                                                  "--omega", "0.05:10:0.0175"},
+                                                 out, err);
   CHECK(rc == 0);
   CHECK(count_lines(out.str(), ",heave,") == 570);
   const int n_fit = count_lines(err.str(), "multipole fit poor");

@@ -20,8 +20,9 @@ namespace {
 // A small box barge that gives none of the cards with a default (OUTPUT all: every part and the
 // ch.8 loads are computed, so TORSION_AXIS and the others reach a file).
 std::string base_deck() {
-  std::string s = "LPP 40\nBREADTH 8\nDRAUGHT 2\nDEPTH 4\nKG 3\nOUTPUT all\nPOINT bow 38 0 4\nPOINT forefoot 36 0 0.5\n"
-                  "SPECTRUM sea JONSWAP 2 7\n";
+  std::string s =
+      "LPP 40\nBREADTH 8\nDRAUGHT 2\nDEPTH 4\nKG 3\nOUTPUT all\nPOINT bow 38 0 4\nPOINT forefoot 36 0 0.5\n"
+      "SPECTRUM sea JONSWAP 2 7\n";
   for (int i = 0; i <= 4; ++i) {
     s += "STATION ";
     s += std::to_string(10 * i);

@@ -79,8 +79,8 @@ TEST_CASE("hull import: a PDStrip offset file with half sections (sym = T) gives
   std::string pd = "21 T 5.0\n";  // 21 sections, symmetric half sections, reference draught 5 m
   for (int i = 0; i <= 20; ++i) {
     pd += std::to_string(5 * i - 50) + ".0   3 0\n";  // x from K at midships, 3 points, no gaps
-    pd += "0.0 10.0\n 10.0\n";                         // y values (this record spans two lines)
-    pd += "2*0.0 5.0\n";                                // z values: keel, bilge, waterline ("2*" = twice)
+    pd += "0.0 10.0\n 10.0\n";                        // y values (this record spans two lines)
+    pd += "2*0.0 5.0\n";                              // z values: keel, bilge, waterline ("2*" = twice)
   }
   const fs::path p = scratch("barge_pdstrip_half.txt");
   write(p, pd);
@@ -114,8 +114,8 @@ TEST_CASE("hull import: a PDStrip offset file with full sections (sym = F) and X
   const fs::path p = scratch("barge_pdstrip_full.txt");
   write(p, pd);
   Diagnostics diag;
-  const auto d = deck::read_deck_from_text(
-      scratch("pdf.dat").string(), barge_head() + "HULL_FILE PDSTRIP " + p.string() + " X_SHIFT 50\n", diag);
+  const auto d = deck::read_deck_from_text(scratch("pdf.dat").string(),
+                                           barge_head() + "HULL_FILE PDSTRIP " + p.string() + " X_SHIFT 50\n", diag);
   INFO(diag.render());
   REQUIRE(diag.n_errors() == 0);
   CHECK(diag.n_warnings() == 0);
@@ -171,8 +171,8 @@ TEST_CASE("hull import: the invented pairs layout and bad PDStrip files are refu
     // the layout the old reader took ("n_sections sym", then "x n" and pairs): the first record
     // "nse sym tg" reads the next line's x = 0 as tg, which PDStrip refuses too
     Diagnostics diag;
-    deck::import_hull("old.pd", "2 T\n0 3\n0 0  10 0  10 5\n100 3\n0 0  10 0  10 5\n", deck::HullFormat::pdstrip,
-                      {}, diag);
+    deck::import_hull("old.pd", "2 T\n0 3\n0 0  10 0  10 5\n100 3\n0 0  10 0  10 5\n", deck::HullFormat::pdstrip, {},
+                      diag);
     REQUIRE(diag.n_errors() == 1);
     CHECK(diag.all()[0].where.line == 2);
     CHECK(diag.all()[0].where.column == 1);
@@ -180,8 +180,8 @@ TEST_CASE("hull import: the invented pairs layout and bad PDStrip files are refu
   }
   {
     Diagnostics diag;  // a z list cut short
-    deck::import_hull("short.pd", "2 T 5\n0 3 0\n0 10 10\n0 0 5\n10 3 0\n0 10 10\n0 0\n",
-                      deck::HullFormat::pdstrip, {}, diag);
+    deck::import_hull("short.pd", "2 T 5\n0 3 0\n0 10 10\n0 0 5\n10 3 0\n0 10 10\n0 0\n", deck::HullFormat::pdstrip, {},
+                      diag);
     REQUIRE(diag.n_errors() == 1);
     CHECK(diag.all()[0].where.line == 7);
     CHECK(diag.all()[0].message.find("ends where z(3) of section 2 of 2") != std::string::npos);
@@ -216,8 +216,8 @@ TEST_CASE("hull import: the invented pairs layout and bad PDStrip files are refu
 TEST_CASE("hull import: bad hull files give errors at the hull file's line and column") {
   {
     Diagnostics diag;
-    const auto st = deck::import_hull("bad.xyz", "# x y z\n0 0 0\n0 10 5.0x\n0 10 8 9\n", deck::HullFormat::xyz,
-                                      {}, diag);
+    const auto st = deck::import_hull("bad.xyz", "# x y z\n0 0 0\n0 10 5.0x\n0 10 8 9\n", deck::HullFormat::xyz, {},
+                                      diag);
     REQUIRE(diag.n_errors() == 2);
     const auto& e0 = diag.all()[0];
     CHECK(e0.where.file == "bad.xyz");

@@ -28,8 +28,9 @@ TEST_CASE("input files: a device or a folder is refused, at once, with what it i
   } catch (const IoError& e) {
     message = e.what();
   }
-  CHECK(message == "/dev/urandom: not read as a deck: \"/dev/urandom\" is a character device, not a file; only "
-                   "regular files are read");
+  CHECK(message ==
+        "/dev/urandom: not read as a deck: \"/dev/urandom\" is a character device, not a file; only "
+        "regular files are read");
 }
 
 TEST_CASE("input files: a file beyond the documented 16 MiB limit is refused, one at the limit is read") {
@@ -43,8 +44,9 @@ TEST_CASE("input files: a file beyond the documented 16 MiB limit is refused, on
   // (built with += : GCC 12 warns falsely on operator+ of strings here)
   std::string expected = "\"";
   expected += big.string();
-  expected += "\" is larger than the limit of 16777216 bytes (16 MiB) for a deck, INCLUDE or HULL_FILE file "
-              "(16777217 bytes)";
+  expected +=
+      "\" is larger than the limit of 16777216 bytes (16 MiB) for a deck, INCLUDE or HULL_FILE file "
+      "(16777217 bytes)";
   CHECK(deck::read_input_file(big, text) == expected);
   fs::resize_file(big, deck::max_input_file_bytes);
   CHECK(deck::read_input_file(big, text).empty());

@@ -42,9 +42,10 @@ TEST_CASE("deck: a minimal deck reads without diagnostics") {
 
 TEST_CASE("deck: keywords are case-insensitive, Windows line ends and comments are accepted") {
   Diagnostics diag;
-  std::string text = "lpp 10 ! length\r\nBreadth 2\r\ndraught 1\r\nkg 0.5\r\n"
-                     "station 0 0 0 1 0 1 1\r\nstation 5 0 0 1 0 1 1\r\nstation 10 0 0 1 0 1 1\r\n"
-                     "speeds froude 0 0.2\r\nheadings 180 90\r\nlambda_l 0.5 1 2\r\n";
+  std::string text =
+      "lpp 10 ! length\r\nBreadth 2\r\ndraught 1\r\nkg 0.5\r\n"
+      "station 0 0 0 1 0 1 1\r\nstation 5 0 0 1 0 1 1\r\nstation 10 0 0 1 0 1 1\r\n"
+      "speeds froude 0 0.2\r\nheadings 180 90\r\nlambda_l 0.5 1 2\r\n";
   const auto d = parse(text, diag);
   CHECK(diag.n_errors() == 0);
   CHECK(d.speed_unit == deck::SpeedUnit::froude);

@@ -59,8 +59,8 @@ const std::string& content(const std::vector<report::OutputFile>& files, const s
 
 // ---- a small WAMIT reader -------------------------------------------------------------------
 
-using Key1 = std::tuple<long, int, int>;  // period [ms], i, j
-using Key3 = std::tuple<long, long, int>; // period [ms], beta [milli-deg], i
+using Key1 = std::tuple<long, int, int>;             // period [ms], i, j
+using Key3 = std::tuple<long, long, int>;            // period [ms], beta [milli-deg], i
 long key(double v) { return std::lround(v * 1e3); }  // 7 significant digits are written
 
 std::map<Key1, std::pair<double, double>> read_1(const std::string& text) {
@@ -428,7 +428,8 @@ TEST_CASE("plots: data and gnuplot scripts of every figure, PNG and SVG files wh
   fs::remove_all(dir);
 }
 
-TEST_CASE("plots: zero responses not drawn, colour-blind-safe colours, readable added resistance, speed in knots (issue 18 item 12)") {
+TEST_CASE(
+    "plots: zero responses not drawn, colour-blind-safe colours, readable added resistance, speed in knots (issue 18 item 12)") {
   // guards issue 18 item 12: roll in head seas was drawn as a flat zero line with its phases; the
   // following-sea added resistance ch.9 flags as unreliable set the y range; default colours
   std::string text = barge_text("SPEEDS KNOTS 0 5\n", "");
@@ -538,14 +539,15 @@ TEST_CASE("plots: the response spectra drawn are ch.11's, whose trapezoid is the
   }
 }
 
-TEST_CASE("report: relative_motions.csv prints ch.11's swell-up, the one its green-water statistics use (issue 19 item 6)") {
+TEST_CASE(
+    "report: relative_motions.csv prints ch.11's swell-up, the one its green-water statistics use (issue 19 item 6)") {
   // guards issue 19 item 6: the writer worked out the length of entrance and Tasaki's swell-up itself
   // (and the pipeline again for ch.11). A barge whose last station (x = 100 m) is half as broad: the
   // length of entrance L_E = 100 - 90 = 10 m (98 % of the largest breadth, B = 20 m, is reached at
   // x = 90 m). At the point in it the static swell-up is C_static (B/L_E) V^2/g [Tasaki 1963], by hand
   // here; the midship point gets none, and its amplitude is not multiplied by C_dynamic.
-  std::string text = barge_text("SPEEDS MS 0 2\n",
-                                "SPECTRUM north_sea JONSWAP 3 9\nSWELL_UP 0.375 1.25\nPOINT bow 95 0 7\nPOINT mid 50 0 7\n");
+  std::string text = barge_text(
+      "SPEEDS MS 0 2\n", "SPECTRUM north_sea JONSWAP 3 9\nSWELL_UP 0.375 1.25\nPOINT bow 95 0 7\nPOINT mid 50 0 7\n");
   const std::string last = "STATION 100 0 0 10 0 10 5 10 8\n";
   REQUIRE(text.find(last) != std::string::npos);
   text.replace(text.find(last), last.size(), "STATION 100 0 0 5 0 5 5 5 8\n");

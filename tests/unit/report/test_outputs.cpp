@@ -99,7 +99,7 @@ TEST_CASE("report: a write that fails names the final file and the reason, and c
   CAPTURE(message);
   CHECK(message.find((dir / "a.out").string() + ": cannot write: " + std::strerror(EFBIG)) == 0);
   CHECK(message.find(".a.out.tmp-") != std::string::npos);  // the temporary copy, named as such
-  CHECK(read(dir / "a.out") == "earlier results\n");       // nothing was put in place
+  CHECK(read(dir / "a.out") == "earlier results\n");        // nothing was put in place
   CHECK_FALSE(fs::exists(dir / "b.csv"));
   int n = 0;
   for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir)) ++n;
@@ -176,11 +176,11 @@ TEST_CASE("report: every report part is present for a full deck, and OUTPUT sele
   opt.reproducible = true;
   opt.deck_name = "full";
   const std::string out = report::render_outputs(r, full, d2, opt).front().content;
-  for (const char* part : {" 0. INPUT ECHO", " 2. SHIP DEFINITION AND HYDROSTATICS", " 3. LEWIS CONFORMAL MAPPING",
-                           " 3. TWO-DIMENSIONAL POTENTIAL COEFFICIENTS", " 4. VISCOUS DAMPING",
-                           " 5. HYDROMECHANIC COEFFICIENTS", " 6. WAVE EXCITING FORCES", " 7. TRANSFER FUNCTIONS",
-                           " 8. SHEAR FORCES, BENDING AND TORSIONAL MOMENTS", " 9. ADDED RESISTANCE",
-                           " 10. WAVE SPECTRA", " 11. STATISTICS"}) {
+  for (const char* part :
+       {" 0. INPUT ECHO", " 2. SHIP DEFINITION AND HYDROSTATICS", " 3. LEWIS CONFORMAL MAPPING",
+        " 3. TWO-DIMENSIONAL POTENTIAL COEFFICIENTS", " 4. VISCOUS DAMPING", " 5. HYDROMECHANIC COEFFICIENTS",
+        " 6. WAVE EXCITING FORCES", " 7. TRANSFER FUNCTIONS", " 8. SHEAR FORCES, BENDING AND TORSIONAL MOMENTS",
+        " 9. ADDED RESISTANCE", " 10. WAVE SPECTRA", " 11. STATISTICS"}) {
     INFO(part);
     CHECK(out.find(part) != std::string::npos);
   }
@@ -242,11 +242,11 @@ TEST_CASE("report: negligible probabilities print as 0, the period of a zero res
   CHECK(report::printed_probability(1e-12) == 1e-12);
 }
 
-TEST_CASE("report: a contents list whose line numbers point at the parts, and a summary of peaks and natural periods (issue 18 item 8)") {
+TEST_CASE(
+    "report: a contents list whose line numbers point at the parts, and a summary of peaks and natural periods (issue 18 item 8)") {
   // guards issue 18 item 8: the report (6,900 lines for an ordinary deck) had no contents and no summary
   Diagnostics diag;
-  const auto d = deck::read_deck_from_text(
-      "box.dat", std::string(box_deck) + "SPEEDS MS 0 1\nHEADINGS 180 90\n", diag);
+  const auto d = deck::read_deck_from_text("box.dat", std::string(box_deck) + "SPEEDS MS 0 1\nHEADINGS 180 90\n", diag);
   REQUIRE(diag.n_errors() == 0);
   const Results r = run_case(d, diag);
   report::ReportOptions opt;

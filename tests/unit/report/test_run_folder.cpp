@@ -62,8 +62,8 @@ TEST_CASE("run folder: a smaller run replaces a larger one whole, with its manif
     run.write({{"fig.gp", "plot\n"}}, "plots");
     run.commit(deck);
   }
-  CHECK(names_in(out) == std::set<std::string>{"plots", "seastrip_manifest.txt", "ship.out", "spectra.csv",
-                                               "statistics.csv"});
+  CHECK(names_in(out) ==
+        std::set<std::string>{"plots", "seastrip_manifest.txt", "ship.out", "spectra.csv", "statistics.csv"});
   const std::string manifest = read(out / "seastrip_manifest.txt");
   CHECK(manifest.find("\ndeck ship.dat\n") != std::string::npos);
   CHECK(manifest.find("\ndeck_sha256 " + report::sha256_hex("LPP 10\n") + "\n") != std::string::npos);
@@ -156,7 +156,7 @@ TEST_CASE("run folder: what a killed run left beside the folder is removed, a li
     report::RunFolder run(top / "out");
     CHECK(read(top / "out" / "a.out") == "earlier\n");  // put back before anything else
   }
-  CHECK(names_in(top) == std::set<std::string>{"out", ".out.tmp-" + std::to_string(live),
-                                               ".other.tmp-" + std::to_string(dead)});
+  CHECK(names_in(top) ==
+        std::set<std::string>{"out", ".out.tmp-" + std::to_string(live), ".other.tmp-" + std::to_string(dead)});
   fs::remove_all(top);
 }
