@@ -114,7 +114,7 @@ if(SEASTRIP_FUZZ)
   set_tests_properties(fuzz.deck_reader PROPERTIES LABELS fuzz TIMEOUT 600)
   # The whole chain (ch.2-11 and the rendered outputs) on small fuzzed decks (issue 22).
   add_executable(fuzz_chain fuzz/fuzz_chain.cpp)
-  target_link_libraries(fuzz_chain PRIVATE seastrip::core seastrip_warnings)
+  target_link_libraries(fuzz_chain PRIVATE seastrip::all seastrip_warnings)
   target_compile_options(fuzz_chain PRIVATE -fsanitize=fuzzer)
   target_link_options(fuzz_chain PRIVATE -fsanitize=fuzzer)
   add_test(NAME fuzz.whole_chain

@@ -194,6 +194,32 @@ struct Reader {
         break;
       }
     }
+    // A comma between two digits with no blank is almost always a decimal comma ("12,5" for 12.5),
+    // which the comma separator would silently read as two values (guards issue 18 item 2). Not in
+    // the free text of TITLE and the file names of INCLUDE and HULL_FILE.
+    {
+      std::size_t k0 = 0;
+      while (k0 < comment && (line[k0] == ' ' || line[k0] == '\t')) ++k0;
+      std::size_t k1 = k0;
+      while (k1 < comment && line[k1] != ' ' && line[k1] != '\t' && line[k1] != ',') ++k1;
+      const std::string first = upper(line.substr(k0, k1 - k0));
+      if (first != "TITLE" && first != "INCLUDE" && first != "HULL_FILE")
+        for (std::size_t k = k1; k + 1 < comment; ++k)
+          if (line[k] == ',' && k > 0 && std::isdigit(static_cast<unsigned char>(line[k - 1])) != 0 &&
+              std::isdigit(static_cast<unsigned char>(line[k + 1])) != 0) {
+            std::size_t b = k, e = k + 1;
+            while (b > 0 && line[b - 1] != ' ' && line[b - 1] != '\t') --b;
+            while (e < comment && line[e] != ' ' && line[e] != '\t') ++e;
+            // "0.2,0.3,0.4" (decimal points, commas as separators) is a list, not a decimal comma
+            if (line.substr(b, e - b).find('.') != std::string::npos) continue;
+            diag.error(SourceLoc{name, line_no, static_cast<int>(b) + 1},
+                       fmt::format("\"{}\" has a comma between digits: use '.' as the decimal separator (\"{}\"); "
+                                   "separate values by blanks",
+                                   line.substr(b, e - b), line.substr(b, k - b) + "." + line.substr(k + 1, e - k - 1)),
+                       line, static_cast<int>(e - b));
+            k = e;  // one error per word
+          }
+    }
     while (i < comment) {
       while (i < comment && (line[i] == ' ' || line[i] == '\t' || line[i] == ',')) ++i;
       if (i >= comment) break;

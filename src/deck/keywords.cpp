@@ -1068,7 +1068,7 @@ void apply_defaults(Deck& deck, const std::map<std::string, SourceLoc>& given, D
       Diagnostics scratch;
       const std::string text = std::string(k.name) + " " + default_text_for(k, deck) + "\n";
       CardSet set = read_cards_from_text("<default of " + std::string(k.name) + ">", text, scratch);
-      ParseContext c{deck, scratch, set, {}};
+      ParseContext c{deck, scratch, set, {}, false, {}};
       c.defaulting = true;
       for (const Card& card : set.cards) parse_card(k, card, c);
       if (set.cards.size() != 1)

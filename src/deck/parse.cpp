@@ -21,6 +21,9 @@ void dispatch(const Card& card, ParseContext& c) {
   const KeywordSpec* spec = find_keyword(card.name);
   if (spec == nullptr) {
     const std::string hint = suggest_keyword(card.name);
+    // The card was most likely meant as `hint`: count it as seen, so that no "missing card" error for
+    // `hint` follows as a consequence of the same typo (guards issue 18 item 4).
+    if (!hint.empty()) c.suggested.emplace(hint, card.keyword.loc);
     c.diag.error(card.keyword.loc,
                  hint.empty() ? fmt::format("unknown keyword \"{}\"", card.keyword.text)
                               : fmt::format("unknown keyword \"{}\"; did you mean \"{}\"?", card.keyword.text, hint),
@@ -41,18 +44,19 @@ void dispatch(const Card& card, ParseContext& c) {
 }
 
 void require(ParseContext& c, const Given<double>& v, const char* keyword, const char* what) {
-  if (!v.given && c.first_seen.find(keyword) == c.first_seen.end())
+  if (!v.given && c.first_seen.find(keyword) == c.first_seen.end() && c.suggested.find(keyword) == c.suggested.end())
     c.diag.error(SourceLoc{c.deck.path, 0, 0}, fmt::format("missing card {} ({})", keyword, what));
 }
 
 Deck finish(Deck deck, const CardSet& cards, Diagnostics& diag) {
-  ParseContext c{deck, diag, cards, {}};
+  ParseContext c{deck, diag, cards, {}, false, {}};
   for (const Card& card : cards.cards) dispatch(card, c);
   if (cards.cards.empty()) return deck;
   require(c, deck.lpp, "LPP", "length between perpendiculars [m]");
   require(c, deck.breadth, "BREADTH", "moulded breadth [m]");
   require(c, deck.draught, "DRAUGHT", "draught [m]");
-  if (!deck.kg.given && !deck.gm.given && c.first_seen.count("KG") == 0 && c.first_seen.count("GM") == 0)
+  if (!deck.kg.given && !deck.gm.given && c.first_seen.count("KG") == 0 && c.first_seen.count("GM") == 0 &&
+      c.suggested.count("KG") == 0 && c.suggested.count("GM") == 0)
     diag.error(SourceLoc{deck.path, 0, 0}, "missing card KG (height of G above the base line [m]) or GM");
   if (deck.kg.given && deck.gm.given) {
     diag.error(deck.gm.loc, "KG and GM both given; give one (GM is converted to KG = KM_T - GM)", "", 0);
@@ -294,6 +298,35 @@ void validate(const Deck& deck, const CardSet& cards, Diagnostics& diag) {
     out.error(deck.stations.empty() ? SourceLoc{deck.path, 0, 0} : deck.stations.back().loc,
               fmt::format("the hull needs at least 3 STATION cards; got {}", deck.stations.size()));
   }
+  // Root cause first (guards issue 18 item 4): a DRAUGHT above the top of every station's offsets (or
+  // below the keel of every one) is one wrong card, e.g. DRAUGHT 80 for 8: one error at DRAUGHT, not one
+  // per station with the cause last.
+  bool draught_above_all = deck.stations.size() > 1, draught_below_all = deck.stations.size() > 1;
+  double top = -std::numeric_limits<double>::infinity(), keel = std::numeric_limits<double>::infinity();
+  for (const StationCard& s : deck.stations) {
+    if (s.points.empty()) continue;
+    double lo = s.points.front().z, hi = s.points.front().z;
+    for (const OffsetPoint& p : s.points) {
+      lo = std::min(lo, p.z);
+      hi = std::max(hi, p.z);
+    }
+    top = std::max(top, hi);
+    keel = std::min(keel, lo);
+    draught_above_all = draught_above_all && lo < T && s.points.back().z < T;
+    draught_below_all = draught_below_all && lo >= T;
+  }
+  if (draught_above_all) {
+    out.error(deck.draught.loc, fmt::format("DRAUGHT T = {} m lies above the offsets of every station (the highest "
+                                            "offset point is at z = {} m): check DRAUGHT (z is measured from the base "
+                                            "line) and the units of the offsets",
+                                            T, top));
+  }
+  if (draught_below_all) {
+    out.error(deck.draught.loc, fmt::format("DRAUGHT T = {} m lies at or below the lowest offset of every station "
+                                            "(the keel is at z = {} m): no station has a wet part; check DRAUGHT and "
+                                            "the heights of the offsets (z above the base line)",
+                                            T, keel));
+  }
   for (std::size_t i = 0; i < deck.stations.size(); ++i) {
     const StationCard& s = deck.stations[i];
     if (i > 0 && !(s.x > deck.stations[i - 1].x)) {
@@ -340,13 +373,13 @@ void validate(const Deck& deck, const CardSet& cards, Diagnostics& diag) {
         break;
       }
     }
-    if (lowest < T && s.points.back().z < T) {
+    if (lowest < T && s.points.back().z < T && !draught_above_all) {
       out.error(s.points.back().loc,
                 fmt::format("station {} (x = {} m): its offsets end at z = {} m, below the waterline z = T = {} m; "
                             "give points up to the waterline or the deck",
                             i + 1, s.x, s.points.back().z, T));
     }
-    if (lowest >= T) {
+    if (lowest >= T && !draught_below_all) {
       out.error(s.loc, fmt::format("station {} (x = {} m) has no wet part: its lowest offset is at z = {} m, "
                                    "at or above the waterline z = T = {} m",
                                    i + 1, s.x, lowest, T));

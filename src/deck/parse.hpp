@@ -17,6 +17,8 @@ struct ParseContext {
   const CardSet& cards;
   std::map<std::string, SourceLoc> first_seen;  ///< keyword -> where it was first given
   bool defaulting = false;                      ///< parsing a declared default: values are not `given`
+  /// keywords an unknown card was probably meant as ("did you mean"): not reported missing as well
+  std::map<std::string, SourceLoc> suggested;
 };
 
 /// Read and check a deck file. Throws IoError if the file cannot be read; all deck problems
