@@ -114,12 +114,14 @@ endif()
 # 6c. items 2 and 6: a run that stops with exit 5 prints the warnings gathered before the failure
 #     (ch.4's |OG|/T warning, then the keel outside the stations) and leaves no output folder
 string(REPLACE "KG      6.0" "KG      8.0" high_g "${barge}")
-file(WRITE ${WORK}/barge_fails.dat "${high_g}\nBILGE_KEEL 40.0 0.5 90.0\n")
+# (ROLL_DAMPING DECAY without a ROLL_DECAY card: a deck problem still found in ch.4 only; the keel
+#  outside the stations that served here is a deck error now, issue 18 item 3)
+file(WRITE ${WORK}/barge_fails.dat "${high_g}\nROLL_DAMPING DECAY\n")
 run(${SEASTRIP} ${WORK}/barge_fails.dat --out ${WORK}/new/barge_fails --quiet)
 if(NOT rc EQUAL 5)
-  message(FATAL_ERROR "the keel outside the stations should exit 5, got ${rc}: ${err}")
+  message(FATAL_ERROR "DECAY without ROLL_DECAY should exit 5, got ${rc}: ${err}")
 endif()
-if(NOT err MATCHES "seastrip: warning: ch.4: G is 3.00 m from the waterline.*\nseastrip: error: ch.4 \\(viscous damping\\): the bilge keel from x = 70.000 m to 110.000 m lies outside the stations")
+if(NOT err MATCHES "seastrip: warning: ch.4: G is 3.00 m from the waterline.*\nseastrip: error: ch.4 \\(viscous damping\\): ROLL_DAMPING DECAY needs at least one ROLL_DECAY card")
   message(FATAL_ERROR "the warnings before the failure were not printed: ${err}")
 endif()
 if(EXISTS ${WORK}/new)

@@ -15,7 +15,7 @@ set(OUT ${WORK}/out)
 file(READ ${NEW} barge)
 file(WRITE ${OLD} "${barge}\nSPECTRUM sea JONSWAP 3.0 9.0\n")
 string(REPLACE "KG      6.0" "KG      8.0" high_g "${barge}")
-file(WRITE ${WORK}/barge_fails.dat "${high_g}\nBILGE_KEEL 40.0 0.5 90.0\n")  # exit 5 in ch.4
+file(WRITE ${WORK}/barge_fails.dat "${high_g}\nROLL_DAMPING DECAY\n")  # exit 5 in ch.4 (no ROLL_DECAY card)
 
 function(run)
   execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)

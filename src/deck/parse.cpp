@@ -243,6 +243,45 @@ void hull_checks(const Deck& deck, Sink& out) {
     out.note(deck.draught.loc, "DRAUGHT was set here");
     return;
   }
+  // Cards whose positions must lie on the hull, found until now only while computing (exit 5) or as a
+  // warning (guards issue 18 item 3): the bilge keels (ch.4), the cuts (ch.8) and the mass intervals of
+  // MASS_DISTRIBUTION against the loading (ch.8, the rule of ch08::mass_distribution, which stays as the
+  // chapter's own guard).
+  const double xs0 = ship.sections.front().x, xs1 = ship.sections.back().x;
+  for (const auto& k : deck.bilge_keels) {
+    const double xa = k.x_centre - 0.5 * k.length, xb = k.x_centre + 0.5 * k.length;
+    if (k.x_given ? (xa < xs0 - 1e-9 || xb > xs1 + 1e-9) : k.length > xs1 - xs0 + 1e-9)
+      out.error(k.loc, k.x_given
+                           ? fmt::format("BILGE_KEEL from x = {:.4g} m to {:.4g} m lies outside the stations "
+                                         "(x = {:.4g} .. {:.4g} m); x is the middle of the keel forward of the AP",
+                                         xa, xb, xs0, xs1)
+                           : fmt::format("BILGE_KEEL of length {:.4g} m is longer than the stations' span ({:.4g} m)",
+                                         k.length, xs1 - xs0));
+  }
+  for (std::size_t i = 0; deck.cuts.given && i < deck.cuts.value.size(); ++i) {
+    const double x = deck.cuts.value[i];
+    if (x <= xs0 || x >= xs1)
+      out.error(value_loc(out.cards, deck.cuts.loc, i),
+                fmt::format("CUTS: x = {} m is not between the first and the last station ({} .. {} m): a cut "
+                            "must have hull on both sides",
+                            x, xs0, xs1));
+  }
+  if (!deck.mass_distribution.empty()) {
+    double m = 0.0, mx = 0.0, mz = 0.0;
+    for (const auto& iv : deck.mass_distribution) {
+      m += iv.mass;
+      mx += iv.mass * iv.xg;
+      mz += iv.mass * iv.zg;
+    }
+    const ch02::Loading& ld = ship.loading;
+    if (m > 0.0 && (std::abs(m - ld.mass) > 0.005 * ld.mass || std::abs(mx / m - ld.xg) > 0.005 * L ||
+                    std::abs(mz / m - ld.kg) > 0.02 * T))
+      out.error(deck.mass_distribution.front().loc,
+                fmt::format("MASS_DISTRIBUTION: total {:.6g} t, LCG {:.4f} m, KG {:.4f} m; the loading has rho nabla "
+                            "= {:.6g} t, LCG {:.4f} m, KG {:.4f} m: they differ by more than 0.5 % of the mass, 0.5 % "
+                            "of L_pp or 2 % of T, so the loads would not be in equilibrium with the motions",
+                            m / 1000.0, mx / m, mz / m, ld.mass / 1000.0, ld.xg, ld.kg));
+  }
   const double kg = ship.loading.kg;
   if (!deck.kg.given && kg < 0.0) {
     out.error(deck.gm.loc, fmt::format("GM = {} m puts G below the keel: KG = KM_T - GM = {:.4f} - {} = {:.4f} m < 0 "

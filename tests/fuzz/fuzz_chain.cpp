@@ -34,7 +34,7 @@ bool small_enough(const seastrip::deck::Deck& d) {
   // under the sanitizers, some 40 times slower than Release), 8 with close-fit sections (one solve
   // per section and encounter frequency)
   const std::size_t combos = n_freq * std::max<std::size_t>(n_head, 1) * std::max<std::size_t>(n_speed, 1);
-  if (combos > (d.section_close_fit.value ? 8u : 16u)) return false;
+  if (combos > (d.section_method.value == seastrip::deck::SectionMethod::close_fit ? 8u : 16u)) return false;
   return true;
 }
 

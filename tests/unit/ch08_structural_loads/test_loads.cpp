@@ -195,11 +195,16 @@ TEST_CASE("ch08: an inconsistent MASS_DISTRIBUTION is an error, a small differen
   const double mass_t = 1.025 * 100 * 20 * 5;
   Diagnostics diag;
   const std::string base = barge(100, 20, 5, 21, "KG 4\nGYRADII 7 25 25\nHEADINGS 180\nOMEGA 0.5\n");
+  // the deck check finds it before computing, at the card (issue 18 item 3) ...
   const deck::Deck bad =
       deck::read_deck_from_text("t.dat", base + fmt::format("MASS_DISTRIBUTION 0 100 {} 50 4 7\n", 0.9 * mass_t), diag);
-  REQUIRE(diag.n_errors() == 0);
-  CHECK_THROWS_AS(run_case(bad, diag), CalcError);
   CHECK(diag.n_errors() == 1);
+  CHECK(diag.render().find("t.dat:") != std::string::npos);
+  // ... and ch.8 keeps its own guard for a Deck that did not come through the check
+  deck::Deck unchecked = deck::read_deck_from_text("t.dat", base, diag);
+  unchecked.mass_distribution = bad.mass_distribution;
+  Diagnostics diag1;
+  CHECK_THROWS_AS(run_case(unchecked, diag1), CalcError);
   Diagnostics diag2;
   const deck::Deck near = deck::read_deck_from_text(
       "t.dat", base + fmt::format("MASS_DISTRIBUTION 0 100 {} 50.2 4.05 7\n", 1.002 * mass_t), diag2);
