@@ -119,7 +119,7 @@ if(SEASTRIP_FUZZ)
   target_link_options(fuzz_chain PRIVATE -fsanitize=fuzzer)
   add_test(NAME fuzz.whole_chain
            COMMAND ${CMAKE_COMMAND} -DFUZZER=$<TARGET_FILE:fuzz_chain> -DSRC=${PROJECT_SOURCE_DIR}
-                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/fuzz_chain -DSECONDS=${SEASTRIP_FUZZ_SECONDS}
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/fuzz_chain_run -DSECONDS=${SEASTRIP_FUZZ_SECONDS}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzz.cmake)
   set_tests_properties(fuzz.whole_chain PROPERTIES LABELS fuzz TIMEOUT 600)
 endif()
