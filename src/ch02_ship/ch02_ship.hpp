@@ -84,6 +84,12 @@ struct Loading {
   std::array<bool, 6> free_modes{true, true, true, true, true, true};             ///< false: held at zero
 };
 
+/// Whether a distribution of the ship's mass (total mass [kg], its LCG and KG [m]) is this loading:
+/// within 0.5 % of the mass, 0.5 % of L_pp and 2 % of the draught T. Beyond, ch.8's loads would not be
+/// in equilibrium with the motions (manual/ch08_loads.md); the deck check of MASS_DISTRIBUTION and
+/// ch.8's own guard use this one rule.
+bool mass_distribution_matches(double mass, double xg, double kg, const Loading& loading, double lpp, double draught);
+
 struct Ship {
   std::string title;
   double rho = 1025.0;   ///< water density [kg/m^3]

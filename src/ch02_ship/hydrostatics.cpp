@@ -63,4 +63,9 @@ Hydrostatics hydrostatics(const std::vector<Section>& sections, double lpp, doub
   return h;
 }
 
+bool mass_distribution_matches(double mass, double xg, double kg, const Loading& loading, double lpp, double draught) {
+  return std::abs(mass - loading.mass) <= 0.005 * loading.mass && std::abs(xg - loading.xg) <= 0.005 * lpp &&
+         std::abs(kg - loading.kg) <= 0.02 * draught;
+}
+
 }  // namespace seastrip::ch02

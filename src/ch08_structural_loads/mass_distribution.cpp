@@ -119,7 +119,7 @@ MassDistribution mass_distribution(const ch02::Ship& ship, const std::vector<Mas
         "MASS_DISTRIBUTION: total {:.6g} t, LCG {:.4f} m, KG {:.4f} m; the loading (ch.2) has "
         "rho nabla = {:.6g} t, LCG {:.4f} m, KG {:.4f} m",
         md.mass / 1000.0, md.xg, md.kg, M / 1000.0, ld.xg, ld.kg);
-    if (std::abs(dm) > 0.005 || std::abs(dx) > 0.005 * ship.lpp || std::abs(dz) > 0.02 * T) {
+    if (!ch02::mass_distribution_matches(md.mass, md.xg, md.kg, ld, ship.lpp, T)) {
       const std::string msg = what +
                               ": they differ by more than 0.5 % of the mass, 0.5 % of L_pp or 2 % of "
                               "T; the loads would not be in equilibrium with the motions of ch.7";

@@ -274,8 +274,7 @@ void hull_checks(const Deck& deck, Sink& out) {
       mz += iv.mass * iv.zg;
     }
     const ch02::Loading& ld = ship.loading;
-    if (m > 0.0 && (std::abs(m - ld.mass) > 0.005 * ld.mass || std::abs(mx / m - ld.xg) > 0.005 * L ||
-                    std::abs(mz / m - ld.kg) > 0.02 * T))
+    if (m > 0.0 && !ch02::mass_distribution_matches(m, mx / m, mz / m, ld, L, T))
       out.error(deck.mass_distribution.front().loc,
                 fmt::format("MASS_DISTRIBUTION: total {:.6g} t, LCG {:.4f} m, KG {:.4f} m; the loading has rho nabla "
                             "= {:.6g} t, LCG {:.4f} m, KG {:.4f} m: they differ by more than 0.5 % of the mass, 0.5 % "
