@@ -255,7 +255,12 @@ def run_wigley(seastrip, root, work, name, thin=False, methods=("Lewis", "close-
         if not same:
             with open(variant, "w") as f:
                 f.write(text)
-            run([seastrip, variant, "--out", os.path.join(d, "out"), "--reproducible"])
+            out = os.path.join(d, "out")
+            # A folder from a seastrip without the run manifest is refused by the program (exit 3):
+            # it is this script's own run folder, so it is emptied instead.
+            if os.path.isdir(out) and not os.path.exists(os.path.join(out, "seastrip_manifest.txt")):
+                shutil.rmtree(out)
+            run([seastrip, variant, "--out", out, "--reproducible"])
         rows = read_table(os.path.join(d, "out", "rao.csv"))
         cur = {"heave_amp": {}, "pitch_amp": {}, "heave_phase": {}, "pitch_phase": {}}
         for r in rows:
