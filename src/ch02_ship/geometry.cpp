@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <map>
 
 #include "ch02_ship/ch02_ship.hpp"
 #include "core/constants.hpp"
@@ -77,7 +78,13 @@ constexpr double knuckle_angle = 25.0 * pi / 180.0;
 std::vector<ContourNode> contour_rule(const std::vector<Point2>& p, int n_gauss) {
   std::vector<ContourNode> out;
   if (p.size() < 2) return out;
-  const GaussRule g = gauss_legendre(n_gauss, 0.0, 1.0);
+  // The rule of each order once per thread: ch.6 and ch.8 call this for every section, speed, heading
+  // and frequency (and ch.11 again per sea state), and Newton's iteration for the nodes cost more
+  // than the contour itself (issue 25). The same nodes and weights as a fresh gauss_legendre call.
+  thread_local std::map<int, GaussRule> rules;
+  auto it = rules.find(n_gauss);
+  if (it == rules.end()) it = rules.emplace(n_gauss, gauss_legendre(n_gauss, 0.0, 1.0)).first;
+  const GaussRule& g = it->second;
   std::size_t first = 0;
   for (std::size_t i = 1; i < p.size(); ++i) {
     const bool end = (i + 1 == p.size());

@@ -25,6 +25,7 @@ constexpr double inf = std::numeric_limits<double>::infinity();
 /// [manual/theory/ch05_hydromechanic_loads.md, "End terms"].
 struct SpeedTerm {
   const std::vector<double>* A;
+  const std::vector<double>* Ax;  ///< its length derivative (ch05::length_derivative), once per frequency
   double factor;
   cd g0, g1;
 };
@@ -141,6 +142,7 @@ StructuralLoads structural_loads(const ch02::Ship& ship, const ch02::Conditions&
   motion_options.viscous = options.viscous;
   motion_options.course_keeping = options.course_keeping;
   std::vector<double> M33(n), A22(n), A24(n), A42(n), A44(n);
+  std::vector<double> M33x, A22x, A24x, A42x, A44x;  // their length derivatives
   std::vector<cd> qz(n), qy(n), my(n), mx(n);
   for (std::size_t k = 0; k < cases.size(); ++k)
     for (std::size_t w = 0; w < rao.n_frequencies(); ++w) {
@@ -205,10 +207,19 @@ StructuralLoads structural_loads(const ch02::Ship& ship, const ch02::Conditions&
                 rg * (B[i] * B[i] * B[i] / 12.0 + A[i] * (zb_wl[i] - zt)) * phi + girth[i] * visc_roll;
       }
       const cd v0 = I * om * (sy + zG * phi) - V * psi, v1 = I * om * psi;  // v = v0 + v1 x
-      const std::array<SpeedTerm, 1> vertical{{{&M33, 1.0, I * om * sz + V * theta, -I * om * theta}}};
-      const std::array<SpeedTerm, 2> lateral{{{&A22, 1.0, v0, v1}, {&A24, 1.0, I * om * phi, 0.0}}};
-      const std::array<SpeedTerm, 4> torsion{
-          {{&A42, 1.0, v0, v1}, {&A44, 1.0, I * om * phi, 0.0}, {&A22, zt, v0, v1}, {&A24, zt, I * om * phi, 0.0}}};
+      // A_x of each sectional coefficient once per frequency, not per cut and term (issue 25: it was
+      // most of ch.8's time; the same derivative, so the same numbers).
+      M33x = ch05::length_derivative(x, M33);
+      A22x = ch05::length_derivative(x, A22);
+      A24x = ch05::length_derivative(x, A24);
+      A42x = ch05::length_derivative(x, A42);
+      A44x = ch05::length_derivative(x, A44);
+      const std::array<SpeedTerm, 1> vertical{{{&M33, &M33x, 1.0, I * om * sz + V * theta, -I * om * theta}}};
+      const std::array<SpeedTerm, 2> lateral{{{&A22, &A22x, 1.0, v0, v1}, {&A24, &A24x, 1.0, I * om * phi, 0.0}}};
+      const std::array<SpeedTerm, 4> torsion{{{&A42, &A42x, 1.0, v0, v1},
+                                              {&A44, &A44x, 1.0, I * om * phi, 0.0},
+                                              {&A22, &A22x, zt, v0, v1},
+                                              {&A24, &A24x, zt, I * om * phi, 0.0}}};
       // Dropped end terms of ch.6 (END_TERMS OFF): concentrated -V M' zeta_dot* at x_A, +V M' zeta_dot* at x_F.
       const double drop = options.end_terms ? 0.0 : 1.0;
       auto end_wave = [&](std::size_t i, int kind) -> cd {
@@ -227,7 +238,7 @@ StructuralLoads structural_loads(const ch02::Ship& ship, const ch02::Conditions&
         // without end terms the jumps of A to zero at x_A (and at x_F for the whole ship) are added.
         auto by_parts = [&](const SpeedTerm& st, bool lever) -> cd {
           const std::vector<double>& a = *st.A;
-          const std::vector<double> ax = ch05::length_derivative(x, a);
+          const std::vector<double>& ax = *st.Ax;
           auto G = [&](double xx) { return st.g0 + st.g1 * xx; };
           auto L = [&](double xx) { return lever ? t - xx : 1.0; };
           cd integral = 0.0;
