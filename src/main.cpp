@@ -1,5 +1,7 @@
 // main.cpp — the command line only: arguments -> read deck -> run_case -> report -> exit code.
 #include <algorithm>
+#include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -168,28 +170,36 @@ int compute_and_write(const std::string& path, const fs::path& out_dir, const Ar
   }
   report::RunFolder folder(out_dir);  // fail before computing (also: a folder that is not a seastrip run)
 
-  std::vector<std::pair<std::string, double>> timings;
+  std::vector<std::pair<std::string, double>> timings, cpu_timings;
   RunOptions run_options;
   run_options.threads = resolve_threads(args.threads);
   run_options.timings = args.timing ? &timings : nullptr;
+  run_options.cpu_timings = args.timing ? &cpu_timings : nullptr;
   const Results results = run_case(deck, diag, run_options);
   report::ReportOptions options;
   options.reproducible = args.reproducible;
   options.deck_name = stem;
-  auto files = report::render_outputs(results, deck, diag, options);
-  if (!args.export_format.empty()) {  // --export wamit
-    for (auto& f : report::render_wamit(results, stem)) files.push_back(std::move(f));
-    files.push_back({"rao_export.csv", report::rao_export_csv(results)});
+  const auto written_from = std::chrono::steady_clock::now();
+  const std::clock_t written_cpu = std::clock();
+  report::write_outputs(results, deck, diag, options, folder);  // each file streamed into the staging folder
+  if (!args.export_format.empty()) {                            // --export wamit
+    folder.write(report::render_wamit(results, stem));
+    folder.write({{"rao_export.csv", report::rao_export_csv(results)}});
   }
-  folder.write(files);
   if (args.timing) {
-    double total = 0.0;
-    for (const auto& [chapter, seconds] : timings) {
-      std::fprintf(stderr, "seastrip: timing: %-34s %9.4f s\n", chapter.c_str(), seconds);
-      total += seconds;
+    double total = 0.0, total_cpu = 0.0;
+    for (std::size_t i = 0; i < timings.size(); ++i) {
+      const double cpu = i < cpu_timings.size() ? cpu_timings[i].second : 0.0;
+      std::fprintf(stderr, "seastrip: timing: %-34s %9.4f s  cpu %9.4f s\n", timings[i].first.c_str(),
+                   timings[i].second, cpu);
+      total += timings[i].second;
+      total_cpu += cpu;
     }
-    std::fprintf(stderr, "seastrip: timing: %-34s %9.4f s (%u thread%s)\n", "total (ch.2-11)", total,
-                 run_options.threads, run_options.threads == 1 ? "" : "s");
+    std::fprintf(stderr, "seastrip: timing: %-34s %9.4f s  cpu %9.4f s (%u thread%s)\n", "total (ch.2-11)", total,
+                 total_cpu, run_options.threads, run_options.threads == 1 ? "" : "s");
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - written_from).count();
+    const double cpu = static_cast<double>(std::clock() - written_cpu) / CLOCKS_PER_SEC;
+    std::fprintf(stderr, "seastrip: timing: %-34s %9.4f s  cpu %9.4f s\n", "report and CSV files", wall, cpu);
   }
   if (args.plots) {  // --plots: data and scripts, then gnuplot when it is on PATH
     const auto plots = report::render_plots(results, options);

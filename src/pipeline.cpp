@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <memory>
 
 #include "core/dof.hpp"
@@ -119,8 +120,15 @@ ch11::Statistics statistics_of_run(const Results& r, const ChapterOptions& o, co
 /// Wall time of each chapter, for `--timing` and the benchmark (bookkeeping only).
 struct ChapterClock {
   std::vector<std::pair<std::string, double>>* out;
+  std::vector<std::pair<std::string, double>>* cpu_out = nullptr;  ///< process CPU time (std::clock)
   std::chrono::steady_clock::time_point last = std::chrono::steady_clock::now();
+  std::clock_t last_cpu = std::clock();
   void lap(const char* chapter) {
+    if (cpu_out != nullptr) {
+      const std::clock_t now = std::clock();
+      cpu_out->emplace_back(chapter, static_cast<double>(now - last_cpu) / CLOCKS_PER_SEC);
+      last_cpu = now;
+    }
     if (out == nullptr) return;
     const auto now = std::chrono::steady_clock::now();
     out->emplace_back(chapter, std::chrono::duration<double>(now - last).count());
@@ -131,7 +139,7 @@ struct ChapterClock {
 }  // namespace
 
 Results run_case(const deck::Deck& deck, Diagnostics& diag, const RunOptions& options) {
-  ChapterClock clock{options.timings};
+  ChapterClock clock{options.timings, options.cpu_timings};
   const ChapterOptions o = from_deck(deck, options.threads);
   Results r;
   r.ship = ch02::build_ship(deck, diag);  // ch.2

@@ -49,6 +49,8 @@ struct RunOptions {
   unsigned threads = 1;  ///< worker threads; the results are byte-identical for any count
   /// When set, the wall time of each chapter is appended here as (chapter, seconds).
   std::vector<std::pair<std::string, double>>* timings = nullptr;
+  /// When set, the CPU time of the process (all threads, std::clock) in each chapter, as timings.
+  std::vector<std::pair<std::string, double>>* cpu_timings = nullptr;
 };
 
 Results run_case(const deck::Deck& deck, Diagnostics& diag, const RunOptions& options = {});

@@ -83,11 +83,14 @@ std::string ch02_part(const Results& r) {
   return out;
 }
 
-std::string hydrostatics_csv(const Results& r) {
-  std::string out = "quantity,value,unit,description\n";
+void hydrostatics_csv(const Results& r, TextOut& out) {
+  out += "quantity,value,unit,description\n";
   for (const auto& it : hydro_items(r))
     out += fmt::format("{},{},{},{}\n", it.key, csv_number(it.value), it.unit, it.label);
-  return out;
+}
+
+std::string hydrostatics_csv(const Results& r) {
+  return render_text([&](TextOut& o) { hydrostatics_csv(r, o); });
 }
 
 }  // namespace seastrip::report

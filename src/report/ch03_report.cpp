@@ -83,8 +83,8 @@ std::string ch03_coefficients_part(const Results& r) {
   return out;
 }
 
-std::string sections_csv(const Results& r) {
-  std::string out = "station,x,breadth,draught,area,area_coefficient,h0,a1,a3,form\n";
+void sections_csv(const Results& r, TextOut& out) {
+  out += "station,x,breadth,draught,area,area_coefficient,h0,a1,a3,form\n";
   for (std::size_t i = 0; i < r.ship.sections.size(); ++i) {
     const auto& s = r.ship.sections[i];
     const auto& f = r.lewis[i];
@@ -92,11 +92,14 @@ std::string sections_csv(const Results& r) {
                        csv_number(s.draught), csv_number(s.area), csv_number(s.area_coefficient), csv_number(s.h0),
                        csv_number(f.a1), csv_number(f.a3), name(f.kind));
   }
-  return out;
 }
 
-std::string section_coefficients_csv(const Results& r) {
-  std::string out = "station,x,omega_e,mode,added_mass,damping,wave_amplitude_ratio\n";
+std::string sections_csv(const Results& r) {
+  return render_text([&](TextOut& o) { sections_csv(r, o); });
+}
+
+void section_coefficients_csv(const Results& r, TextOut& out) {
+  out += "station,x,omega_e,mode,added_mass,damping,wave_amplitude_ratio\n";
   for (std::size_t i = 0; i < r.sections_2d.n_sections(); ++i) {
     const auto& s = r.ship.sections[i];
     for (const auto& c : r.sections_2d.values[i]) {
@@ -111,7 +114,10 @@ std::string section_coefficients_csv(const Results& r) {
       row("roll_sway", c.roll_sway_added_mass, c.roll_sway_damping, 0.0);
     }
   }
-  return out;
+}
+
+std::string section_coefficients_csv(const Results& r) {
+  return render_text([&](TextOut& o) { section_coefficients_csv(r, o); });
 }
 
 }  // namespace seastrip::report

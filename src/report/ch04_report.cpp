@@ -141,16 +141,19 @@ std::string ch04_part(const Results& r) {
   return out;
 }
 
-std::string roll_damping_csv(const Results& r) {
+void roll_damping_csv(const Results& r, TextOut& out) {
   // bilge_keel = normal + hull; total also contains the decay excess on the DECAY route [N m s/rad].
-  std::string out = "speed_ms,omega,roll_amplitude_deg,friction,eddy,lift,wave,bilge_keel,total\n";
+  out += "speed_ms,omega,roll_amplitude_deg,friction,eddy,lift,wave,bilge_keel,total\n";
   for (const auto& p : r.viscous.table) {
     const auto& b = p.b;
     out += fmt::format("{},{},{},{},{},{},{},{},{}\n", csv_number(p.speed_ms), csv_number(p.omega),
                        csv_number(rad_to_deg(p.roll_amplitude)), csv_number(b.friction), csv_number(b.eddy),
                        csv_number(b.lift), csv_number(b.wave), csv_number(b.bilge_keel()), csv_number(b.total));
   }
-  return out;
+}
+
+std::string roll_damping_csv(const Results& r) {
+  return render_text([&](TextOut& o) { roll_damping_csv(r, o); });
 }
 
 }  // namespace seastrip::report

@@ -88,9 +88,9 @@ std::string ch05_part(const Results& r) {
   return out;
 }
 
-std::string coefficients_csv(const Results& r) {
+void coefficients_csv(const Results& r, TextOut& out) {
   // omega_e = the |omega_e| (after the floor) the coefficients belong to; i, j = 1..6 (surge..yaw).
-  std::string out = "speed_ms,omega_e,i,j,added_mass,damping,restoring\n";
+  out += "speed_ms,omega_e,i,j,added_mass,damping,restoring\n";
   const auto& co = r.coefficients;
   const CoefficientScales sc(r.ship);
   for (std::size_t s = 0; s < co.n_speeds(); ++s)
@@ -99,7 +99,10 @@ std::string coefficients_csv(const Results& r) {
         for (int j = 0; j < 6; ++j)
           out += fmt::format("{},{},{},{},{},{},{}\n", csv_number(co.speeds_ms[s]), csv_number(e.omega_e), i + 1, j + 1,
                              csv_number(sc.A(e, i, j)), csv_number(sc.B(e, i, j)), csv_number(sc.C(e, i, j)));
-  return out;
+}
+
+std::string coefficients_csv(const Results& r) {
+  return render_text([&](TextOut& o) { coefficients_csv(r, o); });
 }
 
 }  // namespace seastrip::report

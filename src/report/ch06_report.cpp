@@ -73,10 +73,10 @@ std::string ch06_part(const Results& r) {
   return out;
 }
 
-std::string wave_loads_csv(const Results& r) {
+void wave_loads_csv(const Results& r, TextOut& out) {
   // amplitude per unit wave amplitude: N/m (surge, sway, heave), N.m/m (roll, pitch, yaw);
   // phase_deg: F = F_a cos(omega_e t + phase) relative to the wave elevation at G.
-  std::string out = "speed_ms,heading_deg,omega,omega_e,dof,amplitude,phase_deg\n";
+  out += "speed_ms,heading_deg,omega,omega_e,dof,amplitude,phase_deg\n";
   const auto& wl = r.wave_loads;
   const double fscale = r.ship.rho * r.ship.g * r.ship.hydrostatics.waterplane_area;
   for (std::size_t s = 0; s < wl.n_speeds(); ++s)
@@ -92,7 +92,10 @@ std::string wave_loads_csv(const Results& r) {
                              csv_number(phase_deg(v, sc)));
         }
       }
-  return out;
+}
+
+std::string wave_loads_csv(const Results& r) {
+  return render_text([&](TextOut& o) { wave_loads_csv(r, o); });
 }
 
 }  // namespace seastrip::report

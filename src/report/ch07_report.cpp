@@ -151,13 +151,13 @@ std::string ch07_part(const Results& r) {
   return out;
 }
 
-std::string rao_csv(const Results& r) {
+void rao_csv(const Results& r, TextOut& out) {
   // amplitude per metre wave amplitude (m/m; rad/m for rotations, named in amplitude_unit) and the same
   // with rotations in deg/m (amplitude_deg, the plots' unit; translations m/m); phase_deg: x = x_a
   // cos(omega_e t + eps) relative to the wave elevation at G; omega_e signed. rao_export.csv uses the
   // same units (issue 18 item 10). physical: 0 in the low-encounter band for a mode without
   // restoring (ch07::Rao::physical), else 1.
-  std::string out =
+  out +=
       "speed_ms,froude,heading_deg,omega,omega_e,wave_length,dof,amplitude,amplitude_unit,phase_deg,"
       "amplitude_deg,physical\n";
   const auto& rao = r.rao;
@@ -177,14 +177,17 @@ std::string rao_csv(const Results& r) {
                              csv_number(is_rotation(d) ? rad_to_deg(amp) : amp), rao.physical(idx(d), s, h, w) ? 1 : 0);
         }
       }
-  return out;
 }
 
-std::string points_csv(const Results& r) {
+std::string rao_csv(const Results& r) {
+  return render_text([&](TextOut& o) { rao_csv(r, o); });
+}
+
+void points_csv(const Results& r, TextOut& out) {
   // One row per point, speed, heading, frequency and component (x, y, z in ship axes):
   // displacement [m/m], kinematic acceleration [m/s^2/m] and felt acceleration (with the gravity
   // component -g theta in x, +g phi in y) [m/s^2/m], amplitude and phase [deg] relative to the wave at G.
-  std::string out =
+  out +=
       "point,speed_ms,heading_deg,omega,omega_e,component,displacement,displacement_phase_deg,acceleration,"
       "acceleration_phase_deg,felt_acceleration,felt_acceleration_phase_deg\n";
   const auto& rao = r.rao;
@@ -203,17 +206,20 @@ std::string points_csv(const Results& r) {
                                csv_number(std::abs(q.felt_acceleration(c))),
                                csv_number(phase_deg(q.felt_acceleration(c), 1.0)));
         }
-  return out;
 }
 
-std::string relative_motions_csv(const Results& r) {
+std::string points_csv(const Results& r) {
+  return render_text([&](TextOut& o) { points_csv(r, o); });
+}
+
+void relative_motions_csv(const Results& r, TextOut& out) {
   // Vertical relative motion s_P = zeta(x_P, y_P) - z_P (water rising relative to the point = +),
   // amplitude [m/m] and phase [deg] relative to the wave at G; relative velocity amplitude |omega_e| s_a [1/s].
   // With swell-up (Tasaki 1963, as in ch.11, SWELL_UP card; ch11::PointSwellUp of the run) at points in the
   // entrance x >= L_pp - L_E: amplitude_swell_up = C_dynamic s_a [m/m] and static_swell_up = C_static (B/L_E)
   // V^2/g [m] (a mean rise of the water at the bow, independent of the wave amplitude); elsewhere
   // amplitude_swell_up = s_a, 0.
-  std::string out =
+  out +=
       "point,speed_ms,heading_deg,omega,omega_e,amplitude,phase_deg,velocity_amplitude,amplitude_swell_up,"
       "static_swell_up\n";
   const auto& rao = r.rao;
@@ -235,7 +241,10 @@ std::string relative_motions_csv(const Results& r) {
         }
     }
   }
-  return out;
+}
+
+std::string relative_motions_csv(const Results& r) {
+  return render_text([&](TextOut& o) { relative_motions_csv(r, o); });
 }
 
 }  // namespace seastrip::report

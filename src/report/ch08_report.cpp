@@ -105,11 +105,11 @@ std::string ch08_part(const Results& r) {
   return out;
 }
 
-std::string loads_csv(const Results& r) {
+void loads_csv(const Results& r, TextOut& out) {
   // amplitude per metre wave amplitude (N/m, N m/m); phase_deg: eps of amplitude cos(omega_e t + eps)
   // relative to the wave elevation at G; x_cut forward of the AP [m].
   const auto& L = r.structural_loads;
-  std::string out = "speed_ms,heading_deg,omega,x_cut,component,amplitude,phase_deg\n";
+  out += "speed_ms,heading_deg,omega,x_cut,component,amplitude,phase_deg\n";
   for (std::size_t s = 0; s < L.n_speeds(); ++s)
     for (std::size_t h = 0; h < L.n_headings(); ++h)
       for (std::size_t w = 0; w < L.n_frequencies(); ++w)
@@ -121,16 +121,22 @@ std::string loads_csv(const Results& r) {
                                csv_number(L.cuts[c]), ch08::component_names[j],
                                csv_number(amplitude(v[j], scale_of(L, j))), csv_number(phase_deg(v[j], scale_of(L, j))));
         }
-  return out;
+}
+
+std::string loads_csv(const Results& r) {
+  return render_text([&](TextOut& o) { loads_csv(r, o); });
+}
+
+void still_water_loads_csv(const Results& r, TextOut& out) {
+  // x forward of the AP [m]; shear force [N], bending moment [N m] (> 0 sagging).
+  const auto& sw = r.structural_loads.still_water;
+  out += "x,shear_force,bending_moment\n";
+  for (std::size_t i = 0; i < sw.x.size(); ++i)
+    out += fmt::format("{},{},{}\n", csv_number(sw.x[i]), csv_number(sw.shear[i]), csv_number(sw.bending[i]));
 }
 
 std::string still_water_loads_csv(const Results& r) {
-  // x forward of the AP [m]; shear force [N], bending moment [N m] (> 0 sagging).
-  const auto& sw = r.structural_loads.still_water;
-  std::string out = "x,shear_force,bending_moment\n";
-  for (std::size_t i = 0; i < sw.x.size(); ++i)
-    out += fmt::format("{},{},{}\n", csv_number(sw.x[i]), csv_number(sw.shear[i]), csv_number(sw.bending[i]));
-  return out;
+  return render_text([&](TextOut& o) { still_water_loads_csv(r, o); });
 }
 
 }  // namespace seastrip::report

@@ -64,11 +64,11 @@ std::string ch09_part(const Results& r) {
   return out;
 }
 
-std::string added_resistance_csv(const Results& r) {
+void added_resistance_csv(const Results& r, TextOut& out) {
   // R_aw/zeta_a^2 [N/m^2] (raw_per_za2) and sigma_aw = R_aw/(rho g zeta_a^2 B^2/L) [-] of each method;
   // omega_e signed [rad/s]; wave_length [m]. Validity flags are printed in the report part (ch.9).
   // Round-off (<= 1e-12 of rho g B^2/L in R_aw/zeta_a^2, 1e-12 in sigma_aw) is printed as 0.
-  std::string out = "speed_ms,heading_deg,omega,omega_e,wave_length,method,raw_per_za2,sigma_aw\n";
+  out += "speed_ms,heading_deg,omega,omega_e,wave_length,method,raw_per_za2,sigma_aw\n";
   const auto& ar = r.added_resistance;
   for (std::size_t s = 0; s < ar.n_speeds(); ++s)
     for (std::size_t h = 0; h < ar.n_headings(); ++h)
@@ -79,7 +79,10 @@ std::string added_resistance_csv(const Results& r) {
                              csv_number(ar.omega_e[ar.flat(s, h, w)]), csv_number(2.0 * pi / ar.wave_numbers[w]),
                              ch09::name(m), csv_number(printed_value(ar.per_za2(m, s, h, w), ar.scale)),
                              csv_number(printed_value(ar.sigma(m, s, h, w), 1.0)));
-  return out;
+}
+
+std::string added_resistance_csv(const Results& r) {
+  return render_text([&](TextOut& o) { added_resistance_csv(r, o); });
 }
 
 }  // namespace seastrip::report

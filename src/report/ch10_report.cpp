@@ -63,12 +63,15 @@ std::string ch10_part(const Results& r) {
   return out;
 }
 
-std::string spectra_csv(const Results& r) {
-  std::string out = "sea_state,omega,s_zeta\n";
+void spectra_csv(const Results& r, TextOut& out) {
+  out += "sea_state,omega,s_zeta\n";
   for (const auto& w : r.spectra)
     for (std::size_t i = 0; i < w.omegas.size(); ++i)
       out += fmt::format("{},{},{}\n", w.spec.name, csv_number(w.omegas[i]), csv_number(w.density[i]));
-  return out;
+}
+
+std::string spectra_csv(const Results& r) {
+  return render_text([&](TextOut& o) { spectra_csv(r, o); });
 }
 
 }  // namespace seastrip::report

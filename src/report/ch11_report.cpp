@@ -300,8 +300,8 @@ std::string ch11_part(const Results& r) {
   return out;
 }
 
-std::string statistics_csv(const Results& r) {
-  std::string out = "sea_state,speed_ms,heading_deg,response,m0,m2,significant_amplitude,t1,t2,grid_change\n";
+void statistics_csv(const Results& r, TextOut& out) {
+  out += "sea_state,speed_ms,heading_deg,response,m0,m2,significant_amplitude,t1,t2,grid_change\n";
   // grid_change: |m0(check grid) - m0| / m0 of the frequency grid check (issue 17); empty: not checked
   for (const auto& e : r.statistics.responses)
     out += fmt::format("{},{},{},{},{},{},{},{},{},{}\n", r.spectra[e.sea_state].spec.name, csv_number(e.speed_ms),
@@ -309,25 +309,34 @@ std::string statistics_csv(const Results& r) {
                        csv_number(e.stats.moments.m2), csv_number(e.stats.significant_amplitude),
                        csv_number(e.stats.t1), csv_number(e.stats.t2),
                        e.stats.grid_change >= 0.0 ? csv_number(e.stats.grid_change) : std::string());
-  return out;
 }
 
-std::string added_resistance_irregular_csv(const Results& r) {
-  std::string out = "sea_state,speed_ms,heading_deg,method,mean_raw\n";
+std::string statistics_csv(const Results& r) {
+  return render_text([&](TextOut& o) { statistics_csv(r, o); });
+}
+
+void added_resistance_irregular_csv(const Results& r, TextOut& out) {
+  out += "sea_state,speed_ms,heading_deg,method,mean_raw\n";
   for (const auto& e : r.statistics.added_resistance)
     out += fmt::format("{},{},{},{},{}\n", r.spectra[e.sea_state].spec.name, csv_number(e.speed_ms),
                        csv_number(rad_to_deg(e.heading_rad)), ch09::name(e.method), csv_number(e.mean));
-  return out;
 }
 
-std::string events_csv(const Results& r) {
-  std::string out = "sea_state,speed_ms,heading_deg,point,event,level_m,probability,per_hour\n";
+std::string added_resistance_irregular_csv(const Results& r) {
+  return render_text([&](TextOut& o) { added_resistance_irregular_csv(r, o); });
+}
+
+void events_csv(const Results& r, TextOut& out) {
+  out += "sea_state,speed_ms,heading_deg,point,event,level_m,probability,per_hour\n";
   for (const auto& e : r.statistics.events)
     out += fmt::format("{},{},{},{},{},{},{},{}\n", r.spectra[e.sea_state].spec.name, csv_number(e.speed_ms),
                        csv_number(rad_to_deg(e.heading_rad)), e.point, e.event, csv_number(e.level),
                        csv_number(printed_probability(e.stats.probability)),
                        csv_number(printed_probability(e.stats.probability) == 0.0 ? 0.0 : e.stats.per_hour));
-  return out;
+}
+
+std::string events_csv(const Results& r) {
+  return render_text([&](TextOut& o) { events_csv(r, o); });
 }
 
 }  // namespace seastrip::report

@@ -94,12 +94,11 @@ std::string diagnostics_part(const Diagnostics& diag) {
 
 }  // namespace
 
-std::vector<OutputFile> render_outputs(const Results& results, const deck::Deck& deck, const Diagnostics& diag,
-                                       const ReportOptions& options) {
-  std::string out = banner(results, deck, options);
-  out += conventions_block(results);
+void write_outputs(const Results& results, const deck::Deck& deck, const Diagnostics& diag,
+                   const ReportOptions& options, OutputSink& sink) {
   // The summary, then one part per report chapter, selected by the OUTPUT card (default: all but
-  // coefficients_2d), then the warnings; a contents list with line numbers before them.
+  // coefficients_2d), then the warnings; a contents list with line numbers before them. The parts
+  // are held in memory until the contents are known, then written one after the other.
   std::vector<std::string> parts;
   if (wants(deck, "motions", true)) parts.push_back(summary_part(results));
   if (wants(deck, "echo", true)) parts.push_back(echo_part(deck));
@@ -115,33 +114,56 @@ std::vector<OutputFile> render_outputs(const Results& results, const deck::Deck&
   if (wants(deck, "spectra", true) && !results.spectra.empty()) parts.push_back(ch10_part(results));
   if (wants(deck, "statistics", true) && !results.statistics.responses.empty()) parts.push_back(ch11_part(results));
   parts.push_back(diagnostics_part(diag));
-  out += contents(parts, lines_of(out));
-  for (const auto& p : parts) out += p;
-  out += "\n END OF REPORT\n";
+  sink.file(options.deck_name + ".out", [&](TextOut& out) {
+    const std::string front = banner(results, deck, options) + conventions_block(results);
+    out += front;
+    out += contents(parts, lines_of(front));
+    for (auto& p : parts) {
+      out += p;
+      std::string().swap(p);  // written: its memory back
+    }
+    out += "\n END OF REPORT\n";
+  });
+  std::vector<std::string>().swap(parts);
+  // Each CSV file is produced row by row into its sink (a temporary file in a run).
+  const Results& r = results;
+  sink.file("hydrostatics.csv", [&](TextOut& o) { hydrostatics_csv(r, o); });
+  sink.file("sections.csv", [&](TextOut& o) { sections_csv(r, o); });
+  sink.file("section_coefficients.csv", [&](TextOut& o) { section_coefficients_csv(r, o); });
+  sink.file("roll_damping.csv", [&](TextOut& o) { roll_damping_csv(r, o); });  // ch.4
+  sink.file("coefficients.csv", [&](TextOut& o) { coefficients_csv(r, o); });  // ch.5-7
+  sink.file("wave_loads.csv", [&](TextOut& o) { wave_loads_csv(r, o); });
+  sink.file("rao.csv", [&](TextOut& o) { rao_csv(r, o); });
+  if (!r.point_motions.points.empty()) {
+    sink.file("points.csv", [&](TextOut& o) { points_csv(r, o); });
+    sink.file("relative_motions.csv", [&](TextOut& o) { relative_motions_csv(r, o); });
+  }
+  if (!r.structural_loads.empty()) {  // ch.8
+    sink.file("loads.csv", [&](TextOut& o) { loads_csv(r, o); });
+    sink.file("still_water_loads.csv", [&](TextOut& o) { still_water_loads_csv(r, o); });
+  }
+  sink.file("added_resistance.csv", [&](TextOut& o) { added_resistance_csv(r, o); });        // ch.9
+  if (!r.spectra.empty()) sink.file("spectra.csv", [&](TextOut& o) { spectra_csv(r, o); });  // ch.10-11
+  if (!r.statistics.responses.empty()) sink.file("statistics.csv", [&](TextOut& o) { statistics_csv(r, o); });
+  if (!r.statistics.events.empty()) sink.file("events.csv", [&](TextOut& o) { events_csv(r, o); });
+  if (!r.statistics.added_resistance.empty())
+    sink.file("added_resistance_irregular.csv", [&](TextOut& o) { added_resistance_irregular_csv(r, o); });
+}
+
+namespace {
+/// The files in memory, in the order produced.
+class MemorySink : public OutputSink {
+ public:
   std::vector<OutputFile> files;
-  files.push_back({options.deck_name + ".out", out});
-  files.push_back({"hydrostatics.csv", hydrostatics_csv(results)});
-  files.push_back({"sections.csv", sections_csv(results)});
-  files.push_back({"section_coefficients.csv", section_coefficients_csv(results)});
-  files.push_back({"roll_damping.csv", roll_damping_csv(results)});  // ch.4
-  files.push_back({"coefficients.csv", coefficients_csv(results)});  // ch.5-7
-  files.push_back({"wave_loads.csv", wave_loads_csv(results)});
-  files.push_back({"rao.csv", rao_csv(results)});
-  if (!results.point_motions.points.empty()) {
-    files.push_back({"points.csv", points_csv(results)});
-    files.push_back({"relative_motions.csv", relative_motions_csv(results)});
-  }
-  if (!results.structural_loads.empty()) {  // ch.8
-    files.push_back({"loads.csv", loads_csv(results)});
-    files.push_back({"still_water_loads.csv", still_water_loads_csv(results)});
-  }
-  files.push_back({"added_resistance.csv", added_resistance_csv(results)});              // ch.9
-  if (!results.spectra.empty()) files.push_back({"spectra.csv", spectra_csv(results)});  // ch.10-11
-  if (!results.statistics.responses.empty()) files.push_back({"statistics.csv", statistics_csv(results)});
-  if (!results.statistics.events.empty()) files.push_back({"events.csv", events_csv(results)});
-  if (!results.statistics.added_resistance.empty())
-    files.push_back({"added_resistance_irregular.csv", added_resistance_irregular_csv(results)});
-  return files;
+  void file(const std::string& name, const FileWriter& write) override { files.push_back({name, render_text(write)}); }
+};
+}  // namespace
+
+std::vector<OutputFile> render_outputs(const Results& results, const deck::Deck& deck, const Diagnostics& diag,
+                                       const ReportOptions& options) {
+  MemorySink sink;
+  write_outputs(results, deck, diag, options, sink);
+  return std::move(sink.files);
 }
 
 std::vector<fs::path> prepare_output_dir(const fs::path& dir) {

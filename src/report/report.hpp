@@ -11,6 +11,7 @@
 #include "core/diagnostics.hpp"
 #include "deck/deck.hpp"
 #include "pipeline.hpp"
+#include "report/text_out.hpp"
 
 namespace seastrip::report {
 
@@ -24,9 +25,15 @@ struct OutputFile {
   std::string content;  ///< complete text
 };
 
-/// Everything a run writes, rendered in memory.
+/// Everything a run writes, rendered in memory (tests; a run streams them with write_outputs).
 std::vector<OutputFile> render_outputs(const Results& results, const deck::Deck& deck, const Diagnostics& diag,
                                        const ReportOptions& options);
+
+/// Everything a run writes, file after file into `sink` (issue 25: a CSV file is written to its
+/// temporary file in chunks while it is produced; the report's parts are held until its contents
+/// list, which gives their line numbers, is known). The same text as render_outputs.
+void write_outputs(const Results& results, const deck::Deck& deck, const Diagnostics& diag,
+                   const ReportOptions& options, OutputSink& sink);
 
 /// Create `dir` if needed and check that it can be written. Throws IoError before any computing.
 /// Returns the folders it made, outermost first (for remove_empty_folders when the run fails).
@@ -53,22 +60,31 @@ std::string ch03_lewis_part(const Results& r);
 std::string ch03_coefficients_part(const Results& r);
 
 std::string hydrostatics_csv(const Results& r);
+void hydrostatics_csv(const Results& r, TextOut& out);
 std::string sections_csv(const Results& r);
+void sections_csv(const Results& r, TextOut& out);
 std::string section_coefficients_csv(const Results& r);
+void section_coefficients_csv(const Results& r, TextOut& out);
 std::string ch04_part(const Results& r);         // ch.4 (viscous damping)
 std::string roll_damping_csv(const Results& r);  // ch.4
+void roll_damping_csv(const Results& r, TextOut& out);
 
 // ch.5-7
 std::string ch05_part(const Results& r);
 std::string ch06_part(const Results& r);
 std::string ch07_part(const Results& r);
 std::string coefficients_csv(const Results& r);
+void coefficients_csv(const Results& r, TextOut& out);
 std::string wave_loads_csv(const Results& r);
+void wave_loads_csv(const Results& r, TextOut& out);
 std::string rao_csv(const Results& r);
+void rao_csv(const Results& r, TextOut& out);
 std::string points_csv(const Results& r);
+void points_csv(const Results& r, TextOut& out);
 /// Relative motion at the points, with the swell-up of Results::swell_up (SWELL_UP: at points in the
 /// entrance x >= L_pp - L_E the dynamic factor multiplies the amplitude and the static rise is given) [R815 ch.11.5].
 std::string relative_motions_csv(const Results& r);
+void relative_motions_csv(const Results& r, TextOut& out);
 /// Phase [deg] in (-180, 180] of a complex amplitude; 0 when |v| <= 1e-12 amplitude_scale.
 double phase_deg(std::complex<double> v, double amplitude_scale);
 /// |v|, or 0 when it is at round-off level (<= 1e-12 amplitude_scale): noise is never printed,
@@ -81,19 +97,26 @@ double printed_value(double v, double scale);
 // ch.8 (structural loads): empty part / no files when the loads were not computed
 std::string ch08_part(const Results& r);
 std::string loads_csv(const Results& r);
+void loads_csv(const Results& r, TextOut& out);
 std::string still_water_loads_csv(const Results& r);
+void still_water_loads_csv(const Results& r, TextOut& out);
 
 // ch.9 (added resistance)
 std::string ch09_part(const Results& r);
 std::string added_resistance_csv(const Results& r);
+void added_resistance_csv(const Results& r, TextOut& out);
 
 // ch.10-11 (spectra and statistics)
 std::string ch10_part(const Results& r);
 std::string ch11_part(const Results& r);
 std::string spectra_csv(const Results& r);
+void spectra_csv(const Results& r, TextOut& out);
 std::string statistics_csv(const Results& r);
+void statistics_csv(const Results& r, TextOut& out);
 std::string events_csv(const Results& r);
+void events_csv(const Results& r, TextOut& out);
 std::string added_resistance_irregular_csv(const Results& r);
+void added_resistance_irregular_csv(const Results& r, TextOut& out);
 
 /// "6.173 m/s = 12 kn (Fn = 0.2000)": speed s of the run in m/s (3 decimals) and, when the deck
 /// gave knots, in knots as given; always its Froude number (issue 18 item 9).

@@ -13,6 +13,7 @@
 #include <iterator>
 #include <sstream>
 #include <system_error>
+#include <vector>
 
 #include <fcntl.h>
 #include <signal.h>
@@ -78,24 +79,72 @@ void sha_block(std::array<std::uint32_t, 8>& h, const unsigned char* p) {
 }
 }  // namespace
 
+namespace {
+/// SHA-256 fed in pieces (the manifest hashes files of any size without holding them in memory).
+class Sha256 {
+ public:
+  void add(const char* data, std::size_t size) {
+    const auto* p = reinterpret_cast<const unsigned char*>(data);
+    total_ += size;
+    if (fill_ > 0) {
+      const std::size_t take = std::min(size, block_.size() - fill_);
+      std::memcpy(block_.data() + fill_, p, take);
+      fill_ += take;
+      p += take;
+      size -= take;
+      if (fill_ < block_.size()) return;
+      sha_block(h_, block_.data());
+      fill_ = 0;
+    }
+    for (; size >= 64; p += 64, size -= 64) sha_block(h_, p);
+    std::memcpy(block_.data(), p, size);
+    fill_ = size;
+  }
+  std::string hex() {
+    // padding: 0x80, zeros, the length in bits as a 64-bit big-endian number
+    std::array<unsigned char, 128> tail{};
+    std::memcpy(tail.data(), block_.data(), fill_);
+    tail[fill_] = 0x80;
+    const std::size_t tail_len = fill_ + 1 + 8 <= 64 ? 64 : 128;
+    const std::uint64_t bits = static_cast<std::uint64_t>(total_) * 8u;
+    for (int i = 0; i < 8; ++i) tail[tail_len - 1 - i] = static_cast<unsigned char>(bits >> (8 * i));
+    for (std::size_t off = 0; off < tail_len; off += 64) sha_block(h_, tail.data() + off);
+    std::string out;
+    for (const auto v : h_) out += fmt::format("{:08x}", v);
+    return out;
+  }
+
+ private:
+  std::array<std::uint32_t, 8> h_ = {0x6a09e667, 0xbb67ae85, 0x3c6ef372, 0xa54ff53a,
+                                     0x510e527f, 0x9b05688c, 0x1f83d9ab, 0x5be0cd19};
+  std::array<unsigned char, 64> block_{};
+  std::size_t fill_ = 0;
+  std::uint64_t total_ = 0;
+};
+
+/// SHA-256 and size of a file read in chunks; false when it cannot be read.
+bool hash_file(const fs::path& p, std::string& hex, std::uintmax_t& size) {
+  std::ifstream f(p, std::ios::binary);
+  if (!f) return false;
+  Sha256 sha;
+  std::vector<char> chunk(1 << 20);
+  size = 0;
+  while (f) {
+    f.read(chunk.data(), static_cast<std::streamsize>(chunk.size()));
+    const auto n = static_cast<std::size_t>(f.gcount());
+    sha.add(chunk.data(), n);
+    size += n;
+  }
+  if (f.bad()) return false;
+  hex = sha.hex();
+  return true;
+}
+}  // namespace
+
 std::string sha256_hex(const std::string& data) {
-  std::array<std::uint32_t, 8> h = {0x6a09e667, 0xbb67ae85, 0x3c6ef372, 0xa54ff53a,
-                                    0x510e527f, 0x9b05688c, 0x1f83d9ab, 0x5be0cd19};
-  const auto* bytes = reinterpret_cast<const unsigned char*>(data.data());
-  std::size_t full = data.size() / 64;
-  for (std::size_t i = 0; i < full; ++i) sha_block(h, bytes + 64 * i);
-  // padding: 0x80, zeros, the length in bits as a 64-bit big-endian number
-  std::array<unsigned char, 128> tail{};
-  const std::size_t rest = data.size() - 64 * full;
-  std::memcpy(tail.data(), bytes + 64 * full, rest);
-  tail[rest] = 0x80;
-  const std::size_t tail_len = rest + 1 + 8 <= 64 ? 64 : 128;
-  const std::uint64_t bits = static_cast<std::uint64_t>(data.size()) * 8u;
-  for (int i = 0; i < 8; ++i) tail[tail_len - 1 - i] = static_cast<unsigned char>(bits >> (8 * i));
-  for (std::size_t off = 0; off < tail_len; off += 64) sha_block(h, tail.data() + off);
-  std::string out;
-  for (const auto v : h) out += fmt::format("{:08x}", v);
-  return out;
+  Sha256 sha;
+  sha.add(data.data(), data.size());
+  return sha.hex();
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -217,9 +266,10 @@ std::string render_manifest(const fs::path& folder, const fs::path& deck_path) {
       SEASTRIP_VERSION, deck_path.filename().string(), ok ? sha256_hex(deck_text) : std::string("unreadable"),
       files.size());
   for (const auto& [rel, path] : files) {
-    const std::string text = read_all(path, ok);
-    if (!ok) throw IoError(fmt::format("{}: cannot read back for the manifest", path.string()));
-    out += fmt::format("{}  {:>9}  {}\n", sha256_hex(text), text.size(), rel);
+    std::string hex;
+    std::uintmax_t size = 0;
+    if (!hash_file(path, hex, size)) throw IoError(fmt::format("{}: cannot read back for the manifest", path.string()));
+    out += fmt::format("{}  {:>9}  {}\n", hex, size, rel);
   }
   return out;
 }
@@ -304,6 +354,74 @@ void RunFolder::write(const std::vector<OutputFile>& files, const fs::path& sub)
                       (dir_ / sub / f.name).string(), std::strerror(err), staging_.filename().string()));
     kill_point("staged");
   }
+}
+
+namespace {
+/// A file of the staging folder written while it is produced: the buffer goes to the file whenever
+/// it holds a chunk (TextOut's flush), then fsync and close at finish(). The first failure (errno)
+/// is kept and ends the writing; finish() reports it.
+class SyncedFileOut : public TextOut {
+ public:
+  static constexpr std::size_t chunk = std::size_t{1} << 20;  // 1 MiB
+  explicit SyncedFileOut(const fs::path& path) : TextOut(chunk) {
+    fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+    if (fd_ < 0) err_ = errno;
+    buffer_.reserve(chunk + 4096);
+  }
+  ~SyncedFileOut() override {
+    if (fd_ >= 0) ::close(fd_);
+  }
+  SyncedFileOut(const SyncedFileOut&) = delete;
+  SyncedFileOut& operator=(const SyncedFileOut&) = delete;
+  /// Write what is left, fsync, close. Returns 0 or the errno of the first failure.
+  int finish() {
+    flush();
+    if (fd_ >= 0) {
+      if (err_ == 0 && ::fsync(fd_) != 0) err_ = errno;
+      if (::close(fd_) != 0 && err_ == 0) err_ = errno;
+      fd_ = -1;
+    }
+    return err_;
+  }
+
+ protected:
+  void flush() override {
+    const char* p = buffer_.data();
+    std::size_t left = err_ == 0 ? buffer_.size() : 0;
+    while (left > 0) {
+      const ssize_t n = ::write(fd_, p, left);
+      if (n < 0 && errno == EINTR) continue;
+      if (n <= 0) {
+        err_ = n < 0 ? errno : EIO;
+        break;
+      }
+      p += n;
+      left -= static_cast<std::size_t>(n);
+    }
+    buffer_.clear();
+  }
+
+ private:
+  int fd_ = -1;
+  int err_ = 0;
+};
+}  // namespace
+
+void RunFolder::write_file(const std::string& name, const FileWriter& write, const fs::path& sub) {
+  std::error_code ec;
+  fs::create_directories(staging_ / sub, ec);
+  int err = ec ? ec.value() : 0;
+  if (err == 0) {
+    SyncedFileOut out(staging_ / sub / name);
+    write(out);
+    err = out.finish();
+  }
+  if (err != 0)
+    throw IoError(
+        fmt::format("{}: cannot write: {} (while writing the run into the temporary folder {}); "
+                    "the output folder was not changed",
+                    (dir_ / sub / name).string(), std::strerror(err), staging_.filename().string()));
+  kill_point("staged");
 }
 
 void RunFolder::commit(const fs::path& deck_path) {

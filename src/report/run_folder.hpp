@@ -20,20 +20,21 @@
 #include <vector>
 
 #include "report/report.hpp"
+#include "report/text_out.hpp"
 
 namespace seastrip::report {
 
 /// File name of the manifest, written last into every run folder.
 inline constexpr const char* manifest_name = "seastrip_manifest.txt";
 
-class RunFolder {
+class RunFolder : public OutputSink {
  public:
   /// Check `dir` (missing, empty, or a seastrip run folder; else IoError), clean up what killed runs
   /// left beside it, create missing parent folders and the hidden staging folder. Throws IoError
   /// before any computing when the folder cannot be used.
   explicit RunFolder(const std::filesystem::path& dir);
   /// Removes the staging folder and the parents it made (if empty) unless commit() succeeded.
-  ~RunFolder();
+  ~RunFolder() override;
   RunFolder(const RunFolder&) = delete;
   RunFolder& operator=(const RunFolder&) = delete;
 
@@ -45,6 +46,12 @@ class RunFolder {
   /// Write `files` into staging()/`sub` (made if needed), each fsync'ed. Throws IoError naming the
   /// final file (dir()/sub/name) and the reason; the output folder is left as it was.
   void write(const std::vector<OutputFile>& files, const std::filesystem::path& sub = {});
+
+  /// Write one file into staging()/`sub` while `write` produces it (in 1 MiB chunks, so that the
+  /// file is never held in memory whole: issue 25), then fsync it. Errors as write().
+  void write_file(const std::string& name, const FileWriter& write, const std::filesystem::path& sub = {});
+  /// OutputSink: write_file into the top of the run folder.
+  void file(const std::string& name, const FileWriter& write) override { write_file(name, write); }
 
   /// Write the manifest (program version, deck name and SHA-256, every file with size and SHA-256)
   /// last, then swap the staging folder in place of dir() and remove the earlier run.
