@@ -54,6 +54,7 @@ struct Args {
   std::string export_format;  ///< --export (only "wamit")
   int threads = 0;            ///< --threads; 0: all cores
   bool timing = false;        ///< --timing
+  int speed_index = 0;        ///< --speed-index K: only the K-th of the deck's SPEEDS (1-based); 0: all
 };
 
 /// The words of the command line as CLI11 gets them, and what it found.
@@ -80,7 +81,11 @@ void add_run_options(CLI::App& app, CommandLine& cl, bool several) {
   app.add_flag("-q,--quiet", a.quiet, "print errors only");
   app.add_option("-j,--threads", cl.threads_text, "worker threads (default: all cores); the same results for any N")
       ->type_name("N");
-  app.add_flag("--timing", a.timing, "print the wall time of each chapter on stderr");
+  app.add_flag("--timing", a.timing, "print the wall and CPU time of each chapter on stderr");
+  app.add_option("--speed-index", a.speed_index,
+                 "compute only the K-th speed of the deck's SPEEDS (1 = first); the same numbers as in the run "
+                 "of all speeds, so a study can be split over processes by speed (manual/batch_runs.md)")
+      ->type_name("K");
   app.add_flag("--plots", a.plots, "also write figures into DIR/plots/ (gnuplot data and scripts; PNG, SVG)");
   app.add_option("--export", a.export_format,
                  "also write the zero-speed results as WAMIT files (<deck>.1 .3 .4 .hst .frc .pot .mmx) and "
@@ -168,11 +173,20 @@ int compute_and_write(const std::string& path, const fs::path& out_dir, const Ar
     const std::string problem = report::wamit_export_problem(deck);
     if (!problem.empty()) throw UsageError(fmt::format("{}: {}", path, problem));
   }
+  if (args.speed_index < 0 || static_cast<std::size_t>(args.speed_index) > deck.speeds.value.size())
+    throw UsageError(fmt::format("--speed-index {}: the deck {} has {} speed{} (SPEEDS); give 1 to {}",
+                                 args.speed_index, path, deck.speeds.value.size(),
+                                 deck.speeds.value.size() == 1 ? "" : "s", deck.speeds.value.size()));
   report::RunFolder folder(out_dir);  // fail before computing (also: a folder that is not a seastrip run)
 
   std::vector<std::pair<std::string, double>> timings, cpu_timings;
   RunOptions run_options;
   run_options.threads = resolve_threads(args.threads);
+  if (args.speed_index > 0) {
+    run_options.only_speeds = {static_cast<std::size_t>(args.speed_index - 1)};
+    diag.note(SourceLoc{}, fmt::format("--speed-index {}: only speed {} of the deck's {} was computed (SPEEDS card)",
+                                       args.speed_index, args.speed_index, deck.speeds.value.size()));
+  }
   run_options.timings = args.timing ? &timings : nullptr;
   run_options.cpu_timings = args.timing ? &cpu_timings : nullptr;
   const Results results = run_case(deck, diag, run_options);

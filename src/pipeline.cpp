@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "core/dof.hpp"
+#include "core/error.hpp"
 #include "core/parallel.hpp"
 #include "options_from_deck.hpp"
 
@@ -117,6 +118,20 @@ ch11::Statistics statistics_of_run(const Results& r, const ChapterOptions& o, co
   return ch11::gather(in, std::move(parts));
 }
 
+/// The speeds `only` (indices, in the order given) of a speed grid; the table of ch.3 is made before,
+/// for all of them (RunOptions::only_speeds).
+SpeedGrid speed_subset(const SpeedGrid& all, const std::vector<std::size_t>& only) {
+  SpeedGrid out;
+  out.given_unit = all.given_unit;
+  for (const std::size_t i : only) {
+    SEASTRIP_ASSERT(i < all.size(), "run_case: a speed index outside the deck's SPEEDS");
+    out.speeds_ms.push_back(all.speeds_ms[i]);
+    out.froude.push_back(all.froude[i]);
+    if (i < all.as_given.size()) out.as_given.push_back(all.as_given[i]);
+  }
+  return out;
+}
+
 /// Wall time of each chapter, for `--timing` and the benchmark (bookkeeping only).
 struct ChapterClock {
   std::vector<std::pair<std::string, double>>* out;
@@ -148,6 +163,7 @@ Results run_case(const deck::Deck& deck, Diagnostics& diag, const RunOptions& op
   r.lewis = ch03::lewis_forms(r.ship, diag);  // ch.3
   r.section_table = std::make_shared<const ch03::SectionTable>(r.ship, r.lewis, table_range(r, o), o.table, diag);
   r.sections_2d = r.section_table->coefficients_at(r.conditions.frequencies.omegas);
+  if (!options.only_speeds.empty()) r.conditions.speeds = speed_subset(r.conditions.speeds, options.only_speeds);
   clock.lap("ch.3 2-D coefficients");
   r.viscous = ch04::viscous_damping(r.ship, r.lewis, r.section_table, r.conditions.speeds, viscous_options(r, o), diag);
   clock.lap("ch.4 viscous damping");

@@ -49,6 +49,11 @@ struct RunOptions {
   unsigned threads = 1;  ///< worker threads; the results are byte-identical for any count
   /// When set, the wall time of each chapter is appended here as (chapter, seconds).
   std::vector<std::pair<std::string, double>>* timings = nullptr;
+  /// 0-based indices into the deck's SPEEDS to compute (empty: all). Everything else is as in the
+  /// run of the whole deck, in particular ch.3's table of 2-D coefficients covers the encounter
+  /// frequencies of ALL the deck's speeds, so a speed computed alone gives the same numbers as in the
+  /// whole run, byte for byte (issue 25: a study split over processes by speed, manual/batch_runs.md).
+  std::vector<std::size_t> only_speeds;
   /// When set, the CPU time of the process (all threads, std::clock) in each chapter, as timings.
   std::vector<std::pair<std::string, double>>* cpu_timings = nullptr;
 };

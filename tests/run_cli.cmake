@@ -220,3 +220,42 @@ foreach(f hydrostatics.csv coefficients.csv wave_loads.csv rao.csv roll_damping.
     message(FATAL_ERROR "${f} of decks/barge_pdstrip differs from decks/barge_xyz")
   endif()
 endforeach()
+
+# 9. issue 25: a study split over processes by speed (--speed-index K, manual/batch_runs.md) gives
+#    the same rows, byte for byte, as the run of all speeds (ch.3's table still covers every speed's
+#    encounter frequencies; threads differ too). A deck with bilge keels and the roll iterated per
+#    sea state, loads, POINTs on and off the centre line.
+file(WRITE ${WORK}/split.dat "INCLUDE ${SRC}/decks/series60_bk/series60_bk.dat\nSPECTRUM moderate JONSWAP 3.0 9.0\n"
+                             "POINT bow_deck 127.0 0.0 12.0\nPOINT wing 100.0 8.0 16.0\nOUTPUT all\n")
+run(${SEASTRIP} ${WORK}/split.dat --out ${WORK}/split_all --reproducible --quiet --threads 2)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "the split test deck does not run: ${err}")
+endif()
+foreach(k 1 2 3)
+  run(${SEASTRIP} ${WORK}/split.dat --out ${WORK}/split_${k} --reproducible --quiet --threads 1 --speed-index ${k})
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "--speed-index ${k} failed (${rc}): ${err}")
+  endif()
+endforeach()
+run(${SEASTRIP} ${WORK}/split.dat --out ${WORK}/split_4 --quiet --speed-index 4)
+if(NOT rc EQUAL 2 OR NOT err MATCHES "--speed-index 4: the deck .* has 3 speeds")
+  message(FATAL_ERROR "--speed-index beyond the deck's SPEEDS should be a usage error (exit 2), got ${rc}: ${err}")
+endif()
+foreach(f rao.csv wave_loads.csv points.csv relative_motions.csv loads.csv added_resistance.csv statistics.csv
+          events.csv added_resistance_irregular.csv roll_damping.csv)
+  file(STRINGS ${WORK}/split_all/${f} all)
+  set(parts)
+  foreach(k 1 2 3)
+    file(STRINGS ${WORK}/split_${k}/${f} one)
+    list(POP_FRONT one header)  # the same header in every file
+    list(APPEND parts ${one})
+  endforeach()
+  list(POP_FRONT all header)
+  list(SORT all)
+  list(SORT parts)
+  if(NOT "${all}" STREQUAL "${parts}")
+    list(LENGTH all na)
+    list(LENGTH parts np)
+    message(FATAL_ERROR "${f}: the rows of the three --speed-index runs (${np}) differ from the run of all speeds (${na})")
+  endif()
+endforeach()
