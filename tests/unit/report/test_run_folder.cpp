@@ -160,3 +160,68 @@ TEST_CASE("run folder: what a killed run left beside the folder is removed, a li
         std::set<std::string>{"out", ".out.tmp-" + std::to_string(live), ".other.tmp-" + std::to_string(dead)});
   fs::remove_all(top);
 }
+
+TEST_CASE("run folder: a file is streamed to its temporary file while it is produced, and the manifest hashes it") {
+  // Guards issue 25 ("stream the CSV files and the report to their temporary files as they are
+  // produced"): before, every file was rendered whole in memory and written at the end, so a run's
+  // peak memory grew with its output. Here the writer looks at the staging file while it is still
+  // producing: after 3 MiB the file on disk must already hold at least 2 MiB (chunks of 1 MiB), and
+  // the finished file and its manifest line are exact.
+  const fs::path top = fs::temp_directory_path() / "seastrip_run_folder_stream";
+  fs::remove_all(top);
+  fs::create_directories(top);
+  const fs::path deck = top / "ship.dat";
+  std::ofstream(deck) << "LPP 10\n";
+  const fs::path out = top / "out";
+  const std::string row = "0.5,180,0.25,12.5,vertical_bending,123456789.0,-45.5\n";  // 53 bytes
+  const std::size_t rows = (3u << 20) / row.size() + 1;                              // just over 3 MiB
+  std::string expected;
+  for (std::size_t i = 0; i < 2 * rows; ++i) expected += row;
+  std::uintmax_t on_disk_midway = 0;
+  {
+    report::RunFolder run(out);
+    run.write_file("loads.csv", [&](report::TextOut& o) {
+      for (std::size_t i = 0; i < rows; ++i) o += row;
+      on_disk_midway = fs::file_size(run.staging() / "loads.csv");
+      for (std::size_t i = 0; i < rows; ++i) o += row;
+    });
+    run.commit(deck);
+  }
+  CHECK(on_disk_midway >= (2u << 20));
+  CHECK(on_disk_midway <= rows * row.size());
+  CHECK(read(out / "loads.csv") == expected);
+  const std::string manifest = read(out / report::manifest_name);
+  const std::size_t line = manifest.find(report::sha256_hex(expected));
+  REQUIRE(line != std::string::npos);
+  const std::string entry = manifest.substr(line, manifest.find('\n', line) - line);
+  CHECK(entry.find(" " + std::to_string(expected.size()) + "  loads.csv") != std::string::npos);
+  // The same text through the in-memory sink (what the tests and render_outputs use).
+  CHECK(report::render_text([&](report::TextOut& o) {
+          for (std::size_t i = 0; i < 2 * rows; ++i) o += row;
+        }) == expected);
+  fs::remove_all(top);
+}
+
+TEST_CASE("run folder: SHA-256 of a file fed in pieces equals that of the whole text") {
+  // Guards issue 25: the manifest now hashes files in 1 MiB chunks; lengths around the 64-byte block
+  // and the 1 MiB chunk boundary.
+  const fs::path top = fs::temp_directory_path() / "seastrip_run_folder_sha";
+  fs::remove_all(top);
+  fs::create_directories(top);
+  const fs::path deck = top / "ship.dat";
+  std::ofstream(deck) << "LPP 10\n";
+  std::string text;
+  for (std::size_t i = 0; text.size() < (1u << 20) + 130; ++i) text += static_cast<char>('a' + i % 26);
+  for (const std::size_t n :
+       {std::size_t{0}, std::size_t{55}, std::size_t{64}, std::size_t{1} << 20, (std::size_t{1} << 20) + 129}) {
+    const fs::path out = top / ("out" + std::to_string(n));
+    const std::string part = text.substr(0, n);
+    {
+      report::RunFolder run(out);
+      run.write({{"a.txt", part}});
+      run.commit(deck);
+    }
+    CHECK(read(out / report::manifest_name).find(report::sha256_hex(part) + "  ") != std::string::npos);
+  }
+  fs::remove_all(top);
+}
