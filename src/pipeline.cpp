@@ -4,9 +4,12 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdlib>
+#include <cstring>
 #include <memory>
 
 #include "core/dof.hpp"
+#include "core/error.hpp"
 #include "core/parallel.hpp"
 #include "options_from_deck.hpp"
 
@@ -116,11 +119,25 @@ ch11::Statistics statistics_of_run(const Results& r, const ChapterOptions& o, co
   return ch11::gather(in, std::move(parts));
 }
 
+/// Test hook (tests only; no deck or option reaches it): SEASTRIP_TEST_FAIL_AT=ch.N makes the run fail
+/// with a numerical failure (exit 5) right after chapter N has run, as a real failure there would,
+/// with the warnings gathered until then. tests/run_cli.cmake and run_commit.cmake use it to test
+/// what a failed run prints and leaves behind, without depending on a deck that fails (which the deck
+/// check should catch first).
+void test_fault_after(const char* chapter) {
+  static const char* const at = std::getenv("SEASTRIP_TEST_FAIL_AT");
+  if (at == nullptr) return;
+  const std::size_t n = std::strlen(at);
+  if (std::strncmp(chapter, at, n) == 0 && chapter[n] == ' ')
+    throw CalcError({std::string(at) + " (test fault)"}, "SEASTRIP_TEST_FAIL_AT asked for a failure here");
+}
+
 /// Wall time of each chapter, for `--timing` and the benchmark (bookkeeping only).
 struct ChapterClock {
   std::vector<std::pair<std::string, double>>* out;
   std::chrono::steady_clock::time_point last = std::chrono::steady_clock::now();
   void lap(const char* chapter) {
+    test_fault_after(chapter);
     if (out == nullptr) return;
     const auto now = std::chrono::steady_clock::now();
     out->emplace_back(chapter, std::chrono::duration<double>(now - last).count());

@@ -114,14 +114,16 @@ endif()
 # 6c. items 2 and 6: a run that stops with exit 5 prints the warnings gathered before the failure
 #     (ch.4's |OG|/T warning, then the keel outside the stations) and leaves no output folder
 string(REPLACE "KG      6.0" "KG      8.0" high_g "${barge}")
-# (ROLL_DAMPING DECAY without a ROLL_DECAY card: a deck problem still found in ch.4 only; the keel
-#  outside the stations that served here is a deck error now, issue 18 item 3)
-file(WRITE ${WORK}/barge_fails.dat "${high_g}\nROLL_DAMPING DECAY\n")
+# (the failure is the test hook SEASTRIP_TEST_FAIL_AT=ch.4, a numerical failure right after ch.4:
+#  the deck problems that served here before, a keel outside the stations and ROLL_DAMPING DECAY
+#  without ROLL_DECAY, are deck errors now, issue 18 item 3 and issue 22)
+file(WRITE ${WORK}/barge_fails.dat "${high_g}\n")
+set(ENV{SEASTRIP_TEST_FAIL_AT} ch.4)
 run(${SEASTRIP} ${WORK}/barge_fails.dat --out ${WORK}/new/barge_fails --quiet)
 if(NOT rc EQUAL 5)
-  message(FATAL_ERROR "DECAY without ROLL_DECAY should exit 5, got ${rc}: ${err}")
+  message(FATAL_ERROR "the test fault after ch.4 should exit 5, got ${rc}: ${err}")
 endif()
-if(NOT err MATCHES "seastrip: warning: ch.4: G is 3.00 m from the waterline.*\nseastrip: error: ch.4 \\(viscous damping\\): ROLL_DAMPING DECAY needs at least one ROLL_DECAY card")
+if(NOT err MATCHES "seastrip: warning: ch.4: G is 3.00 m from the waterline.*\nseastrip: error: ch.4 \\(test fault\\): SEASTRIP_TEST_FAIL_AT asked for a failure here")
   message(FATAL_ERROR "the warnings before the failure were not printed: ${err}")
 endif()
 if(EXISTS ${WORK}/new)
@@ -133,6 +135,7 @@ run(${SEASTRIP} ${WORK}/barge_fails.dat --out ${WORK}/kept --quiet)
 if(NOT rc EQUAL 5 OR NOT IS_DIRECTORY ${WORK}/kept)
   message(FATAL_ERROR "a failed run removed a folder it did not make (${rc})")
 endif()
+unset(ENV{SEASTRIP_TEST_FAIL_AT})
 # 6d. item 7: Wigley III at Fn 0.6: the pitch restoring c55 turns negative from the speed terms
 #     (at the lowest encounter frequencies, in following seas); at Fn 0.3 it stays positive
 file(READ ${SRC}/decks/wigley3/wigley3.dat wigley)
@@ -220,3 +223,4 @@ foreach(f hydrostatics.csv coefficients.csv wave_loads.csv rao.csv roll_damping.
     message(FATAL_ERROR "${f} of decks/barge_pdstrip differs from decks/barge_xyz")
   endif()
 endforeach()
+

@@ -15,7 +15,7 @@ set(OUT ${WORK}/out)
 file(READ ${NEW} barge)
 file(WRITE ${OLD} "${barge}\nSPECTRUM sea JONSWAP 3.0 9.0\n")
 string(REPLACE "KG      6.0" "KG      8.0" high_g "${barge}")
-file(WRITE ${WORK}/barge_fails.dat "${high_g}\nROLL_DAMPING DECAY\n")  # exit 5 in ch.4 (no ROLL_DECAY card)
+file(WRITE ${WORK}/barge_fails.dat "${high_g}\n")  # run with SEASTRIP_TEST_FAIL_AT=ch.4: exit 5 after ch.4
 
 function(run)
   execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
@@ -107,7 +107,9 @@ foreach(mode exchange fallback)
         message(FATAL_ERROR "${mode}: killed at ${step}, the earlier run is not beside the folder")
       endif()
       # a run into the folder puts it back first, even one that then fails (exit 5 in ch.4)
+      set(ENV{SEASTRIP_TEST_FAIL_AT} ch.4)  # the test hook: a numerical failure after ch.4
       run(${SEASTRIP} ${WORK}/barge_fails.dat --out ${OUT} --quiet)
+      unset(ENV{SEASTRIP_TEST_FAIL_AT})
       if(NOT rc EQUAL 5)
         message(FATAL_ERROR "barge_fails.dat should fail with exit 5, got ${rc}: ${err}")
       endif()

@@ -179,6 +179,12 @@ void card_combinations(const Deck& deck, const CardSet& cards, Sink& out) {
                             "free-rolling test",
                             deck.roll_damping.value == RollDampingChoice::ikeda ? "IKEDA" : "NONE",
                             deck.roll_damping.given ? "" : " (the default)"));
+  // DECAY takes its roll damping from the free-rolling test alone: without a ROLL_DECAY card there is
+  // nothing to take it from (found until now only in ch.4, exit 5; guards issue 22).
+  if (deck.roll_damping.value == RollDampingChoice::decay && deck.roll_decays.empty())
+    out.error(deck.roll_damping.loc,
+              "ROLL_DAMPING DECAY needs at least one ROLL_DECAY card (the free-rolling test's extinction "
+              "coefficients); give ROLL_DECAY cards, or ROLL_DAMPING IKEDA");
   if (deck.output_parts.given) {
     const auto& w = deck.output_parts.value;
     const bool none = std::find(w.begin(), w.end(), "none") != w.end();
@@ -218,6 +224,21 @@ void hull_checks(const Deck& deck, Sink& out) {
               fmt::format("no station has breadth at the waterline z = T = {} m: the ship has no waterplane, so heave, "
                           "roll and pitch have no restoring; give offsets up to the waterline",
                           T));
+    return;
+  }
+  // Sections of a ship, not of a line: strip theory takes the 2-D coefficients of sections whose size
+  // is that of the ship (B/L_pp of real hulls 0.05-0.3, of the slenderest about 0.02), and with
+  // sections 1e-9 m across on a 10 m ship the coefficients, 1e-19 of the ship's scale, lost their
+  // digits and surge RAOs of 1e6 m/m were printed (issue 22). 1e-3 L_pp is twenty times below the
+  // slenderest hull and still far above that breakdown.
+  constexpr double min_section_size = 1e-3;  // x L_pp
+  if (B < min_section_size * L || T < min_section_size * L) {
+    const bool narrow = B < min_section_size * L;
+    out.error(narrow ? deck.breadth.loc : deck.draught.loc,
+              fmt::format("{} {} = {} m is below {} L_pp = {:.4g} m: the sections are too small for strip theory "
+                          "(B/L_pp of ship hulls is 0.02-0.3); check the units of the main particulars and offsets",
+                          narrow ? "BREADTH" : "DRAUGHT", narrow ? "B" : "T", narrow ? B : T, min_section_size,
+                          min_section_size * L));
     return;
   }
   if (std::abs(h.max_breadth - B) > 0.1 * B) {
