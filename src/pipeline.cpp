@@ -188,6 +188,7 @@ Results run_case(const deck::Deck& deck, Diagnostics& diag, const RunOptions& op
   clock.lap("ch.10 wave spectra");
   r.statistics = statistics_of_run(r, o, motion, loads ? &*loads : nullptr, added_resistance);  // ch.11
   ch11::warn_grid_changes(r.statistics, r.spectra, diag);
+  ch11::warn_energy_outside(r.statistics, r.spectra, diag);
   clock.lap("ch.11 statistics");
   return r;
 }

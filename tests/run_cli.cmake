@@ -224,3 +224,29 @@ foreach(f hydrostatics.csv coefficients.csv wave_loads.csv rao.csv roll_damping.
   endif()
 endforeach()
 
+# 9. a parametric spectrum mostly outside the run's frequencies: a warning with the share of the wave
+#    energy outside (the statistics of such a sea state were printed, far too small, without one);
+#    guards issue 22. The swell peaks at 0.314 rad/s, below OMEGA's 1 .. 3 rad/s; the wind sea at
+#    2.094 rad/s loses its tail beyond 3 rad/s, 16.8 % (over 10 %: a warning too).
+string(CONCAT swell_deck "LPP 10\nBREADTH 2\nDRAUGHT 1\nKG 0.5\nGYRADII 0.7 2.5 2.5\n"
+       "STATION 0   0 0  1 0  1 1  1 2\nSTATION 5   0 0  1 0  1 1  1 2\nSTATION 10  0 0  1 0  1 1  1 2\n"
+       "OMEGA 1 1.5 2 2.5 3\nHEADINGS 180\nSPECTRUM long_swell JONSWAP 1.0 20.0\nSPECTRUM wind_sea JONSWAP 1.0 3.0\n")
+file(WRITE ${WORK}/swell.dat "${swell_deck}")
+run(${SEASTRIP} ${WORK}/swell.dat --out ${WORK}/swell --reproducible)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "the swell deck should run, got ${rc}: ${err}")
+endif()
+set(expected "seastrip: warning: ch.11: sea state long_swell: 99.2 % of its wave energy (m0 = 0.0625 m^2, peak at 0.314 rad/s) lies outside the frequencies its statistics integrate over (worst at 0.000 m/s, heading 180.0 deg, E_FRAC 0.0078): every statistic of this sea state is too small; give wave frequencies that cover the spectrum\nseastrip: warning: ch.11: sea state wind_sea: 16.8 % of its wave energy (m0 = 0.0625 m^2, peak at 2.094 rad/s) lies outside the frequencies its statistics integrate over (worst at 0.000 m/s, heading 180.0 deg, E_FRAC 0.8315): every statistic of this sea state is too small; give wave frequencies that cover the spectrum\n")
+string(FIND "${err}" "${expected}" at)
+if(at EQUAL -1)
+  message(FATAL_ERROR "no warning (or another) for the spectra outside the frequencies:\n${err}")
+endif()
+#    ... and none where the frequencies cover the spectrum (OMEGA_RANGE 0.2 .. 4 rad/s: the wind sea
+#    misses 5.9 % of its energy, E_FRAC 0.9412)
+string(REPLACE "OMEGA 1 1.5 2 2.5 3" "OMEGA_RANGE 0.2 4.0 0.1" covered "${swell_deck}")
+string(REPLACE "SPECTRUM long_swell JONSWAP 1.0 20.0\n" "" covered "${covered}")
+file(WRITE ${WORK}/covered.dat "${covered}")
+run(${SEASTRIP} ${WORK}/covered.dat --out ${WORK}/covered --reproducible)
+if(NOT rc EQUAL 0 OR err MATCHES "of its wave energy")
+  message(FATAL_ERROR "a sea state the frequencies cover gave the warning (${rc}): ${err}")
+endif()

@@ -471,6 +471,11 @@ inline constexpr double encounter_margin = 1.05;
 
 /// Relative change of m0 between the grid and the check grid above which the run warns [-].
 inline constexpr double grid_warning_level = 0.01;
+/// Share of a sea state's wave m0 outside the integration range above which warn_energy_outside warns:
+/// the significant values scale with sqrt(m0), so 10 % of the wave energy missing makes them up to
+/// 5 % too small, more than the other approximations of ch.11 (the grid check's 1 % of m0); the
+/// example decks' sea states miss at most 5 % (series60_seastates: E_FRAC 0.951).
+inline constexpr double energy_warning_level = 0.10;
 
 /// ch.5 coefficients and ch.6 forces of ONE speed and heading at given wave frequencies.
 struct CaseData {
@@ -622,6 +627,12 @@ Statistics gather(const RunInputs& in, std::vector<Statistics>&& parts);
 /// The warning of the frequency grid check (issue 17): how many statistics change by more than
 /// grid_warning_level of m0 when the spacing near the resonances is halved, and the largest.
 void warn_grid_changes(const Statistics& statistics, const std::vector<ch10::WaveSpectrum>& seas, Diagnostics& diag);
+
+/// A warning per sea state whose statistics integrate over less than 1 - energy_warning_level of its
+/// wave m0 (the frequency range of the run, or of ch.11's grid, misses the spectrum: every
+/// statistic is too small), with the worst speed and heading and the share of the energy outside
+/// (guards issue 22).
+void warn_energy_outside(const Statistics& statistics, const std::vector<ch10::WaveSpectrum>& seas, Diagnostics& diag);
 
 /// ch.11 of given results without recomputing ch.5-ch.9: the deck's frequencies, the loads and
 /// R_aw of the regular-wave motions (the steps above in sequence; for tests and plain data).

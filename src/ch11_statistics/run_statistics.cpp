@@ -757,6 +757,23 @@ void warn_grid_changes(const Statistics& statistics, const std::vector<ch10::Wav
                     seas[worst->sea_state].spec.name, worst->speed_ms, rad_to_deg(worst->heading_rad)));
 }
 
+void warn_energy_outside(const Statistics& statistics, const std::vector<ch10::WaveSpectrum>& seas, Diagnostics& diag) {
+  for (std::size_t s = 0; s < seas.size(); ++s) {
+    const StatisticsEntry* worst = nullptr;
+    for (const auto& e : statistics.responses)
+      if (e.sea_state == s && (worst == nullptr || e.stats.energy_fraction < worst->stats.energy_fraction)) worst = &e;
+    if (worst == nullptr || !(1.0 - worst->stats.energy_fraction > energy_warning_level)) continue;
+    const auto& w = seas[s];
+    diag.warning(
+        fmt::format("ch.11: sea state {}: {:.1f} % of its wave energy (m0 = {:.4g} m^2, peak at {:.3f} rad/s) "
+                    "lies outside the frequencies its statistics integrate over (worst at {:.3f} m/s, "
+                    "heading {:.1f} deg, E_FRAC {:.4f}): every statistic of this sea state is too small; "
+                    "give wave frequencies that cover the spectrum",
+                    w.spec.name, 100.0 * (1.0 - worst->stats.energy_fraction), w.moments.m0, w.omega_peak,
+                    worst->speed_ms, rad_to_deg(worst->heading_rad), worst->stats.energy_fraction));
+  }
+}
+
 Statistics run_statistics(const RunInputs& in, const std::vector<ch10::WaveSpectrum>& seas, const Water& water) {
   SEASTRIP_ASSERT(in.ship != nullptr && in.rao != nullptr, "run_statistics: ship and Rao are required");
   if (seas.empty()) return {};
