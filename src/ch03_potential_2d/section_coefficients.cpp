@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "ch03_potential_2d/ch03_potential_2d.hpp"
+#include "ch03_potential_2d/damping_check.hpp"
 #include "core/error.hpp"
 
 namespace seastrip::ch03 {
@@ -96,6 +97,28 @@ SectionHydrodynamics solve_ship_section(const ch02::Section& section, const Lewi
     return r;
   }
   return solve_section(form, omega, rho, g);
+}
+
+void check_radiation_damping(const SectionHydrodynamics& h, int section, double omega) {
+  const struct {
+    const char* name;
+    const ModeCoefficients& c;
+    const char* unit;
+  } modes[] = {{"N22' (sway)", h.sway, "kg/(m s)"},
+               {"N33' (heave)", h.heave, "kg/(m s)"},
+               {"N44' (roll)", h.roll, "kg m/s"}};
+  for (const auto& m : modes) {
+    const double scale = omega * std::abs(m.c.added_mass) + std::abs(m.c.damping);
+    if (m.c.damping >= -negative_damping_tolerance * scale) continue;
+    CalcContext where;
+    where.chapter = "ch.3 (2-D potential coefficients)";
+    where.section = section;
+    where.omega = omega;
+    throw CalcError(where, fmt::format("the diagonal radiation damping {} = {:.6g} {} is negative beyond round-off "
+                                       "(tolerance {:.0e} of omega |M| + |N| = {:.6g} {}): radiation damping is the "
+                                       "energy carried away by the waves and cannot be negative [R815 ch.3.2]",
+                                       m.name, m.c.damping, m.unit, negative_damping_tolerance, scale, m.unit));
+  }
 }
 
 }  // namespace seastrip::ch03

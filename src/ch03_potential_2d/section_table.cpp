@@ -14,6 +14,7 @@
 #include <fmt/format.h>
 
 #include "ch03_potential_2d/ch03_potential_2d.hpp"
+#include "ch03_potential_2d/damping_check.hpp"
 #include "ch03_potential_2d/surge.hpp"
 #include "core/error.hpp"
 #include "core/parallel.hpp"
@@ -169,6 +170,7 @@ SectionTable::SectionTable(const ch02::Ship& ship, const std::vector<LewisForm>&
         where.omega = r.omega;
         throw CalcError(where, "a 2-D coefficient is not finite [R815 ch.3]");
       }
+      check_radiation_damping(r, ship.sections[i].number, r.omega);  // never a negative N_kk' (issue 22)
     }
     // close-fit: energy_error measures the panel discretisation and is enforced in
     // solve_ship_section (a CalcError beyond its tolerance); no warning here (manual/ch03_close_fit.md)
