@@ -14,3 +14,15 @@ cmake -S . -B "$BUILD" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=cl
 cmake --build "$BUILD" -j2
 TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1" \
   ctest --test-dir "$BUILD" --output-on-failure --no-tests=error -j2 -E '^(fuzz\.|build\.default_is_program_only$)'
+# The small decks of the fuzz corpus (spreading, close-fit, decay, several sea states) with 2 and 3
+# threads: the lgamma race of ch.10's spreading weights (issue 22) showed only on such a deck.
+export TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1"
+OUT="$(mktemp -d)"
+for d in tests/fuzz/corpus/*.dat; do
+  for t in 2 3; do
+    "$BUILD/src/seastrip" "$d" --out "$OUT/$(basename "$d" .dat)-$t" --reproducible --quiet --threads $t || {
+      echo "test-tsan: $d with $t threads failed (exit $?)"; rm -rf "$OUT"; exit 1; }
+  done
+done
+rm -rf "$OUT"
+echo "test-tsan: the suite and the corpus decks ran without a data race"

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <math.h>  // lgamma_r (thread-safe ln Gamma)
 
 #include <fmt/format.h>
 
@@ -268,8 +269,18 @@ std::vector<WaveSpectrum> wave_spectra(const std::vector<SeaStateSpec>& specs, c
   return out;
 }
 
+namespace {
+/// ln Gamma(x) for x > 0. Not std::lgamma: it writes the global signgam (POSIX), a data race when ch.11
+/// computes the spreading weights of several sea states at once (found by ThreadSanitizer, issue 22);
+/// lgamma_r returns the sign through its argument, with the same value.
+double log_gamma(double x) {
+  int sign = 0;
+  return ::lgamma_r(x, &sign);
+}
+}  // namespace
+
 double spreading_constant(double n) {
-  return std::exp(std::lgamma(0.5 * n + 1.0) - std::lgamma(0.5 * n + 0.5)) / std::sqrt(pi);
+  return std::exp(log_gamma(0.5 * n + 1.0) - log_gamma(0.5 * n + 0.5)) / std::sqrt(pi);
 }
 
 std::vector<double> spreading_weights(const std::vector<double>& headings_rad, double main_heading_rad, double n) {
