@@ -114,14 +114,16 @@ endif()
 # 6c. items 2 and 6: a run that stops with exit 5 prints the warnings gathered before the failure
 #     (ch.4's |OG|/T warning, then the keel outside the stations) and leaves no output folder
 string(REPLACE "KG      6.0" "KG      8.0" high_g "${barge}")
-# (ROLL_DAMPING DECAY without a ROLL_DECAY card: a deck problem still found in ch.4 only; the keel
-#  outside the stations that served here is a deck error now, issue 18 item 3)
-file(WRITE ${WORK}/barge_fails.dat "${high_g}\nROLL_DAMPING DECAY\n")
+# (the failure is the test hook SEASTRIP_TEST_FAIL_AT=ch.4, a numerical failure right after ch.4:
+#  the deck problems that served here before, a keel outside the stations and ROLL_DAMPING DECAY
+#  without ROLL_DECAY, are deck errors now, issue 18 item 3 and issue 22)
+file(WRITE ${WORK}/barge_fails.dat "${high_g}\n")
+set(ENV{SEASTRIP_TEST_FAIL_AT} ch.4)
 run(${SEASTRIP} ${WORK}/barge_fails.dat --out ${WORK}/new/barge_fails --quiet)
 if(NOT rc EQUAL 5)
-  message(FATAL_ERROR "DECAY without ROLL_DECAY should exit 5, got ${rc}: ${err}")
+  message(FATAL_ERROR "the test fault after ch.4 should exit 5, got ${rc}: ${err}")
 endif()
-if(NOT err MATCHES "seastrip: warning: ch.4: G is 3.00 m from the waterline.*\nseastrip: error: ch.4 \\(viscous damping\\): ROLL_DAMPING DECAY needs at least one ROLL_DECAY card")
+if(NOT err MATCHES "seastrip: warning: ch.4: G is 3.00 m from the waterline.*\nseastrip: error: ch.4 \\(test fault\\): SEASTRIP_TEST_FAIL_AT asked for a failure here")
   message(FATAL_ERROR "the warnings before the failure were not printed: ${err}")
 endif()
 if(EXISTS ${WORK}/new)
@@ -133,6 +135,7 @@ run(${SEASTRIP} ${WORK}/barge_fails.dat --out ${WORK}/kept --quiet)
 if(NOT rc EQUAL 5 OR NOT IS_DIRECTORY ${WORK}/kept)
   message(FATAL_ERROR "a failed run removed a folder it did not make (${rc})")
 endif()
+unset(ENV{SEASTRIP_TEST_FAIL_AT})
 # 6d. item 7: Wigley III at Fn 0.6: the pitch restoring c55 turns negative from the speed terms
 #     (at the lowest encounter frequencies, in following seas); at Fn 0.3 it stays positive
 file(READ ${SRC}/decks/wigley3/wigley3.dat wigley)
@@ -259,3 +262,29 @@ foreach(f rao.csv wave_loads.csv points.csv relative_motions.csv loads.csv added
     message(FATAL_ERROR "${f}: the rows of the three --speed-index runs (${np}) differ from the run of all speeds (${na})")
   endif()
 endforeach()
+# 10. a parametric spectrum mostly outside the run's frequencies: a warning with the share of the wave
+#    energy outside (the statistics of such a sea state were printed, far too small, without one);
+#    guards issue 22. The swell peaks at 0.314 rad/s, below OMEGA's 1 .. 3 rad/s; the wind sea at
+#    2.094 rad/s loses its tail beyond 3 rad/s, 16.8 % (over 10 %: a warning too).
+string(CONCAT swell_deck "LPP 10\nBREADTH 2\nDRAUGHT 1\nKG 0.5\nGYRADII 0.7 2.5 2.5\n"
+       "STATION 0   0 0  1 0  1 1  1 2\nSTATION 5   0 0  1 0  1 1  1 2\nSTATION 10  0 0  1 0  1 1  1 2\n"
+       "OMEGA 1 1.5 2 2.5 3\nHEADINGS 180\nSPECTRUM long_swell JONSWAP 1.0 20.0\nSPECTRUM wind_sea JONSWAP 1.0 3.0\n")
+file(WRITE ${WORK}/swell.dat "${swell_deck}")
+run(${SEASTRIP} ${WORK}/swell.dat --out ${WORK}/swell --reproducible)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "the swell deck should run, got ${rc}: ${err}")
+endif()
+set(expected "seastrip: warning: ch.11: sea state long_swell: 99.2 % of its wave energy (m0 = 0.0625 m^2, peak at 0.314 rad/s) lies outside the frequencies its statistics integrate over (worst at 0.000 m/s, heading 180.0 deg, E_FRAC 0.0078): every statistic of this sea state is too small; give wave frequencies that cover the spectrum\nseastrip: warning: ch.11: sea state wind_sea: 16.8 % of its wave energy (m0 = 0.0625 m^2, peak at 2.094 rad/s) lies outside the frequencies its statistics integrate over (worst at 0.000 m/s, heading 180.0 deg, E_FRAC 0.8315): every statistic of this sea state is too small; give wave frequencies that cover the spectrum\n")
+string(FIND "${err}" "${expected}" at)
+if(at EQUAL -1)
+  message(FATAL_ERROR "no warning (or another) for the spectra outside the frequencies:\n${err}")
+endif()
+#    ... and none where the frequencies cover the spectrum (OMEGA_RANGE 0.2 .. 4 rad/s: the wind sea
+#    misses 5.9 % of its energy, E_FRAC 0.9412)
+string(REPLACE "OMEGA 1 1.5 2 2.5 3" "OMEGA_RANGE 0.2 4.0 0.1" covered "${swell_deck}")
+string(REPLACE "SPECTRUM long_swell JONSWAP 1.0 20.0\n" "" covered "${covered}")
+file(WRITE ${WORK}/covered.dat "${covered}")
+run(${SEASTRIP} ${WORK}/covered.dat --out ${WORK}/covered --reproducible)
+if(NOT rc EQUAL 0 OR err MATCHES "of its wave energy")
+  message(FATAL_ERROR "a sea state the frequencies cover gave the warning (${rc}): ${err}")
+endif()
