@@ -2,7 +2,9 @@
 // viscous surge damping.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <initializer_list>
 #include <memory>
 #include <filesystem>
 #include <fstream>
@@ -222,6 +224,68 @@ TEST_CASE("ch04: bilge keel normal force and hull pressure, hand case") {
   const double cd1 = 22.5 * 0.4 / (pi * 1.0 * ch04::bilge_keel_radius(s1, 1.0) * big_phi) + 2.4;
   const double cd2 = 22.5 * 0.4 / (pi * 1.3 * ch04::bilge_keel_radius(s2, 1.0) * big_phi) + 2.4;
   CHECK(n2 / n1 == doctest::Approx(1.69 * cd2 / cd1).epsilon(1e-9));
+}
+
+TEST_CASE("ch04: bilge keel damping B_BKN + B_BKH against the Kawahara-Maekawa-Ikeda formula (pair convention)") {
+  // Guards issue 16, bilge keel paragraph: is the hull-pressure part B_BKH counted once for the pair of
+  // keels, as B_BKN is? Reference: the bilge-keel part of the simplified prediction formula of
+  // Kawahara, Maekawa & Ikeda ("A simple prediction formula of roll damping of conventional cargo ships
+  // on the basis of Ikeda's method and its limitation", J. Shipping and Ocean Engineering 2 (2012)
+  // 201-210; also in Contemporary Ideas on Ship Stability and Capsizing in Waves, Springer 2011,
+  // doi 10.1007/978-94-007-1482-3_26), a regression of Ikeda's component method (normal force plus hull
+  // pressure, both keels) over B/d 2.5-4.5, C_B 0.5-0.85, C_M 0.9-0.99, OG/d -1.5..0.2,
+  // l_BK/L 0.05-0.4, b_BK/B 0.01-0.06, omega_hat <= 1:
+  //   B_BK_hat = A_BK exp(B_BK1 + B_BK2 C_M^B_BK3) omega_hat,  B_hat = B/(rho nabla B^2) sqrt(B/(2g)).
+  // Ours: a prismatic ship whose keel section is the midship (sigma = C_M, Ikeda's R_b from sigma), the
+  // per-metre values times l_BK. Measured over the grid below: ours/formula 0.64-1.51, geometric mean
+  // 1.07; with B_BKH doubled the mean is 1.77 (per-side integral counted for each keel), halved 0.72.
+  // The mean is checked within [0.9, 1.25], which both factor-2 conventions leave; each point within
+  // [0.6, 1.6] (the regression's own scatter against Ikeda's method at the grid's corners).
+  const Fluid fl{1025.0, 9.81, 1.19e-6};
+  auto formula = [](double cb, double bd, double cm, double ogd, double phi_deg, double bbkb, double lbkl,
+                    double omega_hat) {
+    const double f1 = (-0.3651 * cb + 0.3907) * std::pow(bd - 2.83, 2) - 2.21 * cb + 2.632;
+    const double f2 = 0.00255 * phi_deg * phi_deg + 0.122 * phi_deg + 0.4794;
+    const double f3 = (-0.8913 * bbkb * bbkb - 0.0733 * bbkb) * lbkl * lbkl +
+                      (5.2857 * bbkb * bbkb - 0.01185 * bbkb + 0.00189) * lbkl;
+    const double b1 = (5.0 * bbkb + 0.3 * bd - 0.2 * lbkl + 0.00125 * phi_deg * phi_deg - 0.0425 * phi_deg - 1.86) * ogd;
+    const double b2 = -15.0 * bbkb + 1.2 * cb - 0.1 * bd - 0.0657 * ogd * ogd + 0.0586 * ogd + 1.6164;
+    const double b3 = 2.5 * ogd + 15.75;
+    return f1 * f2 * f3 * std::exp(b1 + b2 * std::pow(cm, b3)) * omega_hat;
+  };
+  const double lpp = 100.0, breadth = lpp / 6.0;
+  double sum_log = 0.0, lo = 1e9, hi = 0.0;
+  int n = 0;
+  for (const double bd : {2.5, 3.5, 4.5})
+    for (const double cm : {0.95, 0.98, 0.99})
+      for (const double ogd : {-0.5, 0.0, 0.2})
+        for (const double phi_deg : {5.0, 10.0, 15.0})
+          for (const double cb : {0.6, 0.8})
+            for (const double bbkb : {0.01, 0.03, 0.05})
+              for (const double lbkl : {0.1, 0.25, 0.4})
+                for (const double omega_hat : {0.5, 0.8}) {
+                  const double d = breadth / bd, h0 = breadth / (2.0 * d);
+                  const double rb = std::min({2.0 * d * std::sqrt(h0 * (cm - 1.0) / (pi - 4.0)), d, 0.5 * breadth});
+                  const ch04::BilgeKeelSection s{d, h0, cm, rb};
+                  const double omega = omega_hat / std::sqrt(breadth / (2.0 * fl.g));
+                  const auto p = ch04::bilge_keel_per_length(fl, s, ogd * d, bbkb * breadth, omega,
+                                                             phi_deg * pi / 180.0);
+                  const double nd = std::sqrt(breadth / (2.0 * fl.g)) /
+                                    (fl.rho * lpp * breadth * d * cb * breadth * breadth);
+                  const double ours = (p.normal + p.hull) * lbkl * lpp * nd;
+                  const double ratio = ours / formula(cb, bd, cm, ogd, phi_deg, bbkb, lbkl, omega_hat);
+                  lo = std::min(lo, ratio);
+                  hi = std::max(hi, ratio);
+                  sum_log += std::log(ratio);
+                  ++n;
+                }
+  const double mean = std::exp(sum_log / n);
+  MESSAGE("B_BK ours/Kawahara-Maekawa-Ikeda over " << n << " cases: " << lo << " .. " << hi << ", geometric mean "
+                                                   << mean);
+  CHECK(mean > 0.9);
+  CHECK(mean < 1.25);
+  CHECK(lo > 0.6);
+  CHECK(hi < 1.6);
 }
 
 TEST_CASE("ch04: wave damping speed correction") {
