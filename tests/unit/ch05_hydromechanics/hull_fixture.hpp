@@ -16,10 +16,11 @@ namespace seastrip::test {
 
 /// Wigley hull y/(B/2) = (1 - zeta^2)(1 - xi^2)(1 + 0.2 xi^2) (Journee 1992), 21 stations,
 /// 11 waterlines; `extra` is appended (KG, FREE_MODES, SPEEDS, HEADINGS, OMEGA/LAMBDA_L ...).
-inline std::string wigley_deck(double L, double B, double T, const std::string& extra) {
+/// `intervals` equal station intervals (20: the 21 stations of wigley_deck).
+inline std::string wigley_deck_stations(double L, double B, double T, int intervals, const std::string& extra) {
   std::string d = fmt::format("TITLE wigley\nDENSITY 1000\nLPP {}\nBREADTH {}\nDRAUGHT {}\n", L, B, T);
-  for (int i = 0; i <= 20; ++i) {
-    const double x = L * i / 20.0;
+  for (int i = 0; i <= intervals; ++i) {
+    const double x = L * i / static_cast<double>(intervals);
     const double xi = 2.0 * x / L - 1.0;
     d += fmt::format("STATION {:.6f}", x);
     for (int j = 0; j <= 10; ++j) {
@@ -31,6 +32,9 @@ inline std::string wigley_deck(double L, double B, double T, const std::string& 
     d += "\n";
   }
   return d + extra;
+}
+inline std::string wigley_deck(double L, double B, double T, const std::string& extra) {
+  return wigley_deck_stations(L, B, T, 20, extra);
 }
 
 /// Rectangular barge (transom ends) with n stations.

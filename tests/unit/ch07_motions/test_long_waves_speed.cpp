@@ -6,9 +6,16 @@
 // Series 60 can.
 #include <doctest/doctest.h>
 
+#include <array>
+#include <algorithm>
 #include <cmath>
+#include <complex>
+#include <string>
+#include <vector>
 #include <fstream>
 #include <sstream>
+
+#include <Eigen/Dense>
 
 #include "motion_fixture.hpp"
 #include "ch07_motions/ch07_motions.hpp"
@@ -147,4 +154,144 @@ TEST_CASE("ch07: long bow-quartering waves on the Series 60, all modes free: swa
       CHECK(amp(r, s, 0, w, Dof::pitch) / (k * std::abs(std::cos(mu))) ==
             doctest::Approx(1.0).epsilon(longest ? 0.005 : 0.01));
     }
+}
+
+namespace {
+using cdl = std::complex<double>;
+/// The long-wave response of two free modes from the continuous operator of strip theory with the
+/// integration by parts done exactly: row r of (heave, pitch) or (sway, yaw) with the weight g_r(x)
+/// (1, -x or x), the body's displacement xi = q1 + q2 phi2(x) (phi2 = -x vertical, x lateral),
+/// u = D/Dt xi - v_w, D/Dt = i omega_e - V d/dx, and
+///   Q_r = -int g_r (D/Dt (M' u) + N' u) dx = -int [g_r (i omega_e M' + N') + V g_r' M'] u dx
+/// ([g_r M' u] = 0: M' is 0 at the end stations of these hulls). No station derivative is taken.
+/// Speed index 0 must be V = 0. The Froude-Krylov loads are ch.6's
+/// (speed-independent: the V = 0 wave load less this diffraction at V = 0), the restoring ch.5's at V = 0.
+std::array<cdl, 2> continuous_pair(const Run& r, std::size_t s, std::size_t h, std::size_t w, bool vertical,
+                                   bool equivalent) {
+  const cdl I{0, 1};
+  const auto& ship = r.c.ship;
+  const std::size_t n = ship.n_sections();
+  std::vector<double> x(n);
+  for (std::size_t i = 0; i < n; ++i) x[i] = ship.sections[i].x - ship.loading.xg;
+  const std::vector<double> wt = ch05::length_weights(x);
+  const double k = r.rao.wave_numbers[w], om = r.rao.omegas[w], mu = r.rao.headings_rad[h], c = std::cos(mu);
+  const cdl amp_w = vertical ? cdl(1.0) : -I * std::sin(mu);  // lateral orbital velocity in phase with zeta
+  const int dof[2] = {vertical ? 2 : 1, vertical ? 4 : 5};
+  const double sgn = vertical ? -1.0 : 1.0;  // phi2 = g_2 = sgn x
+  auto solve = [&](std::size_t sp, const std::array<cdl, 2>& fk, std::array<cdl, 2>* diff_out) {
+    const double V = r.rao.speeds_ms[sp];
+    const double we = r.rao.omega_e[r.rao.flat(sp, h, w)];
+    const auto& sec = r.co.at(sp, h, w).sections;
+    Eigen::Matrix2cd K;
+    Eigen::Vector2cd F;
+    for (int a = 0; a < 2; ++a) {
+      std::array<cdl, 2> row{};
+      cdl diff = 0;
+      for (std::size_t i = 0; i < n; ++i) {
+        const double M = vertical ? sec[i].m33 : sec[i].m22, N = vertical ? sec[i].n33 : sec[i].n22;
+        const double g = a == 0 ? 1.0 : sgn * x[i], gx = a == 0 ? 0.0 : sgn;
+        const cdl op = g * (I * we * M + N) + V * gx * M;  // acts on u
+        const double phi[2] = {1.0, sgn * x[i]}, phix[2] = {0.0, sgn};
+        for (int b = 0; b < 2; ++b) row[static_cast<std::size_t>(b)] += wt[i] * op * (I * we * phi[b] - V * phix[b]);
+        cdl vw = I * om * amp_w * std::exp(-I * k * x[i] * c);
+        if (equivalent) {
+          const auto q = ch06::section_excitation(ship.sections[i], ship.draught, k, om, mu, r.c.conditions.water_depth,
+                                                  ship.rho, ship.g, ch06::Options{});
+          vw = (vertical ? q.acc_z : q.acc_y) / (I * om) * std::exp(-I * k * x[i] * c);
+        }
+        diff += wt[i] * op * vw;  // -(-v_w) part of Q_r
+      }
+      for (int b = 0; b < 2; ++b) {
+        const int ra = dof[a], cb = dof[b];
+        K(a, b) = -we * we * r.co.mass(ra, cb) + r.co.at(0, h, w).C(ra, cb) + row[static_cast<std::size_t>(b)];
+      }
+      if (diff_out != nullptr) (*diff_out)[static_cast<std::size_t>(a)] = diff;
+      F(a) = fk[static_cast<std::size_t>(a)] + diff;
+    }
+    const Eigen::Vector2cd q = K.fullPivLu().solve(F);
+    return std::array<cdl, 2>{q(0), q(1)};
+  };
+  std::array<cdl, 2> diff0{};
+  solve(0, {0.0, 0.0}, &diff0);
+  const std::array<cdl, 2> fk{r.wl.at(0, h, w)(dof[0]) - diff0[0], r.wl.at(0, h, w)(dof[1]) - diff0[1]};
+  return solve(s, fk, nullptr);
+}
+}  // namespace
+
+TEST_CASE("ch07: long-wave pitch at speed equals continuous strip theory with the area-mean orbital velocity") {
+  // Issue 16 item C (pitch residual at speed, Wigley III, Fn 0.3, head and 135 deg seas, heave and pitch
+  // free): the code's pitch/(k |cos mu|) is 0.991-0.996 at lambda/L = 100-1000 with 21, 41 and 81
+  // stations alike, so the residual is not the station discretisation. Reference: the continuous
+  // operator of continuous_pair() (the speed terms integrated by parts exactly, no station derivative)
+  // with the same sectional M', N' and the same equivalent orbital velocity (area mean, ch.6).
+  // Measured: code/that = 1 + 3.7e-4, 1.1e-4, 3e-5 with 21, 41, 81 stations (worst case, lambda/L 100,
+  // 135 deg), a discretisation error falling like h^2; checked within 6e-4 (20/n)^2 and falling with n.
+  // The same operator with the water's velocity at the waterline instead of the area mean gives
+  // 0.9993-0.9998: the residual is the depth attenuation (1 - O(k z)) of the area-mean velocity
+  // multiplied by the speed term -V M'_x zeta_dot*, whose moment (V int M' ~ 12 times the net pitch
+  // moment at lambda/L = 400) amplifies it; it vanishes like omega ln(1/omega) in longer waves. Checked:
+  // waterline-velocity limit within 0.1 % of 1.
+  double worst_prev = 1.0;
+  for (const int intervals : {20, 40, 80}) {
+    const auto r = run(test::wigley_deck_stations(
+        3.0, 0.3, 0.1875, intervals,
+        "KG 0.170\nGYRADII 0.105 0.75 0.75\nFREE_MODES HEAVE PITCH\nSPEEDS FROUDE 0 0.3\nHEADINGS 180 135\n"
+        "LAMBDA_L 100 400 1000\n"));
+    double worst = 0.0;
+    for (std::size_t h = 0; h < 2; ++h)
+      for (std::size_t w = 0; w < 3; ++w) {
+        const double k = r.rao.wave_numbers[w], c = std::abs(std::cos(r.rao.headings_rad[h]));
+        const double code = amp(r, 1, h, w, Dof::pitch) / (k * c);  // speed 1: Fn 0.3
+        const double equivalent = std::abs(continuous_pair(r, 1, h, w, true, true)[1]) / (k * c);
+        const double waterline = std::abs(continuous_pair(r, 1, h, w, true, false)[1]) / (k * c);
+        MESSAGE((intervals + 1) << " stations, mu " << rad_to_deg(r.rao.headings_rad[h]) << ", lambda/L "
+                                << 2 * pi / k / r.c.ship.lpp << ": pitch/(k|cos mu|) code " << code
+                                << ", continuous (area-mean velocity) " << equivalent << ", continuous (waterline) "
+                                << waterline);
+        worst = std::max(worst, std::abs(code / equivalent - 1.0));
+        CHECK(waterline == doctest::Approx(1.0).epsilon(1e-3));
+      }
+    CHECK(worst < 6e-4 * std::pow(20.0 / intervals, 2));
+    CHECK(worst < worst_prev);
+    worst_prev = worst;
+  }
+}
+
+TEST_CASE("ch07: long-wave yaw and sway at speed equal continuous strip theory (Wigley III, open defect)" *
+          doctest::should_fail()) {
+  // Issue 16 item B. Sway and yaw free, Wigley III, 135 and 150 deg, lambda/L = 100-1000. At V = 0 the
+  // code equals the continuous operator of continuous_pair() to 1.5e-3 (the yaw limit is
+  // k |sin mu cos mu| (a66 + int rho A x^2)/(I_zz + a66) = 0.95 k |sin mu cos mu| here, since the
+  // mass is not distributed as the displacement). At Fn 0.3 the continuous operator gives yaw/(k|sin mu
+  // cos mu|) = 0.56-0.94 (the speed terms -V int A22 u, a Munk moment, are of the size of the yaw
+  // inertia in long waves), the code 0.28-0.54: a factor 0.47-0.58 that does NOT converge with
+  // stations (0.58, 0.54, 0.51 with 21, 41, 81). Cause: A22' of a Wigley is nearly constant
+  // (49-53 kg/m; a thin section of draught T has rho pi T^2/2 = 55) and drops to 0 at the zero-breadth
+  // end stations; the station derivative of ch05::length_derivative integrates that jump 15 % wrong
+  // (sum w x A22'_x = -1.15 int A22 with 21 stations, -1.17 with 41), in ch.5's b26, b62, c66 and ch.6's
+  // yaw moment alike, and the long-wave yaw is the small difference of these terms (about 1/25 of
+  // them). Not fixed in session 5: either the speed terms by parts in ch.5, ch.6 and ch.8 (as ch.5 did
+  // before issue 16 item 4), or the end sections' sway added mass of a flat plate. This test fails
+  // until then (should_fail); the tolerance when it is fixed: 1 % on yaw and sway.
+  for (const int intervals : {20, 40}) {
+    const auto r = run(test::wigley_deck_stations(
+        3.0, 0.3, 0.1875, intervals,
+        "KG 0.170\nGYRADII 0.105 0.75 0.75\nFREE_MODES SWAY YAW\nSPEEDS FROUDE 0 0.3\nHEADINGS 135 150\n"
+        "LAMBDA_L 100 400 1000\n"));
+    for (std::size_t s = 0; s < 2; ++s)
+      for (std::size_t h = 0; h < 2; ++h)
+        for (std::size_t w = 0; w < 3; ++w) {
+          const double k = r.rao.wave_numbers[w], mu = r.rao.headings_rad[h];
+          const double sc = std::abs(std::sin(mu) * std::cos(mu));
+          const auto q = continuous_pair(r, s, h, w, false, true);
+          const double yaw = amp(r, s, h, w, Dof::yaw) / (k * sc), yaw_c = std::abs(q[1]) / (k * sc);
+          const double sway = amp(r, s, h, w, Dof::sway), sway_c = std::abs(q[0]);
+          MESSAGE((intervals + 1) << " stations, Fn " << r.rao.froude[s] << ", mu " << rad_to_deg(mu) << ", lambda/L "
+                                  << 2 * pi / k / r.c.ship.lpp << ": yaw/(k|sin mu cos mu|) code " << yaw
+                                  << ", continuous " << yaw_c << "; sway/zeta code " << sway << ", continuous "
+                                  << sway_c);
+          CHECK(yaw == doctest::Approx(yaw_c).epsilon(0.01));
+          CHECK(sway == doctest::Approx(sway_c).epsilon(0.01));
+        }
+  }
 }
