@@ -73,9 +73,9 @@ TEST_CASE("ch07: long head and bow-quartering waves at speed: heave -> 1, pitch 
           MESSAGE(hull.name << " Fn " << r.rao.froude[s] << " mu " << rad_to_deg(r.rao.headings_rad[h]) << " lambda/L "
                             << 2 * pi / k / r.c.ship.lpp << ": heave " << z << ", pitch/(k|cos mu|) " << t);
           // Measured after the fix: heave within 0.04 %, pitch 0.988-0.995 at speed (1.000 at V = 0),
-          // the same at lambda/L = 100 and 400: a discretisation residual of the 21 stations (one-sided
-          // slopes at the ends, the section-to-section variation of the area-mean orbital velocity),
-          // not a long-wave term. 1.5 % at lambda/L = 100, 1 % at 400; before the fix the mismatch of
+          // nearly the same at lambda/L = 100 and 400: not the stations (the same with 81) but the
+          // area-mean orbital velocity in the speed term of ch.6, see the test "long-wave pitch at speed
+          // equals continuous strip theory" below. 1.5 % at lambda/L = 100, 1 % at 400; before the fix the mismatch of
           // the discrete speed terms gave pitch 0.83-0.95 (Wigley) and 0.90-0.97 (Series 60), growing
           // with the wave length.
           const double tol = 2 * pi / k / r.c.ship.lpp < 200 ? 0.015 : 0.01;  // lambda/L 100 : 400
@@ -128,9 +128,10 @@ TEST_CASE("ch07: long bow-quartering waves on the Series 60, all modes free: swa
   // must equal the water's -omega^2 times the orbital displacement), roll as in beam seas with
   // k sin mu, heave -> 1, pitch -> k |cos mu|. Measured: sway 0.998-1.010, roll 0.993-0.999, heave
   // within 0.02 %, pitch 0.995-1.000. Tolerances: 2 % (sway, roll 1 %) at lambda/L = 100, 0.5 % at 400.
-  // Yaw is printed only: at V = 0 it is 3 % below k |sin mu cos mu| (omega/omega_e)^2 and at 10 kn far
-  // below (0.65 at 400, 0.14 at 100); the speed terms c26, c66 (no restoring) make that simple
-  // limit wrong at speed, and no sourced long-wave yaw limit is checked here (open, issue 16 item 4).
+  // Yaw is printed only: at V = 0 it is 3 % below k |sin mu cos mu| (omega/omega_e)^2 (the limit has
+  // (a66 + int rho A x^2)/(I_zz + a66), the mass not being distributed as the displacement) and at
+  // 10 kn far below (0.65 at 400, 0.14 at 100): at speed the Munk-moment terms change the limit, and
+  // the code's yaw is also wrong there (test "long-wave yaw and sway at speed ..." below, open).
   const auto r = run(series60("SPEEDS KNOTS 0 10\nHEADINGS 135\nLAMBDA_L 100 400"));
   const double mu = r.rao.headings_rad[0];
   for (std::size_t s = 0; s < r.rao.n_speeds(); ++s)
