@@ -73,7 +73,7 @@ TEST_CASE("ch07: long head and bow-quartering waves at speed: heave -> 1, pitch 
           MESSAGE(hull.name << " Fn " << r.rao.froude[s] << " mu " << rad_to_deg(r.rao.headings_rad[h]) << " lambda/L "
                             << 2 * pi / k / r.c.ship.lpp << ": heave " << z << ", pitch/(k|cos mu|) " << t);
           // Measured after the fix: heave within 0.04 %, pitch 0.988-0.995 at speed (1.000 at V = 0),
-          // nearly the same at lambda/L = 100 and 400: not the stations (the same with 81) but the
+          // nearly the same at lambda/L = 100 and 400: not the stations (Wigley: the same with 81) but the
           // area-mean orbital velocity in the speed term of ch.6, see the test "long-wave pitch at speed
           // equals continuous strip theory" below. 1.5 % at lambda/L = 100, 1 % at 400; before the fix the mismatch of
           // the discrete speed terms gave pitch 0.83-0.95 (Wigley) and 0.90-0.97 (Series 60), growing
