@@ -85,7 +85,14 @@ ChapterOptions from_deck(const deck::Deck& deck, unsigned threads) {
                        : ch06::OrbitalVelocity::area_mean;
   o.motion.wave_amplitude = deck.wave_amplitude.value.value_or(0.0);  // 0: no WAVE_AMPLITUDE
   o.motion.threads = threads;
-  if (const auto& k = deck.course_keeping.value) o.motion.course_keeping = {(*k)[0], (*k)[1]};
+  if (const auto& k = deck.course_keeping.value) {
+    o.motion.course_keeping.stiffness = (*k)[0];
+    o.motion.course_keeping.damping = (*k)[1];
+  }
+  if (const auto& k = deck.track_keeping.value) {  // issue 26: cross-track stiffness and damping
+    o.motion.course_keeping.sway_stiffness = (*k)[0];
+    o.motion.course_keeping.sway_damping = (*k)[1];
+  }
   for (const auto& p : deck.points) o.points.push_back({p.name, p.x, p.y, p.z});
   if (wants_loads(deck)) {
     ch08::Options l;

@@ -55,10 +55,39 @@ ch11::CaseData case_data(const Results& r, const ChapterOptions& o, std::size_t 
   return d;
 }
 
+/// ch.8's loads and ch.9's added resistance of one case's motions on its grid's check frequencies
+/// (issue 17): the same chapters' one solve (ch08::structural_loads, ch09::added_resistance for the
+/// selection of that case) at ch.11's frequencies, with the ch.5 coefficients and ch.6 forces solved
+/// there, not interpolated between the deck's. Their warnings were given for the deck's points.
+ch11::CaseLoads case_loads(const Results& r, const ch11::RunInputs& in, const ch11::CaseGrid& g,
+                           const ch07::Rao& motions, const ch08::Options* loads, const ch09::Options& added_resistance,
+                           const ch09::OrbitalVelocities* orbital) {
+  ch11::CaseLoads out;
+  const ch07::Rao axes = ch11::case_axes(in, g, motions);
+  ch07::CaseSelection sel;
+  sel.speed = g.speed;
+  sel.headings = {0};
+  sel.motions = &motions;
+  Diagnostics quiet;
+  if (loads != nullptr && !r.structural_loads.empty()) {
+    ch08::Options o8 = *loads;
+    o8.only = &sel;
+    out.loads = ch08::structural_loads(r.ship, r.conditions, r.lewis, g.coefficients, axes, o8, quiet);
+  }
+  if (!r.added_resistance.empty()) {
+    ch09::Options o9 = added_resistance;
+    o9.only = &sel;
+    o9.orbital = orbital;
+    out.added_resistance = ch09::added_resistance(r.ship, r.lewis, r.conditions, g.coefficients, g.loads, axes, o9,
+                                                  quiet);
+  }
+  return out;
+}
+
 /// ch.11 [R815 ch.11; issue 17]: the sea-state loop. Per sea state, speed and main heading: the roll
 /// linearised for the sea state (ch.4 damping in ch.7's equations), ch.8's loads and ch.9's added
-/// resistance of those motions, then their statistics (motions of G, POINTs, loads, green water and
-/// slamming, mean added resistance).
+/// resistance of those motions on ch.11's own frequency grid, then their statistics (motions of G,
+/// POINTs, loads, green water and slamming, mean added resistance).
 ch11::Statistics statistics_of_run(const Results& r, const ChapterOptions& o, const ch07::MotionOptions& motion,
                                    const ch08::Options* loads, const ch09::Options& added_resistance) {
   if (r.spectra.empty()) return {};
@@ -75,12 +104,16 @@ ch11::Statistics statistics_of_run(const Results& r, const ChapterOptions& o, co
   in.sites = ch11::event_sites(r.ship, r.point_motions.points, in.event_options);
   ch11::RunPlan plan = ch11::plan_run(in, r.spectra);
   const std::size_t nv = r.rao.n_speeds(), nh = r.rao.n_headings();
+  const bool with_loads = (loads != nullptr && !r.structural_loads.empty()) || !r.added_resistance.empty();
   // The program's own frequency grid of every case a sea state needs, with ch.5 and ch.6 at its
   // extra frequencies (none when every |omega_e| is floored); sea-state independent, made once.
+  // So are ch.9's orbital velocities on it, and without the roll iteration ch.8 and ch.9 themselves.
   double we_hi = 0.0;
   for (const auto& v : r.coefficients.values)
     if (!v.empty()) we_hi = std::max(we_hi, v.back().omega_e);
   const bool extra = we_hi > r.coefficients.omega_e_floor;
+  std::vector<ch09::OrbitalVelocities> orbital(plan.grids.size());
+  std::vector<ch11::CaseLoads> fixed_loads(plan.grids.size());
   parallel_for(plan.grids.size(), motion.threads, [&](std::size_t c) {
     if (!plan.needed[c]) return;
     const std::size_t v = c / nh, h = c % nh;
@@ -88,30 +121,33 @@ ch11::Statistics statistics_of_run(const Results& r, const ChapterOptions& o, co
     const ch11::CaseData d = case_data(r, o, v, h, ch11::extra_frequencies(fp));
     plan.grids[c] = ch11::case_grid(in, v, h, std::move(fp), d);
     ch11::fixed_case_motions(in, plan, c);
+    if (!with_loads) return;
+    if (!r.added_resistance.empty()) {
+      ch07::CaseSelection one;
+      one.headings = {0};
+      orbital[c] = ch09::orbital_velocities(r.ship, r.lewis, r.conditions, plan.grids[c].loads, added_resistance, &one);
+    }
+    if (!plan.iterate)
+      fixed_loads[c] = case_loads(r, in, plan.grids[c], plan.fixed[c], loads, added_resistance, &orbital[c]);
   });
   // Every (sea state, speed, heading) is independent: its own slot, gathered in order.
   std::vector<ch11::Statistics> parts(r.spectra.size() * nv * nh);
   parallel_for(parts.size(), motion.threads, [&](std::size_t item) {
     const std::size_t s = item / (nv * nh), v = (item / nh) % nv, h = item % nh;
     ch11::SeaStateMotions m = ch11::sea_state_motions(in, plan, r.spectra, water, s, v, h);  // roll per sea state
-    ch08::StructuralLoads sea_loads;  // ch.8 and ch.9 of the re-solved motions (their cases only)
-    ch09::AddedResistance sea_resistance;
-    if (!m.recompute.empty()) {
-      const ch07::CaseSelection sel = m.selection();
-      Diagnostics quiet;  // the run's ch.8 / ch.9 gave the warnings
-      if (loads != nullptr && !r.structural_loads.empty()) {
-        ch08::Options o8 = *loads;
-        o8.only = &sel;
-        sea_loads = ch08::structural_loads(r.ship, r.conditions, r.lewis, r.coefficients, r.rao, o8, quiet);
-      }
-      if (!r.added_resistance.empty()) {
-        ch09::Options o9 = added_resistance;
-        o9.only = &sel;
-        sea_resistance = ch09::added_resistance(r.ship, r.lewis, r.conditions, r.coefficients, r.wave_loads, r.rao, o9,
-                                                quiet);
+    std::vector<ch11::CaseLoads> own(plan.iterate && with_loads ? nh : 0);                   // of the iterated motions
+    std::vector<const ch11::CaseLoads*> per_heading;
+    if (with_loads) {
+      per_heading.assign(nh, nullptr);
+      for (std::size_t j = 0; j < nh; ++j) {
+        if (m.weights[j] <= 0.0) continue;
+        const std::size_t c = v * nh + j;
+        if (plan.iterate)
+          own[j] = case_loads(r, in, plan.grids[c], m.case_rao[j], loads, added_resistance, &orbital[c]);
+        per_heading[j] = plan.iterate ? &own[j] : &fixed_loads[c];
       }
     }
-    parts[item] = ch11::sea_state_statistics(in, plan, r.spectra, water, std::move(m), &sea_loads, &sea_resistance);
+    parts[item] = ch11::sea_state_statistics(in, plan, r.spectra, water, std::move(m), per_heading);
   });
   return ch11::gather(in, std::move(parts));
 }

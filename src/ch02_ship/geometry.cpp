@@ -77,7 +77,11 @@ constexpr double knuckle_angle = 25.0 * pi / 180.0;
 std::vector<ContourNode> contour_rule(const std::vector<Point2>& p, int n_gauss) {
   std::vector<ContourNode> out;
   if (p.size() < 2) return out;
-  const GaussRule g = gauss_legendre(n_gauss, 0.0, 1.0);
+  // The two rules the program asks for, made once (ch.6 calls this per section and frequency; the
+  // Newton iterations of gauss_legendre were a fifth of a run with ch.11's loads: same nodes, bits).
+  static const GaussRule g3 = gauss_legendre(3, 0.0, 1.0), g6 = gauss_legendre(6, 0.0, 1.0);
+  const GaussRule own = n_gauss == 3 || n_gauss == 6 ? GaussRule{} : gauss_legendre(n_gauss, 0.0, 1.0);
+  const GaussRule& g = n_gauss == 3 ? g3 : n_gauss == 6 ? g6 : own;
   std::size_t first = 0;
   for (std::size_t i = 1; i < p.size(); ++i) {
     const bool end = (i + 1 == p.size());

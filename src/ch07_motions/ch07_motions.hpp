@@ -62,19 +62,30 @@ using Vector3cd = Eigen::Matrix<std::complex<double>, 3, 1>;
 
 inline constexpr double residual_threshold = 30.0;
 
-/// Course keeping in yaw by an autopilot: rudder moment N_R = -(stiffness psi + damping psi_dot).
+/// Course keeping in yaw by an autopilot: rudder moment N_R = -(stiffness psi + damping psi_dot);
+/// optionally track keeping in sway (deck TRACK_KEEPING, issue 26): a cross-track controller's side
+/// force Y_T = -(sway_stiffness y + sway_damping y_dot) at G.
 struct CourseKeeping {
-  double stiffness = 0.0;  ///< C_R added to C_66 [N m/rad]  (= -N_delta K_p of a PD autopilot)
-  double damping = 0.0;    ///< B_R added to B_66 [N m s/rad] (= -N_delta K_d)
+  double stiffness = 0.0;       ///< C_R added to C_66 [N m/rad]  (= -N_delta K_p of a PD autopilot)
+  double damping = 0.0;         ///< B_R added to B_66 [N m s/rad] (= -N_delta K_d)
+  double sway_stiffness = 0.0;  ///< C_Y added to C_22 [N/m] (track keeping; 0: none)
+  double sway_damping = 0.0;    ///< B_Y added to B_22 [N s/m]
   [[nodiscard]] bool active() const { return stiffness > 0.0 || damping > 0.0; }
   /// Applied at this speed? (forward speed only: a rudder gives no moment at rest)
   [[nodiscard]] bool applies(double speed_ms) const { return active() && speed_ms > 0.0; }
+  [[nodiscard]] bool track_active() const { return sway_stiffness > 0.0 || sway_damping > 0.0; }
+  /// Track keeping applied at this speed? (forward speed only, as the rudder)
+  [[nodiscard]] bool track_applies(double speed_ms) const { return track_active() && speed_ms > 0.0; }
 };
 
 /// The rudder yaw moment of course keeping on the ship, N_R = -(C_R + i omega_e B_R) psi per unit
 /// wave amplitude [N m/m] (0 at zero speed); omega_e as solved (floored).
 std::complex<double> course_keeping_moment(const CourseKeeping& k, double speed_ms, double omega_e,
                                            std::complex<double> psi);
+/// The track-keeping side force at G, Y_T = -(C_Y + i omega_e B_Y) y per unit wave amplitude [N/m]
+/// (0 at zero speed or without TRACK_KEEPING); omega_e as solved (floored).
+std::complex<double> track_keeping_force(const CourseKeeping& k, double speed_ms, double omega_e,
+                                         std::complex<double> y);
 
 /// Encounter periods longer than this are course and speed keeping (helmsman, autopilot, propeller),
 /// not seakeeping [s] (see manual/ch07_transfer_functions.md, "Low encounter frequencies").
@@ -109,9 +120,10 @@ struct Rao {
   }
   [[nodiscard]] const Vector6cd& at(std::size_t s, std::size_t h, std::size_t w) const { return motion[flat(s, h, w)]; }
   /// Does mode `dof` (0-5) have restoring at speed index s? Heave, roll, pitch always; yaw with
-  /// course keeping at forward speed; surge and sway never.
+  /// course keeping at forward speed; sway with a track-keeping stiffness at forward speed; surge never.
   [[nodiscard]] bool has_restoring(int dof, std::size_t s) const {
-    return dof == 2 || dof == 3 || dof == 4 || (dof == 5 && course_keeping.applies(speeds_ms[s]));
+    return dof == 2 || dof == 3 || dof == 4 || (dof == 5 && course_keeping.applies(speeds_ms[s])) ||
+           (dof == 1 && course_keeping.track_applies(speeds_ms[s]) && course_keeping.sway_stiffness > 0.0);
   }
   /// Is the transfer function of mode `dof` at (s, h, w) physical? false in the low-encounter band
   /// for a mode without restoring (a zero, restrained or by symmetry, stays physical).

@@ -37,6 +37,15 @@ std::complex<double> course_keeping_moment(const CourseKeeping& k, double speed_
   return -cd(k.stiffness, omega_e * k.damping) * psi;
 }
 
+std::complex<double> track_keeping_force(const CourseKeeping& k, double speed_ms, double omega_e,
+                                         std::complex<double> y) {
+  // Y_T = -(C_Y y + B_Y y_dot), y_dot = i omega_e y: a PD cross-track controller (Fossen 2011,
+  // line-of-sight / cross-track guidance closed through the steering; linearised here as a
+  // side force at G, see manual/ch07_transfer_functions.md "Track keeping").
+  if (!k.track_applies(speed_ms)) return 0.0;
+  return -cd(k.sway_stiffness, omega_e * k.sway_damping) * y;
+}
+
 double low_encounter_limit(double omega_e_floor) { return std::max(omega_e_floor, 2.0 * pi / low_encounter_period); }
 
 ch05::EncounterCoefficients equation_coefficients(const ch05::ShipCoefficients& coefficients, std::size_t s,
@@ -47,6 +56,11 @@ ch05::EncounterCoefficients equation_coefficients(const ch05::ShipCoefficients& 
     const int i6 = idx(Dof::yaw);
     c.C(i6, i6) += course_keeping.stiffness;  // the autopilot's yaw stiffness
     c.B(i6, i6) += course_keeping.damping;    // and yaw damping (header: CourseKeeping)
+  }
+  if (course_keeping.track_applies(speed_ms)) {
+    const int i2 = idx(Dof::sway);
+    c.C(i2, i2) += course_keeping.sway_stiffness;  // track keeping: cross-track stiffness
+    c.B(i2, i2) += course_keeping.sway_damping;    // and damping (header: CourseKeeping)
   }
   return c;
 }

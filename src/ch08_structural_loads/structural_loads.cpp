@@ -173,6 +173,8 @@ StructuralLoads structural_loads(const ch02::Ship& ship, const ch02::Conditions&
       }
       // Course keeping (ch.7): the rudder yaw moment N_R, a couple at the stern, aft of every cut.
       const cd rudder = ch07::course_keeping_moment(options.course_keeping, V, om, psi);
+      // Track keeping (ch.7, TRACK_KEEPING): the side force Y_T at G, forward of the cuts aft of G.
+      const cd track = ch07::track_keeping_force(options.course_keeping, V, om, sy);
       for (std::size_t i = 0; i < n; ++i) {
         const auto& sv = co.sections[i];
         M33[i] = sv.m33;
@@ -253,7 +255,12 @@ StructuralLoads structural_loads(const ch02::Ship& ship, const ch02::Conditions&
           Ml += by_parts(st, true);
         }
         for (const SpeedTerm& st : torsion) Mt += by_parts(st, false);
-        Ml -= rudder;  // M_l = sum (t - x) F_y = -(yaw moment about the cut of what lies aft of it)
+        Ml -= rudder;            // M_l = sum (t - x) F_y = -(yaw moment about the cut of what lies aft of it)
+        if (total || t > 0.0) {  // Y_T at G (x_b = 0, height z_G) lies aft of this cut
+          Fy += track;
+          Ml += t * track;
+          Mt -= (zG - zt) * track;  // its moment about the torsion axis (a side force at height z: -(z - z_t) Y)
+        }
         if (drop != 0.0) {
           Fz -= end_wave(0, 0);
           Mv -= (t - x[0]) * end_wave(0, 0);

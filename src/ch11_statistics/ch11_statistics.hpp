@@ -28,7 +28,7 @@
 // is evaluated exactly there; trapezoid rule. In a run (run_statistics) the motions are solved on
 // the program's own grid (frequency_grid.cpp, issue 17): the deck's frequencies plus clusters
 // around every resonance image and the nodes of the encounter mapping, with a check grid of half
-// the cluster spacing (ResponseStatistics::grid_change). Only the transfer function's frequency range is integrated: the fraction of
+// the spacing everywhere (ResponseStatistics::grid_change); ch.8 loads and ch.9 R_aw on the same grid. Only the transfer function's frequency range is integrated: the fraction of
 // the wave energy inside it is reported (energy_fraction) so that a truncated result is visible.
 // Short-crested seas: sum over the run's headings with ch10::spreading_weights.
 // Validity: linear responses, Gaussian sea, narrow-band (Rayleigh) amplitude statistics.
@@ -117,6 +117,7 @@ struct TransferFunction {
                                        ///< (omega_e^2 |H|), applied on the fine grid (exact weights)
   double omega_e_floor = 0.0;          ///< low-encounter band |omega_e| < this whose share of m0 is reported
   bool exclude_low_encounter = false;  ///< leave that band out of the moments (no restoring: surge, sway, yaw)
+  bool near_steady_check = false;      ///< report the share of m0 near omega_e = 0 (sway, yaw; issue 26)
   [[nodiscard]] std::size_t n_headings() const { return headings_rad.size(); }
   [[nodiscard]] std::size_t n_frequencies() const { return omegas.size(); }
   [[nodiscard]] double at(std::size_t heading, std::size_t omega) const {
@@ -158,7 +159,18 @@ struct ResponseStatistics {
   double band_wave_fraction = 0.0;      ///< wave m0 in the band (the same weights) / wave m0 [-]: the wave
                                         ///< energy left out when low_encounter_excluded
   double grid_change = -1.0;            ///< |m0(check grid) - m0| / m0 (issue 17); < 0: not checked [-]
+  /// Share of m0 (as integrated) from |omega_e| < near_steady_factor x omega_e_floor (issue 26);
+  /// < 0: not checked (TransferFunction::near_steady_check false) [-]
+  double near_steady_fraction = -1.0;
+  bool near_steady = false;  ///< near_steady_fraction > near_steady_share: "dominated by near-steady encounter"
 };
+
+/// The near-steady encounter range |omega_e| < near_steady_factor x the low-encounter band limit
+/// (issue 26): just outside the band sway and yaw without restoring still grow like 1/omega_e^2, so a
+/// statistic whose m0 comes mostly from there describes the course and track keeping, not the sea.
+inline constexpr double near_steady_factor = 3.0;
+/// Share of m0 in that range above which a statistic is flagged (ResponseStatistics::near_steady).
+inline constexpr double near_steady_share = 0.5;
 
 /// r_1/3, T1, T2 from the moments (energy_fraction left 0).
 ResponseStatistics statistics_from_moments(const ResponseMoments& m);
@@ -348,7 +360,8 @@ struct AddedResistanceEntry {
   double speed_ms = 0.0;
   double heading_rad = 0.0;
   ch09::Method method = ch09::Method::radiated_energy;
-  double mean = 0.0;  ///< R_aw mean = 2 int (R_aw/zeta_a^2) S_zeta d omega (summed over directions) [N]
+  double mean = 0.0;          ///< R_aw mean = 2 int (R_aw/zeta_a^2) S_zeta d omega (summed over directions) [N]
+  double grid_change = -1.0;  ///< |mean(check grid) - mean| / |mean| (issue 17); < 0: not checked [-]
 };
 
 /// The roll linearisation of one sea state, speed and main heading (irregular seas, ch.4 + ch.11).
@@ -472,6 +485,8 @@ inline constexpr double encounter_margin = 1.05;
 /// Relative change of m0 between the grid and the check grid above which the run warns [-].
 inline constexpr double grid_warning_level = 0.01;
 
+struct RunInputs;
+
 /// ch.5 coefficients and ch.6 forces of ONE speed and heading at given wave frequencies.
 struct CaseData {
   ch05::ShipCoefficients coefficients;  ///< one speed, one heading
@@ -485,9 +500,23 @@ struct CaseData {
 struct CaseGrid {
   std::size_t speed = 0, heading = 0;  ///< indices into the run's axes
   FrequencyPlan plan;
-  ch05::ShipCoefficients coefficients;
+  ch05::ShipCoefficients coefficients;  ///< with the sectional values when the run has ch.8 loads or ch.9
   ch06::WaveLoads loads;
 };
+
+/// ch.8's loads and ch.9's added resistance of ONE direction on its case grid's check frequencies
+/// (issue 17: integrated on the program's grid, of the motions whose statistics are printed), made by
+/// the caller (pipeline.cpp) with ch08::structural_loads / ch09::added_resistance on
+/// case_axes(grid, motions) and the selection {grid.speed, {0}, &motions}. Empty parts: not asked.
+struct CaseLoads {
+  ch08::StructuralLoads loads;             ///< one speed, one heading (index 0), the check frequencies
+  ch09::AddedResistance added_resistance;  ///< run's speed axis (only grid.speed filled), one heading
+};
+/// The axes ch.8 and ch.9 need for one case grid: a Rao on the run's speed axis (ch.4's viscous
+/// damping and ch.5's coefficients are indexed by it), the case's one heading and check frequencies,
+/// with `motions` (one speed, one heading, on the check frequencies: SeaStateMotions::case_rao or
+/// RunPlan::fixed) at the grid's speed; the others zero.
+ch07::Rao case_axes(const RunInputs& in, const CaseGrid& grid, const ch07::Rao& motions);
 
 // ---- a whole run: every response of the issue, the irregular-sea roll linearisation ----------
 
@@ -610,17 +639,18 @@ struct SeaStateMotions {
 SeaStateMotions sea_state_motions(const RunInputs& in, const RunPlan& plan, const std::vector<ch10::WaveSpectrum>& seas,
                                   const Water& water, std::size_t s, std::size_t v, std::size_t h);
 /// The statistics of one sea state, speed and main heading: every response, events, mean added
-/// resistance. iterated_loads / iterated_added_resistance: ch.8 / ch.9 of motions.selection()
-/// (nullptr or empty: the regular-wave ones of RunInputs).
+/// resistance.
+/// case_loads: per heading of the run, ch.8 / ch.9 of motions.case_rao[j] on case grid j (CaseLoads;
+/// nullptr where the weight is 0). Empty: the regular-wave loads and R_aw of RunInputs on the deck's
+/// frequencies (plain data without ch.5 and ch.6; tests).
 Statistics sea_state_statistics(const RunInputs& in, const RunPlan& plan, const std::vector<ch10::WaveSpectrum>& seas,
                                 const Water& water, SeaStateMotions&& motions,
-                                const ch08::StructuralLoads* iterated_loads,
-                                const ch09::AddedResistance* iterated_added_resistance);
+                                const std::vector<const CaseLoads*>& case_loads = {});
 /// The parts [sea state x speed x heading] in order, events sorted by sea state, site, speed.
 Statistics gather(const RunInputs& in, std::vector<Statistics>&& parts);
 
 /// The warning of the frequency grid check (issue 17): how many statistics change by more than
-/// grid_warning_level of m0 when the spacing near the resonances is halved, and the largest.
+/// grid_warning_level of m0 when the spacing of the grid is halved everywhere, and the largest.
 void warn_grid_changes(const Statistics& statistics, const std::vector<ch10::WaveSpectrum>& seas, Diagnostics& diag);
 
 /// ch.11 of given results without recomputing ch.5-ch.9: the deck's frequencies, the loads and

@@ -20,11 +20,13 @@
 //  * at the nodes of the encounter mapping (following seas): omega_e = 0, |omega_e| = the band
 //    limit of RunInputs (so that a band exclusion falls on grid points, see response_statistics)
 //    and the turning point d omega_e/d omega = 0 (omega_e,max).
-// The check grid adds the midpoint of every cluster interval (half the spacing near the peaks);
-// the relative change of m0 between the two is printed with the statistics.
+// The check grid adds the midpoint of EVERY interval of that grid (half the spacing everywhere: in
+// the clusters, between the deck's points and around the mapping's nodes; issue 17), so that the
+// relative change of m0 between the two, printed with the statistics, estimates the whole
+// integration error, not only that of the peaks.
 #include <algorithm>
 #include <cmath>
-#include <tuple>
+#include <utility>
 
 #include "ch11_statistics/ch11_statistics.hpp"
 #include "core/dof.hpp"
@@ -117,8 +119,8 @@ FrequencyPlan frequency_plan(std::span<const double> deck, const std::vector<Res
     const std::size_t i = std::clamp<std::size_t>(static_cast<std::size_t>(it - deck.begin()), 1, deck.size() - 1);
     return deck[i] - deck[i - 1];
   };
-  std::vector<std::tuple<double, bool, long>> pts;  // (omega, in the base grid, deck index or -1)
-  for (std::size_t i = 0; i < deck.size(); ++i) pts.emplace_back(deck[i], true, static_cast<long>(i));
+  std::vector<std::pair<double, long>> pts;  // (omega, deck index or -1)
+  for (std::size_t i = 0; i < deck.size(); ++i) pts.emplace_back(deck[i], static_cast<long>(i));
   constexpr int scan = 2000;
   const double h = 1e-6 * (hi - lo);
   for (const Resonance& r : res) {
@@ -128,15 +130,14 @@ FrequencyPlan frequency_plan(std::span<const double> deck, const std::vector<Res
                            (std::min(hi, wi + h) - std::max(lo, wi - h));
       // half-width in omega; near the turning point (slope -> 0) the two images merge: bounded there
       const double b = r.zeta * r.omega_n / std::max(slope, 0.05);
-      pts.emplace_back(wi, true, -1);
+      pts.emplace_back(wi, -1);
       double inner = 0.0;
       for (const Level& l : levels) {
         for (double t = inner + l.step; t <= l.range + 1e-12; t += l.step)
           for (double sgn : {-1.0, 1.0}) {
-            const double w = wi + sgn * t * b, w_mid = wi + sgn * (t - 0.5 * l.step) * b;
+            const double w = wi + sgn * t * b;
             if (l.step * b >= 0.75 * deck_step(w)) continue;  // the deck is as fine here
-            if (w > lo && w < hi) pts.emplace_back(w, true, -1);
-            if (w_mid > lo && w_mid < hi) pts.emplace_back(w_mid, false, -1);
+            if (w > lo && w < hi) pts.emplace_back(w, -1);
           }
         inner = l.range;
       }
@@ -144,27 +145,38 @@ FrequencyPlan frequency_plan(std::span<const double> deck, const std::vector<Res
   }
   // nodes of the encounter mapping: omega_e = 0, |omega_e| = band limit, d omega_e / d omega = 0
   if (speed_ms != 0.0 && std::cos(heading_rad) > 1e-9) {
-    for (double w : roots(we, lo, hi, scan)) pts.emplace_back(w, true, -1);
+    for (double w : roots(we, lo, hi, scan)) pts.emplace_back(w, -1);
     if (band_limit > 0.0)
       for (double w : roots([&](double x) { return std::abs(we(x)) - band_limit; }, lo, hi, scan))
-        pts.emplace_back(w, true, -1);
+        pts.emplace_back(w, -1);
     for (double w : roots([&](double x) { return (we(x + h) - we(x - h)) / (2.0 * h); }, lo + h, hi - h, scan))
-      pts.emplace_back(w, true, -1);
+      pts.emplace_back(w, -1);
   }
   std::sort(pts.begin(), pts.end());
-  FrequencyPlan plan;
-  for (const auto& [w, base, d] : pts) {
-    if (!plan.omegas.empty() && w - plan.omegas.back() <= 1e-7 * hi) {  // one point: a deck point wins
-      plan.in_base.back() = plan.in_base.back() || base;
+  std::vector<double> base;  // the base grid: one point where several coincide, a deck point winning
+  std::vector<long> base_deck;
+  for (const auto& [w, d] : pts) {
+    if (!base.empty() && w - base.back() <= 1e-7 * hi) {
       if (d >= 0) {
-        plan.omegas.back() = w;
-        plan.deck_index.back() = d;
+        base.back() = w;
+        base_deck.back() = d;
       }
       continue;
     }
-    plan.omegas.push_back(w);
-    plan.in_base.push_back(base);
-    plan.deck_index.push_back(d);
+    base.push_back(w);
+    base_deck.push_back(d);
+  }
+  // The check grid: the base grid and the midpoint of every one of its intervals.
+  FrequencyPlan plan;
+  for (std::size_t i = 0; i < base.size(); ++i) {
+    if (i > 0) {
+      plan.omegas.push_back(0.5 * (base[i - 1] + base[i]));
+      plan.in_base.push_back(false);
+      plan.deck_index.push_back(-1);
+    }
+    plan.omegas.push_back(base[i]);
+    plan.in_base.push_back(true);
+    plan.deck_index.push_back(base_deck[i]);
   }
   return plan;
 }
@@ -219,6 +231,9 @@ CaseGrid case_grid(const RunInputs& in, std::size_t speed, std::size_t heading, 
   l.wave_numbers.resize(n);
   l.omega_e.assign(ns * n, 0.0);
   l.force.assign(ns * n, ch06::Vector6cd::Zero());
+  // ch.8 and ch.9 on this grid need the sectional values; the motions alone need A, B, C only.
+  const bool sections = (in.loads != nullptr && !in.loads->empty()) ||
+                        (in.added_resistance != nullptr && !in.added_resistance->empty());
   std::size_t k = 0;  // next extra point
   for (std::size_t i = 0; i < n; ++i) {
     const std::size_t f = c.flat(speed, 0, i);
@@ -236,12 +251,42 @@ CaseGrid case_grid(const RunInputs& in, std::size_t speed, std::size_t heading, 
       l.wave_numbers[i] = x.loads.wave_numbers[k];
       ++k;
     }
-    e.sections.clear();  // the motions need A, B, C only
+    if (!sections) e.sections.clear();
     l.omega_e[f] = c.omega_e[f];
     c.entry[f] = c.values[speed].size();
     c.values[speed].push_back(std::move(e));
   }
   return g;
+}
+
+ch07::Rao case_axes(const RunInputs& in, const CaseGrid& g, const ch07::Rao& motions) {
+  SEASTRIP_ASSERT(in.rao != nullptr && motions.n_speeds() == 1 && motions.n_headings() == 1 &&
+                      motions.omegas == g.plan.omegas,
+                  "case_axes: the motions are not one case on the grid's check frequencies");
+  const ch07::Rao& rao = *in.rao;
+  ch07::Rao a;
+  a.speeds_ms = rao.speeds_ms;
+  a.froude = rao.froude;
+  a.headings_rad = motions.headings_rad;
+  a.omegas = motions.omegas;
+  a.wave_numbers = motions.wave_numbers;
+  a.wave_amplitude = rao.wave_amplitude;
+  a.course_keeping = motions.course_keeping;
+  a.band_limit = motions.band_limit;
+  const std::size_t n = motions.n_frequencies(), ns = rao.n_speeds();
+  a.omega_e.assign(ns * n, 0.0);
+  a.motion.assign(ns * n, ch07::Vector6cd::Zero());
+  a.residual.assign(ns * n, 0.0);
+  a.roll_amplitude.assign(ns * n, 0.0);
+  a.roll_iterations.assign(ns * n, 0);
+  for (std::size_t w = 0; w < n; ++w) {
+    const std::size_t f = a.flat(g.speed, 0, w);
+    a.omega_e[f] = motions.omega_e[w];
+    a.motion[f] = motions.motion[w];
+    a.residual[f] = motions.residual[w];
+    a.roll_amplitude[f] = motions.roll_amplitude[w];
+  }
+  return a;
 }
 
 }  // namespace seastrip::ch11

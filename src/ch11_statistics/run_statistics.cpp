@@ -122,6 +122,9 @@ std::vector<TransferFunction> kinematic_transfer_functions(const ch07::Rao& rao,
       // No restoring (surge, sway; yaw without course keeping): the floored solve near omega_e = 0 is
       // not a physical linear response (ch07::Rao::physical).
       tf.exclude_low_encounter = !rao.has_restoring(idx(d), s);
+      // Sway and yaw: flagged when their m0 comes mostly from near-steady encounter (issue 26),
+      // with or without course and track keeping.
+      tf.near_steady_check = d == Dof::sway || d == Dof::yaw;
       out.push_back(tf);
       // Velocity and acceleration: the same |H| with |omega_e| and omega_e^2 applied on the fine
       // grid (so that m0 of the velocity is m2 of the displacement exactly). The acceleration keeps
@@ -136,6 +139,7 @@ std::vector<TransferFunction> kinematic_transfer_functions(const ch07::Rao& rao,
       tf.unit = u + "/s^2/m";
       tf.derivative = 2;
       tf.exclude_low_encounter = false;
+      tf.near_steady_check = false;  // omega_e^2 |H| stays bounded
       out.push_back(std::move(tf));
     }
   return out;
@@ -226,22 +230,6 @@ std::vector<TransferFunction> load_transfer_functions(const ch08::StructuralLoad
       }
   return out;
 }
-
-namespace {
-/// `tf` on the headings `all` (a superset of its own): |H| zero at the headings it does not hold.
-TransferFunction on_headings(const TransferFunction& tf, const std::vector<double>& all) {
-  TransferFunction out = tf;
-  out.headings_rad = all;
-  out.amplitude.assign(all.size() * tf.n_frequencies(), 0.0);
-  for (std::size_t j = 0; j < tf.n_headings(); ++j) {
-    const auto at = std::find(all.begin(), all.end(), tf.headings_rad[j]);
-    SEASTRIP_ASSERT(at != all.end(), "on_headings: a heading outside the axis");
-    const auto k = static_cast<std::size_t>(at - all.begin());
-    for (std::size_t w = 0; w < tf.n_frequencies(); ++w) out.amplitude[k * tf.n_frequencies() + w] = tf.at(j, w);
-  }
-  return out;
-}
-}  // namespace
 
 bool irregular_roll_active(const RunInputs& in) {
   const RollLinearisation& r = in.roll;
@@ -538,37 +526,24 @@ SeaStateMotions sea_state_motions(const RunInputs& in, const RunPlan& plan, cons
 
 Statistics sea_state_statistics(const RunInputs& in, const RunPlan& plan, const std::vector<ch10::WaveSpectrum>& seas,
                                 const Water& water, SeaStateMotions&& motions,
-                                const ch08::StructuralLoads* iterated_loads,
-                                const ch09::AddedResistance* iterated_added_resistance) {
+                                const std::vector<const CaseLoads*>& case_loads) {
   const ch07::Rao& rao = *in.rao;
   const std::size_t nh = rao.n_headings(), s = motions.sea_state, v = motions.speed, h = motions.heading;
   const double floor = plan.band_limit;
   const std::vector<double>& weights = motions.weights;
   Statistics o;
   if (motions.roll) o.roll.push_back(*motions.roll);
-  // The loads of the iterated motions (ch.8 of them): long-crested, heading h alone (index 0, as the
-  // motions); short-crested, put back on the Rao's headings (zero where the spreading weight is zero)
-  // for the grid of all headings.
-  std::vector<TransferFunction> iterated;
-  std::size_t loads_th = h;  // index of heading h in the loads' transfer functions
-  if (iterated_loads != nullptr && !iterated_loads->empty() && !plan.all_loads.empty()) {
-    iterated = load_transfer_functions(*iterated_loads, floor);
-    if (seas[s].spec.spreading_n > 0)
-      for (auto& tf : iterated) tf = on_headings(tf, rao.headings_rad);
-    loads_th = seas[s].spec.spreading_n > 0 ? h : 0;
-  }
-  const std::vector<TransferFunction>& loads_tfs = iterated.empty() ? plan.all_loads : iterated;
+  // ch.8 and ch.9 on the case grids (issue 17): given per weighted direction, or (plain data) the
+  // regular-wave ones of RunInputs on the deck's frequencies.
+  const bool on_grid = !case_loads.empty();
+  SEASTRIP_ASSERT(!on_grid || case_loads.size() == nh, "sea_state_statistics: case loads not per heading");
   const ch09::AddedResistance* ar = in.added_resistance != nullptr && !in.added_resistance->empty()
                                         ? in.added_resistance
                                         : nullptr;
-  const ch09::AddedResistance* ar_used = ar != nullptr && iterated_added_resistance != nullptr &&
-                                                 !iterated_added_resistance->empty()
-                                             ? iterated_added_resistance
-                                             : ar;
   // Motion-derived transfer functions of one case Rao (one speed, one heading): G, points, and the
-  // relative motions for the events.
+  // relative motions for the events; the loads of ch.8 on the same grid.
   struct CaseTfs {
-    std::vector<TransferFunction> motion, relative;
+    std::vector<TransferFunction> motion, relative, loads;
   };
   auto tfs_of = [&](const ch07::Rao& slice) {
     CaseTfs t;
@@ -582,8 +557,9 @@ Statistics sea_state_statistics(const RunInputs& in, const RunPlan& plan, const 
     return t;
   };
   // Per direction: the transfer functions on the base grid and on the check grid (half the
-  // spacing near the peaks), each with its spectral grid.
+  // spacing), each with its spectral grid.
   struct Direction {
+    std::size_t j;
     double weight;
     CaseTfs base, check;
     SpectralGrid base_grid, check_grid;
@@ -593,22 +569,29 @@ Statistics sea_state_statistics(const RunInputs& in, const RunPlan& plan, const 
   for (std::size_t j = 0; j < nh; ++j) {
     if (weights[j] <= 0.0) continue;
     const ch07::Rao& cr = motions.case_rao[j];
-    Direction d{weights[j], {}, tfs_of(cr), {}, std::move(motions.check_grid[j])};
+    Direction d{j, weights[j], {}, tfs_of(cr), {}, std::move(motions.check_grid[j])};
     const FrequencyPlan& fp = plan.grids[v * nh + j].plan;
+    if (on_grid) {
+      SEASTRIP_ASSERT(case_loads[j] != nullptr, "sea_state_statistics: no case loads for a weighted heading");
+      if (!case_loads[j]->loads.empty()) d.check.loads = load_transfer_functions(case_loads[j]->loads, floor);
+    }
     for (const auto& tf : d.check.motion) d.base.motion.push_back(base_rows(tf, fp));
     for (const auto& tf : d.check.relative) d.base.relative.push_back(base_rows(tf, fp));
+    for (const auto& tf : d.check.loads) d.base.loads.push_back(base_rows(tf, fp));
     d.base_grid = for_family(d.check_grid, d.base.motion.front());
     checked = checked || d.check.motion.front().omegas.size() > d.base.motion.front().omegas.size();
     dirs.push_back(std::move(d));
   }
-  // The statistics of response r of a family (motion or relative), with the grid check.
-  auto stats_of = [&](bool relative, std::size_t r) {
+  enum class Family { motion, relative, loads };
+  auto family = [](const CaseTfs& t, Family f) -> const std::vector<TransferFunction>& {
+    return f == Family::motion ? t.motion : f == Family::relative ? t.relative : t.loads;
+  };
+  // The statistics of response r of a family, with the grid check.
+  auto stats_of = [&](Family f, std::size_t r) {
     std::vector<DirectionalResponse> b, c;
     for (const Direction& d : dirs) {
-      const auto& tb = relative ? d.base.relative : d.base.motion;
-      const auto& tc = relative ? d.check.relative : d.check.motion;
-      b.push_back({d.weight, &tb[r], &d.base_grid, 0});
-      c.push_back({d.weight, &tc[r], &d.check_grid, 0});
+      b.push_back({d.weight, &family(d.base, f)[r], &d.base_grid, 0});
+      c.push_back({d.weight, &family(d.check, f)[r], &d.check_grid, 0});
     }
     ResponseStatistics st = response_statistics(b);
     const double m0c = response_statistics(c).moments.m0;
@@ -618,31 +601,35 @@ Statistics sea_state_statistics(const RunInputs& in, const RunPlan& plan, const 
     if (checked && !noise) st.grid_change = std::abs(m0c - st.moments.m0) / st.moments.m0;
     return st;
   };
-  if (!dirs.empty()) {
-    const CaseTfs& t0 = dirs.front().base;
-    for (std::size_t r = 0; r < t0.motion.size(); ++r) {
+  auto add_entries = [&](Family f) {
+    const std::vector<TransferFunction>& t0 = family(dirs.front().base, f);
+    for (std::size_t r = 0; r < t0.size(); ++r) {
       StatisticsEntry e;
       e.sea_state = s;
       e.speed_ms = rao.speeds_ms[v];
       e.heading_rad = rao.headings_rad[h];
       e.speed = v;
       e.heading = h;
-      e.key = t0.motion[r].key;
-      e.response = t0.motion[r].response;
-      e.unit = t0.motion[r].unit;
+      e.key = t0[r].key;
+      e.response = t0[r].response;
+      e.unit = t0[r].unit;
       if (e.unit.size() > 2 && e.unit.ends_with("/m")) e.unit.resize(e.unit.size() - 2);
-      e.stats = stats_of(false, r);
+      e.stats = stats_of(f, r);
       o.responses.push_back(std::move(e));
     }
+  };
+  if (!dirs.empty()) {
+    const CaseTfs& t0 = dirs.front().base;
+    add_entries(Family::motion);
     for (const auto& site : in.sites)
       for (std::size_t r = 0; r < t0.relative.size(); ++r)
         if (t0.relative[r].response == site.name) {
           // The re-entry velocity's own statistics (SLAM_VELOCITY SUBSTANTIAL: with -V theta).
           std::optional<ResponseStatistics> vel;
           for (std::size_t m = 0; m < t0.motion.size(); ++m)
-            if (t0.motion[m].response == site.name + ".relative_velocity") vel = stats_of(false, m);
-          EventEntry ev = event_entry(stats_of(true, r), t0.relative[r], rao.headings_rad[h], site, s, in.event_options,
-                                      water.g, vel ? &*vel : nullptr);
+            if (t0.motion[m].response == site.name + ".relative_velocity") vel = stats_of(Family::motion, m);
+          EventEntry ev = event_entry(stats_of(Family::relative, r), t0.relative[r], rao.headings_rad[h], site, s,
+                                      in.event_options, water.g, vel ? &*vel : nullptr);
           ev.speed = v;
           ev.heading = h;
           o.events.push_back(std::move(ev));
@@ -661,30 +648,56 @@ Statistics sea_state_statistics(const RunInputs& in, const RunPlan& plan, const 
     rec.heading = h;
     for (Dof d : all_dofs) rec.density[static_cast<std::size_t>(idx(d))] = plotted_spectrum(rec, d, seas[s], water);
     o.spectra.push_back(std::move(rec));
+    if (on_grid) add_entries(Family::loads);  // the loads at the cuts, after the motions (statistics.csv order)
   }
+  if (on_grid) {
+    // R_aw mean = 2 int (R_aw/zeta_a^2) S_zeta d omega on each direction's own grid, directions summed
+    // with the spreading weights; the check grid's mean gives the grid change.
+    if (dirs.empty() || case_loads[dirs.front().j]->added_resistance.empty()) return o;
+    for (ch09::Method m : ch09::all_methods) {
+      double mean = 0.0, mean_check = 0.0;
+      for (const Direction& d : dirs) {
+        const ch09::AddedResistance& a = case_loads[d.j]->added_resistance;
+        const FrequencyPlan& fp = plan.grids[v * nh + d.j].plan;
+        SEASTRIP_ASSERT(a.n_frequencies() == fp.omegas.size(), "sea_state_statistics: R_aw not on the case grid");
+        std::vector<double> check(a.n_frequencies()), base;
+        for (std::size_t w = 0; w < check.size(); ++w) {
+          check[w] = a.per_za2(m, v, 0, w);
+          if (fp.in_base[w]) base.push_back(check[w]);
+        }
+        mean += d.weight * mean_added_resistance(base, d.base_grid);
+        mean_check += d.weight * mean_added_resistance(check, d.check_grid);
+      }
+      AddedResistanceEntry e{s, rao.speeds_ms[v], rao.headings_rad[h], m, mean};
+      if (checked && mean != 0.0) e.grid_change = std::abs(mean_check - mean) / std::abs(mean);
+      o.added_resistance.push_back(e);
+    }
+    return o;
+  }
+  // Plain data: the regular-wave loads and R_aw of RunInputs on the deck's frequencies.
   std::optional<SpectralGrid> loads_grid;
-  for (const auto& tf : loads_tfs) {
+  for (const auto& tf : plan.all_loads) {
     if (tf.speed_ms != rao.speeds_ms[v]) continue;
-    if (!loads_grid) loads_grid = spectral_grid(tf, loads_th, seas[s], water);
+    if (!loads_grid) loads_grid = spectral_grid(tf, h, seas[s], water);
     StatisticsEntry e = entry(tf, *loads_grid, s);
     e.speed = v;
     e.heading = h;
     o.responses.push_back(std::move(e));
   }
-  if (ar_used == nullptr) return o;
+  if (ar == nullptr) return o;
   // R_aw mean = 2 int (R_aw/zeta_a^2) S_zeta d omega, directions summed with the spreading weights.
   TransferFunction ar_family;  // the axes of the added resistance (S_zeta and interpolation only)
   ar_family.speed_ms = rao.speeds_ms[v];
-  ar_family.headings_rad = ar_used->headings_rad;
-  ar_family.omegas = ar_used->omegas;
-  ar_family.amplitude.assign(ar_used->n_headings() * ar_used->n_frequencies(), 0.0);
+  ar_family.headings_rad = ar->headings_rad;
+  ar_family.omegas = ar->omegas;
+  ar_family.amplitude.assign(ar->n_headings() * ar->n_frequencies(), 0.0);
   const SpectralGrid ar_grid = spectral_grid(ar_family, h, seas[s], water);
   for (ch09::Method m : ch09::all_methods) {
     double mean = 0.0;
     for (std::size_t j = 0; j < ar_grid.weights.size(); ++j) {
       if (ar_grid.weights[j] <= 0.0) continue;
-      std::vector<double> raw(ar_used->n_frequencies());
-      for (std::size_t w = 0; w < raw.size(); ++w) raw[w] = ar_used->per_za2(m, v, j, w);
+      std::vector<double> raw(ar->n_frequencies());
+      for (std::size_t w = 0; w < raw.size(); ++w) raw[w] = ar->per_za2(m, v, j, w);
       mean += ar_grid.weights[j] * mean_added_resistance(raw, ar_grid);
     }
     o.added_resistance.push_back({s, rao.speeds_ms[v], rao.headings_rad[h], m, mean});
@@ -751,7 +764,7 @@ void warn_grid_changes(const Statistics& statistics, const std::vector<ch10::Wav
   if (worst != nullptr)
     diag.warning(
         fmt::format("ch.11: {} statistics change by more than {:.0f} % of m0 when the spacing of the "
-                    "frequency grid near the resonances is halved; the largest, {:.2f} %, is {} in sea "
+                    "frequency grid is halved everywhere; the largest, {:.2f} %, is {} in sea "
                     "state {} at {:.3f} m/s, heading {:.1f} deg (see FREQUENCY GRID CHECK)",
                     n, 100.0 * grid_warning_level, 100.0 * worst->stats.grid_change, worst->response,
                     seas[worst->sea_state].spec.name, worst->speed_ms, rad_to_deg(worst->heading_rad)));
@@ -772,8 +785,7 @@ Statistics run_statistics(const RunInputs& in, const std::vector<ch10::WaveSpect
   std::vector<Statistics> part(seas.size() * nv * nh);
   for (std::size_t item = 0; item < part.size(); ++item) {
     const std::size_t s = item / (nv * nh), v = (item / nh) % nv, h = item % nh;
-    part[item] = sea_state_statistics(in, plan, seas, water, sea_state_motions(in, plan, seas, water, s, v, h), nullptr,
-                                      nullptr);
+    part[item] = sea_state_statistics(in, plan, seas, water, sea_state_motions(in, plan, seas, water, s, v, h));
   }
   return gather(in, std::move(part));
 }

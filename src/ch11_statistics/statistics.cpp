@@ -204,6 +204,7 @@ namespace {
 struct DirectionParts {
   ResponseMoments m;
   double m0_all = 0.0, m0_band = 0.0;
+  double m0_near = 0.0;             ///< kept m0 from |omega_e| < near_steady_factor x floor (issue 26)
   double wave_band_fraction = 0.0;  ///< wave m0 on the band's points / wave m0 (issue 26 item 2)
 };
 DirectionParts direction_parts(const TransferFunction& tf, const SpectralGrid& grid, std::size_t j, int derivative) {
@@ -232,6 +233,7 @@ DirectionParts direction_parts(const TransferFunction& tf, const SpectralGrid& g
     wave_band += band[i] * grid.s_zeta[i] * dw;
     wave_inside += grid.s_zeta[i] * dw;
     const double k = kept[i] * sr;
+    if (w < near_steady_factor * tf.omega_e_floor) p.m0_near += k;
     p.m.m0 += k;
     p.m.m1 += k * w;
     p.m.m2 += k * w * w;
@@ -253,7 +255,8 @@ void check_family(const TransferFunction& tf, const SpectralGrid& grid) {
 ResponseStatistics response_statistics(std::span<const DirectionalResponse> directions, int derivative) {
   ResponseMoments total;
   double m0_all = 0.0, m0_band = 0.0;  // with the low-encounter band, and the band alone
-  bool excluded = false;
+  double m0_near = 0.0;                // near-steady encounter (issue 26)
+  bool excluded = false, near_check = false;
   double energy = 0.0, wave_band = 0.0;
   for (const DirectionalResponse& d : directions) {
     if (d.weight <= 0.0) continue;
@@ -261,6 +264,8 @@ ResponseStatistics response_statistics(std::span<const DirectionalResponse> dire
     const DirectionParts p = direction_parts(*d.tf, *d.grid, d.direction, derivative);
     m0_all += d.weight * p.m0_all;
     m0_band += d.weight * p.m0_band;
+    m0_near += d.weight * p.m0_near;
+    near_check = d.tf->near_steady_check && d.tf->omega_e_floor > 0.0;
     wave_band += d.weight * p.wave_band_fraction;
     total.m0 += d.weight * p.m.m0;
     total.m1 += d.weight * p.m.m1;
@@ -274,6 +279,10 @@ ResponseStatistics response_statistics(std::span<const DirectionalResponse> dire
   s.low_encounter_fraction = m0_all > 0.0 ? m0_band / m0_all : 0.0;
   s.low_encounter_excluded = excluded;
   s.band_wave_fraction = wave_band;
+  if (near_check) {
+    s.near_steady_fraction = total.m0 > 0.0 ? m0_near / total.m0 : 0.0;
+    s.near_steady = s.near_steady_fraction > near_steady_share;
+  }
   return s;
 }
 

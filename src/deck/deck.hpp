@@ -129,6 +129,7 @@ struct Deck {
   Given<OrbitalVelocity> orbital_velocity;  ///< ORBITAL_VELOCITY
   std::vector<PointCard> points;            ///< POINT cards, in deck order
   Given<std::optional<std::array<double, 2>>> course_keeping;  ///< COURSE_KEEPING C_R [N m/rad], B_R [N m s/rad]
+  Given<std::optional<std::array<double, 2>>> track_keeping;   ///< TRACK_KEEPING C_Y [N/m], B_Y [N s/m] (issue 26)
   // ch.4 cards
   Given<RollDampingChoice> roll_damping;        ///< ROLL_DAMPING
   std::vector<BilgeKeelCard> bilge_keels;       ///< BILGE_KEEL cards (pairs)

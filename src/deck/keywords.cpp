@@ -731,6 +731,12 @@ constexpr std::array<Field, 2> f_course_keeping{
       " (the autopilot's restoring in yaw; damping alone leaves yaw without restoring; leave the card out for "
       "no course keeping)"},
      {"yaw damping B_R", {0.0, inf, false, "N m s/rad"}}}};
+constexpr std::array<Field, 2> f_track_keeping{
+    {{"sway (cross-track) stiffness C_Y",
+      {0.0, inf, true, "N/m"},
+      {},
+      " (the track keeper's restoring in sway; leave the card out for no track keeping)"},
+     {"sway (cross-track) damping B_Y", {0.0, inf, false, "N s/m"}}}};
 constexpr std::array<Field, 1> f_cuts{{{"cut position x", any_m}}};
 constexpr std::array<Field, 1> f_torsion_axis{{{"height of the torsion axis above the base line", any_m}}};
 constexpr std::array<Field, 1> f_spreading{{{"spreading exponent n of cos^n", {0.0, 100.0, false, "-"}}}};
@@ -748,7 +754,7 @@ constexpr std::array<std::string_view, 2> c_orbital{"area_mean", "equivalent_ele
 constexpr std::array<std::string_view, 2> c_slam_velocity{"substantial", "local"};
 
 // clang-format off
-constexpr std::array<KeywordSpec, 43> table{{
+constexpr std::array<KeywordSpec, 44> table{{
   // ---- all ----
   {.name = "TITLE", .chapter = "all", .syntax = "TITLE <text>", .units = "-", .pattern = Pattern::text, .without = "(empty)",
    .doc = "Title of the run, printed in the banner of every report page.", .store = assign<&Deck::title>},
@@ -874,6 +880,13 @@ constexpr std::array<KeywordSpec, 43> table{{
           "B_R = N_delta K_d. A pure couple at the stern (ch.8 lateral bending). C_R > 0, B_R >= 0. The report "
           "prints the yaw period 2 pi sqrt(I_zz/C_R) and damping ratio B_R/(2 sqrt(I_zz C_R)) of the rigid ship "
           "(added inertia not included). See manual/ch07_transfer_functions.md.", .store = assign<&Deck::course_keeping>},
+  {.name = "TRACK_KEEPING", .chapter = "ch.7", .syntax = "TRACK_KEEPING <C_Y> <B_Y>", .units = "N/m, N s/m", .pattern = Pattern::reals, .fields = f_track_keeping, .without = "none (sway free of restoring)",
+   .doc = "Track keeping by the autopilot (issue 26, not in report 815): a cross-track controller's side force "
+          "Y_T = -(C_Y y + B_Y dy/dt) at G added to the sway equation at forward speed (C_22 += C_Y, B_22 += B_Y; "
+          "not at zero speed), so that sway has a physical limit as omega_e -> 0 (static balance y = Y_w/C_Y). "
+          "C_Y = m omega_y^2 for a closed-loop sway period 2 pi/omega_y of the rigid ship. C_Y > 0, B_Y >= 0. "
+          "Applied in ch.7, ch.11's re-solve and ch.8 (lateral shear and bending forward of G). See "
+          "manual/ch07_transfer_functions.md.", .store = assign<&Deck::track_keeping>},
   // ---- ch.8 ----
   {.name = "MASS_DISTRIBUTION", .chapter = "ch.8", .syntax = "MASS_DISTRIBUTION <x_aft> <x_fore> <mass> <x_g> <z_g> <k_xx>", .units = "m, m, t, m, m, m", .pattern = Pattern::custom, .without = "rho A_s (c0 + c1 x + c2 x^2) at the height of G, own k_xx = GYRADII k_xx",
    .doc = "Mass of one length interval (x from the AP, z_g above the base line, k_xx about its own centre of gravity); "

@@ -51,9 +51,9 @@ std::string grid_part(const Results& r) {
   std::string out = fmt::format(
       "\n FREQUENCY GRID CHECK: the motions are solved on the program's own grid (the run's frequencies plus clusters\n"
       " around every image of the heave, roll and pitch natural frequencies, and the omega_e = 0, band-edge and\n"
-      " turning-point frequencies at speed); DM0 = |m0(grid with half the spacing in the clusters) - m0| / m0 [%].\n"
-      " Every response's value is in statistics.csv (grid_change); WORST: the largest over all responses of G and\n"
-      " the points (loads excepted: on the run's frequencies). Above {:.0f} % the run gives a warning.\n",
+      " turning-point frequencies at speed); DM0 = |m0(grid with half the spacing everywhere) - m0| / m0 [%].\n"
+      " Every response's value is in statistics.csv (grid_change); WORST: the largest over all responses of G, the\n"
+      " points and the ch.8 loads (solved on the same grid). Above {:.0f} % the run gives a warning.\n",
       100.0 * grid_warning_level);
   const Table t({{"HEADING", "deg", 8, 1, 'F'},
                  {"HEAVE", "%", 9, 4, 'F'},
@@ -144,6 +144,32 @@ std::string band_part(const Results& r) {
   for (const auto* e : rows)
     out += t.row({r.spectra[e->sea_state].spec.name, e->speed_ms, rad_to_deg(e->heading_rad), e->response,
                   e->stats.low_encounter_fraction, e->stats.low_encounter_excluded ? "yes" : "no"});
+  return out;
+}
+
+/// Sway and yaw statistics whose m0 comes mostly from near-steady encounter (issue 26).
+std::string near_steady_part(const Results& r) {
+  std::vector<const ch11::StatisticsEntry*> rows;
+  for (const auto& e : r.statistics.responses)
+    if (e.stats.near_steady) rows.push_back(&e);
+  if (rows.empty()) return {};
+  std::string out = fmt::format(
+      "\n DOMINATED BY NEAR-STEADY ENCOUNTER: sway and yaw statistics with more than {:.0f} % of m0 from\n"
+      " |omega_e| < {:.0f} x {:.4f} rad/s (just outside or, with TRACK_KEEPING / COURSE_KEEPING, inside the band above).\n"
+      " There a mode without (or with only the autopilot's) restoring grows like 1/omega_e^2: the value describes the\n"
+      " course and track keeping more than the sea (manual ch.11, \"Near-steady encounter\"). SHARE: that part of m0.\n\n",
+      100.0 * ch11::near_steady_share, ch11::near_steady_factor, r.rao.band_limit);
+  const Table t({{"SEA STATE", "", 12, 0, 'S'},
+                 {"SPEED", "m/s", 8, 3, 'F'},
+                 {"HEADING", "deg", 9, 1, 'F'},
+                 {"RESPONSE", "", 16, 0, 'S'},
+                 {"SIGN. AMPL.", "", 12, 4, 'E'},
+                 {"UNIT", "", 8, 0, 'S'},
+                 {"SHARE", "-", 8, 4, 'F'}});
+  out += t.header();
+  for (const auto* e : rows)
+    out += t.row({r.spectra[e->sea_state].spec.name, e->speed_ms, rad_to_deg(e->heading_rad), e->response,
+                  e->stats.significant_amplitude, e->unit, e->stats.near_steady_fraction});
   return out;
 }
 
@@ -268,6 +294,7 @@ std::string ch11_part(const Results& r) {
   out += roll_part(r);
   out += grid_part(r);
   out += band_part(r);
+  out += near_steady_part(r);
   out += points_part(r);
   out += added_resistance_part(r);
   if (r.statistics.events.empty()) return out;
@@ -301,14 +328,19 @@ std::string ch11_part(const Results& r) {
 }
 
 std::string statistics_csv(const Results& r) {
-  std::string out = "sea_state,speed_ms,heading_deg,response,m0,m2,significant_amplitude,t1,t2,grid_change\n";
-  // grid_change: |m0(check grid) - m0| / m0 of the frequency grid check (issue 17); empty: not checked
+  std::string out =
+      "sea_state,speed_ms,heading_deg,response,m0,m2,significant_amplitude,t1,t2,grid_change,near_steady_share,flag\n";
+  // grid_change: |m0(check grid) - m0| / m0 of the frequency grid check (issue 17); empty: not checked.
+  // near_steady_share: share of m0 from |omega_e| < 3 x the band limit (sway, yaw; issue 26); flag
+  // "near_steady" above one half: dominated by near-steady encounter.
   for (const auto& e : r.statistics.responses)
-    out += fmt::format("{},{},{},{},{},{},{},{},{},{}\n", r.spectra[e.sea_state].spec.name, csv_number(e.speed_ms),
-                       csv_number(rad_to_deg(e.heading_rad)), e.response, csv_number(e.stats.moments.m0),
-                       csv_number(e.stats.moments.m2), csv_number(e.stats.significant_amplitude),
-                       csv_number(e.stats.t1), csv_number(e.stats.t2),
-                       e.stats.grid_change >= 0.0 ? csv_number(e.stats.grid_change) : std::string());
+    out += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{}\n", r.spectra[e.sea_state].spec.name,
+                       csv_number(e.speed_ms), csv_number(rad_to_deg(e.heading_rad)), e.response,
+                       csv_number(e.stats.moments.m0), csv_number(e.stats.moments.m2),
+                       csv_number(e.stats.significant_amplitude), csv_number(e.stats.t1), csv_number(e.stats.t2),
+                       e.stats.grid_change >= 0.0 ? csv_number(e.stats.grid_change) : std::string(),
+                       e.stats.near_steady_fraction >= 0.0 ? csv_number(e.stats.near_steady_fraction) : std::string(),
+                       e.stats.near_steady ? "near_steady" : "");
   return out;
 }
 

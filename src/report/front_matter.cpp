@@ -64,6 +64,17 @@ std::string conventions_block(const Results& r) {
         ck.stiffness, ck.damping, izz, 2.0 * pi * std::sqrt(izz / ck.stiffness),
         ck.damping / (2.0 * std::sqrt(izz * ck.stiffness)));
   }
+  if (ck.track_active()) {
+    const double m = r.ship.loading.mass;
+    out += fmt::format(
+        "   Track keeping: TRACK_KEEPING C_Y = {:.4e} N/m, B_Y = {:.4e} N s/m: cross-track side force at G\n"
+        "              Y_T = -(C_Y y + B_Y dy/dt) at forward speed (C_22 += C_Y, B_22 += B_Y; ch.7, ch.8). Rigid\n"
+        "              ship (m = {:.4e} kg): sway period 2 pi sqrt(m/C_Y) = {:.1f} s, damping ratio\n"
+        "              B_Y/(2 sqrt(m C_Y)) = {:.3f}.\n",
+        ck.sway_stiffness, ck.sway_damping, m,
+        ck.sway_stiffness > 0.0 ? 2.0 * pi * std::sqrt(m / ck.sway_stiffness) : 0.0,
+        ck.sway_stiffness > 0.0 ? ck.sway_damping / (2.0 * std::sqrt(m * ck.sway_stiffness)) : 0.0);
+  }
   return out;
 }
 

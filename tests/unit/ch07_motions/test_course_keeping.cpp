@@ -8,6 +8,7 @@
 // Tolerances are stated at each check.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <fstream>
@@ -232,4 +233,83 @@ TEST_CASE(
   const std::string rep = report::ch11_part(r);
   CHECK(rep.find("WAVE ENERGY LEFT OUT") != std::string::npos);
   CHECK(rep.find(fmt::format("{:.5f}", sway->stats.band_wave_fraction)) != std::string::npos);
+}
+
+TEST_CASE("ch07/ch11: TRACK_KEEPING bounds sway at omega_e -> 0, without it sway is flagged near-steady (issue 26)") {
+  // Guards issue 26 (sway has no restoring even with COURSE_KEEPING): the barge at 15.7 m/s,
+  // mu = 30 deg, Bretschneider H1/3 = 3.35 m, Tp = 9 s. Without track keeping the band is left
+  // out, but just outside it |H| ~ F/(omega_e^2 M) and the significant sway (57 m before this
+  // change) comes mostly from |omega_e| < 3 x the band limit: the statistic is flagged
+  // "near_steady" in statistics.csv and the report. With TRACK_KEEPING C_Y B_Y the sway at
+  // omega_e -> 0 is the static balance Y_w / C_Y (same bound as the yaw check above) and the
+  // significant sway is bounded by it.
+  // Track keeper: rigid sway mass m = 1.025e7 kg, closed-loop sway period 30 s (slower than the
+  // 20 s heading loop): C_Y = m (2 pi/30)^2 = 4.496e5 N/m, damping ratio 0.7: B_Y = 1.4 sqrt(m C_Y) = 3.006e6 N s/m.
+  const std::string sea = "SPECTRUM s BRETSCHNEIDER 3.35 TP 9\n";
+  const std::string track = "TRACK_KEEPING 4.496e5 3.006e6\n";
+  const Results free = run_text(barge(quartering + autopilot + sea));
+  const Results kept = run_text(barge(quartering + autopilot + track + sea));
+  const int i2 = idx(Dof::sway);
+  auto sway_stats = [](const Results& r) -> const ch11::StatisticsEntry& {
+    return r.statistics.at(0, 0, 0, ch11::ResponseKey::of_motion(Dof::sway));
+  };
+  // Without track keeping: flagged, in statistics.csv and in the report.
+  const ch11::StatisticsEntry& f = sway_stats(free);
+  MESSAGE(fmt::format("sway without track keeping: r1/3 = {:.2f} m, near-steady share {:.3f}",
+                      f.stats.significant_amplitude, f.stats.near_steady_fraction));
+  CHECK(f.stats.low_encounter_excluded);
+  CHECK(f.stats.near_steady_fraction > ch11::near_steady_share);
+  CHECK(f.stats.near_steady);
+  CHECK(report::statistics_csv(free).find(",sway,") != std::string::npos);
+  {
+    std::istringstream in(report::statistics_csv(free));
+    std::string line;
+    bool found = false;
+    while (std::getline(in, line))
+      if (line.find(",sway,") != std::string::npos) found = line.ends_with(",near_steady");
+    CHECK(found);
+  }
+  CHECK(report::ch11_part(free).find("DOMINATED BY NEAR-STEADY ENCOUNTER") != std::string::npos);
+  // Heave has restoring and is never checked.
+  CHECK(free.statistics.at(0, 0, 0, ch11::ResponseKey::of_motion(Dof::heave)).stats.near_steady_fraction < 0.0);
+  // With track keeping: sway has restoring, physical in the band, and at omega_e -> 0 it is the
+  // static balance of the sway row, y = (Y_w - sum_j K_2j s_j) / K_22 with K_22 = C_Y + delta,
+  // delta = -w_f^2 (m + a22) + i w_f (b22 + B_Y) at the floor w_f: so |y| <= (|Y_w| + sum_j |K_2j| |s_j|) / (C_Y - |delta|)
+  // (j: roll and yaw, the barge's sway couplings), a bound independent of the floor as long as
+  // |delta| << C_Y; without track keeping the same row has C_Y = 0 and |y| ~ |Y_w| / |delta|.
+  REQUIRE(kept.rao.course_keeping.track_applies(15.7));
+  CHECK(kept.rao.physical(i2, 0, 0, w0));
+  const double C_Y = 4.496e5, B_Y = 3.006e6;
+  const auto& co = kept.coefficients.at(0, 0, w0);
+  const double wf = kept.coefficients.omega_e_floor;
+  const double m = kept.ship.loading.mass_matrix(i2, i2);
+  const double d = std::hypot(wf * wf * (m + co.A(i2, i2)), wf * (co.B(i2, i2) + B_Y));
+  REQUIRE(d < 0.5 * C_Y);
+  const std::complex<double> Y_w = kept.wave_loads.force[kept.wave_loads.flat(0, 0, w0)](i2);
+  const ch07::Vector6cd s = kept.rao.at(0, 0, w0);
+  double coupling = 0.0;
+  for (int j : {idx(Dof::roll), idx(Dof::yaw)})
+    coupling += std::abs(std::complex<double>(co.C(i2, j) - wf * wf * co.A(i2, j), wf * co.B(i2, j))) * std::abs(s(j));
+  const double y_bound = (std::abs(Y_w) + coupling) / (C_Y - d);
+  MESSAGE(fmt::format("sway at omega_e -> 0 with track keeping: {:.3f} m/m (bound {:.3f}, Y_w/C_Y {:.3f}); free: {:.1f}",
+                      std::abs(s(i2)), y_bound, std::abs(Y_w / C_Y), std::abs(free.rao.at(0, 0, w0)(i2))));
+  CHECK(std::abs(s(i2)) <= y_bound * (1.0 + 1e-9));
+  CHECK(std::abs(s(i2)) < 0.05 * std::abs(free.rao.at(0, 0, w0)(i2)));
+  // The significant sway is bounded by the static balance of the largest wave side force over the
+  // sea: r1/3 <= 2 sqrt(int (|Y_w|/|K_22|)^2 S) with |K_22| >= C_Y - omega_e^2 (m + a22) ... here simply
+  // by 2 sqrt(m0_wave) max_w |y(w)|: the RAO is bounded everywhere, and so is the statistic.
+  const ch11::StatisticsEntry& k = sway_stats(kept);
+  double y_max = 0.0;
+  for (std::size_t w = 0; w < kept.rao.n_frequencies(); ++w)
+    y_max = std::max(y_max, std::abs(kept.rao.at(0, 0, w)(i2)));
+  const double bound = 2.0 * std::sqrt(kept.spectra[0].moments.m0) * y_max;
+  MESSAGE(fmt::format("sway with track keeping: r1/3 = {:.2f} m (bound {:.2f} m), near-steady share {:.3f}",
+                      k.stats.significant_amplitude, bound, k.stats.near_steady_fraction));
+  CHECK_FALSE(k.stats.low_encounter_excluded);
+  CHECK(std::isfinite(k.stats.significant_amplitude));
+  CHECK(k.stats.significant_amplitude <= bound * 1.05);  // 5 %: the RAO's peak may lie between the deck's points
+  // ch.8 still closes at the bow with the track-keeping side force at G (1e-10, as above).
+  const Results loads = run_text(barge(quartering + autopilot + track + "OUTPUT loads\n"));
+  CHECK(loads.structural_loads.max_closure_force() < 1e-10);
+  CHECK(loads.structural_loads.max_closure_moment() < 1e-10);
 }

@@ -55,7 +55,101 @@ Results series60_beam(double step) {
   return run_case(d, diag);
 }
 
+/// decks/series60_seastates with the given speeds, headings, frequency step and extra cards.
+Results series60_case(const std::string& speeds, const std::string& headings, double step, const std::string& extra) {
+  std::string text = read_file(std::string(SEASTRIP_SOURCE_DIR) + "/decks/series60_seastates/series60_seastates.dat");
+  text = std::regex_replace(text, std::regex("\nSPEEDS[^\n]*"), "\nSPEEDS KNOTS " + speeds + "\n" + extra);
+  text = std::regex_replace(text, std::regex("\nHEADINGS[^\n]*"), "\nHEADINGS " + headings);
+  text = std::regex_replace(text, std::regex("\nOMEGA_RANGE[^\n]*"), fmt::format("\nOMEGA_RANGE 0.20 1.40 {}", step));
+  Diagnostics diag;
+  const deck::Deck d = deck::read_deck_from_text("series60_case.dat", text, diag);
+  if (diag.n_errors() > 0) throw std::runtime_error(diag.render());
+  return run_case(d, diag);
+}
+
 }  // namespace
+
+TEST_CASE("ch11 grid: loads and mean added resistance are the same for every deck step (issue 17)") {
+  // Guards issue 17 (ch.8 and ch.9 in irregular seas): before the fix the load statistics and the
+  // mean added resistance were integrated on the deck's frequencies (ch.8 / ch.9 of the iterated
+  // motions at the deck's points, |H|^2 linear between them), so the significant torsion in beam
+  // seas at 0 kn, dominated by the lightly damped roll resonance, followed the deck's step as the
+  // roll of the issue's table did. Now ch.8 and ch.9 are solved at ch.11's own grid frequencies.
+  // Tolerance: the issue's 1 % of the significant amplitude (2 % of m0) against the finest step;
+  // the mean R_aw is a first moment of S_zeta (no square root): 1 % of it as well.
+  // Cut at x = 32.5 m (a quarter length): the torsion is not zero by fore-aft symmetry there.
+  const std::string cards = "CUTS 32.5 65.0\n";
+  struct Key {
+    double speed_ms, heading_deg;
+    std::string response;
+  };
+  const double v15 = 15.0 * 1852.0 / 3600.0;
+  const std::vector<Key> loads = {{0.0, 90.0, "loads.x=32.5.torsion"},
+                                  {0.0, 90.0, "loads.x=65.0.lateral_bending"},
+                                  {v15, 180.0, "loads.x=65.0.vertical_bending"},
+                                  {v15, 180.0, "loads.x=65.0.vertical_shear"}};
+  auto near = [](double a, double b) { return std::abs(a - b) < 1e-6; };
+  auto significant = [&](const Results& r, const Key& k) {
+    for (const auto& e : r.statistics.responses)
+      if (e.sea_state == 1 && near(e.speed_ms, k.speed_ms) && near(rad_to_deg(e.heading_rad), k.heading_deg) &&
+          e.response == k.response)
+        return e.stats.significant_amplitude;
+    throw std::runtime_error("no statistic " + k.response);
+  };
+  auto raw_mean = [&](const Results& r, ch09::Method m) {
+    for (const auto& e : r.statistics.added_resistance)
+      if (e.sea_state == 1 && near(e.speed_ms, v15) && near(rad_to_deg(e.heading_rad), 180.0) && e.method == m)
+        return e.mean;
+    throw std::runtime_error("no mean added resistance");
+  };
+  const Results fine = series60_case("0 15", "180 90", 0.005, cards);
+  for (double step : {0.05, 0.025, 0.01}) {
+    const Results r = series60_case("0 15", "180 90", step, cards);
+    CAPTURE(step);
+    for (const Key& k : loads) {
+      CAPTURE(k.response);
+      const double want = significant(fine, k);
+      REQUIRE(want > 0.0);
+      CHECK(std::abs(significant(r, k) / want - 1.0) < 0.01);
+    }
+    for (ch09::Method m : ch09::all_methods) {
+      CAPTURE(ch09::name(m));
+      const double want = raw_mean(fine, m);
+      REQUIRE(want > 0.0);
+      CHECK(std::abs(raw_mean(r, m) / want - 1.0) < 0.01);
+    }
+  }
+}
+
+TEST_CASE("ch11 grid: the check grid halves every interval of the grid (issue 17)") {
+  // Guards issue 17 item B: the check grid added midpoints only inside the resonance clusters, so
+  // between the deck's points (where |H|^2 is also interpolated) the printed grid change saw no
+  // change at all and under-stated the integration error. Now every interval of the base grid has
+  // its midpoint on the check grid, and nothing else is added.
+  const ch11::Water water{9.81, std::numeric_limits<double>::infinity()};
+  std::vector<double> deck;
+  for (int i = 0; i <= 24; ++i) deck.push_back(0.2 + 0.05 * i);
+  for (const double v : {0.0, 8.0}) {
+    const ch11::FrequencyPlan plan = ch11::frequency_plan(deck, {{Dof::roll, 0.5, 0.02}}, v, 0.0, water, 0.1);
+    CAPTURE(v);
+    REQUIRE(plan.omegas.size() >= 3);
+    REQUIRE(plan.in_base.front());
+    REQUIRE(plan.in_base.back());
+    std::size_t n_base = 0;
+    for (std::size_t i = 0; i < plan.omegas.size(); ++i) {
+      if (plan.in_base[i]) ++n_base;
+      if (i > 0) CHECK(plan.omegas[i] > plan.omegas[i - 1]);
+      if (plan.in_base[i]) continue;
+      // a check point lies between two base points, at their midpoint (to rounding)
+      REQUIRE(i + 1 < plan.omegas.size());
+      CHECK(plan.in_base[i - 1]);
+      CHECK(plan.in_base[i + 1]);
+      CHECK(plan.omegas[i] == doctest::Approx(0.5 * (plan.omegas[i - 1] + plan.omegas[i + 1])).epsilon(1e-14));
+      CHECK(plan.deck_index[i] == -1);
+    }
+    CHECK(plan.omegas.size() == 2 * n_base - 1);  // one midpoint in every base interval
+  }
+}
 
 TEST_CASE("ch11 grid: series60 in beam seas gives the same statistics for every deck step (issue 17)") {
   const std::vector<std::string> responses = {"roll",

@@ -293,19 +293,27 @@ TEST_CASE("ch11: the irregular-sea roll iteration converges to the significant r
 }
 
 TEST_CASE("ch11: loads and added resistance in irregular seas follow the iterated roll") {
-  // With the roll linearised per sea state, ch.11 recomputes ch.8 and ch.9 for the re-solved
-  // motions.  What is tested is that plumbing (which motions reach ch.8 / ch.9), not ch.8 or ch.9
-  // themselves, so the check calls them directly outside ch.11's loop: re-solve the beam-sea motions at the
-  // converged amplitude (motions_at_roll_amplitude), put them in the run's Rao, run ch.8 / ch.9
-  // for that case only (CaseSelection) and integrate with the same spectral grid.  Same arithmetic:
-  // 1e-9 relative (the re-solve repeats the iteration's last solve exactly; the spectral integral
-  // is the same code).  And the roll matters: beam-sea torsion and the integrated-pressure R_aw
-  // differ from those of the regular-wave roll by more than 1 %.
+  // With the roll linearised per sea state, ch.11 runs ch.8 and ch.9 for the re-solved motions on
+  // its own frequency grid (issue 17). Checked by another route: on a deck fifty times finer (step
+  // 0.002 rad/s; the torsion has a feature near the roll peak that a 0.01 step still misses by 6 %:
+  // 1.516 against 1.432 MN m, converged at 0.002), re-solve the beam-sea motions at that run's
+  // converged amplitude (motions_at_roll_amplitude), put them in the run's Rao, run ch.8 / ch.9 for
+  // that case only (CaseSelection) on the deck's frequencies and integrate; the coarse run (step 0.1,
+  // the grid ch.11 refines) must give the same within 1 % (the issue's tolerance; both routes converge
+  // to the same integral). The case route itself (case_grid, case_axes, a selection with the case's
+  // motions) on the deck's own frequencies gives ch.8's numbers of the deck route to round-off. And
+  // the roll matters: the integrated-pressure R_aw differs from that of the regular-wave roll by more
+  // than 1 %.
   // The cut is at x = 30 m: at midships the torsion of this fore-aft symmetric box vanishes in
   // beam seas (1e-8 N m, round-off), so a cut at 50 m compared noise with noise.
-  const Results r = run_text(box(sea_cards + "OUTPUT loads\nCUTS 30\n"));
+  const Results coarse = run_text(box(sea_cards + "OUTPUT loads\nCUTS 30\n"));
+  std::string fine_deck = box(sea_cards + "OUTPUT loads\nCUTS 30\n");
+  const std::string axes = "SPEEDS MS 0 6\nHEADINGS 180 90 45 0\nOMEGA_RANGE 0.2 1.6 0.1\n";
+  REQUIRE(fine_deck.find(axes) != std::string::npos);
+  fine_deck.replace(fine_deck.find(axes), axes.size(), "SPEEDS MS 0\nHEADINGS 90\nOMEGA_RANGE 0.2 1.6 0.002\n");
+  const Results r = run_text(fine_deck);
   REQUIRE_FALSE(r.structural_loads.empty());
-  const std::size_t sea = 0, v = 0, h = 1;  // zero speed, beam seas (HEADINGS 180 90 45 0)
+  const std::size_t sea = 0, v = 0, h = 0;  // zero speed, beam seas (the fine deck's one case)
   const ch11::IrregularRoll* it = nullptr;
   for (const auto& e : r.statistics.roll)
     if (e.sea_state == sea && e.speed_ms == r.rao.speeds_ms[v] && e.heading_rad == r.rao.headings_rad[h]) it = &e;
@@ -338,13 +346,13 @@ TEST_CASE("ch11: loads and added resistance in irregular seas follow the iterate
     const double expected = ch11::mean_added_resistance(ar.omegas, raw, spec);
     const double regular = ch11::mean_added_resistance(ar.omegas, raw_regular, spec);
     const ch11::AddedResistanceEntry* got = nullptr;
-    for (const auto& e : r.statistics.added_resistance)
+    for (const auto& e : coarse.statistics.added_resistance)
       if (e.sea_state == sea && e.speed_ms == r.rao.speeds_ms[v] && e.heading_rad == r.rao.headings_rad[h] &&
           e.method == m)
         got = &e;
     REQUIRE(got != nullptr);
     CAPTURE(ch09::name(m));
-    CHECK(got->mean == doctest::Approx(expected).epsilon(1e-9));
+    CHECK(got->mean == doctest::Approx(expected).epsilon(1e-2));
     if (m == ch09::Method::integrated_pressure) CHECK(std::abs(expected / regular - 1.0) > 0.01);
   }
   // ch.8 torsion at the cut for that case, and its significant amplitude
@@ -364,9 +372,36 @@ TEST_CASE("ch11: loads and added resistance in irregular seas follow the iterate
   REQUIRE(torsion->n_headings() == 1);
   REQUIRE(torsion->headings_rad[0] == r.rao.headings_rad[h]);
   const double expected = ch11::response_statistics(*torsion, 0, spec, deep).significant_amplitude;
-  const auto* got = find(r, sea, r.rao.speeds_ms[v], 90.0, "loads.x=30.0.torsion");
+  {
+    // the case route (what the pipeline does on ch.11's grid) on the deck's own frequencies
+    ch11::RunInputs in;
+    in.ship = &r.ship;
+    in.rao = &r.rao;
+    in.loads = &r.structural_loads;
+    in.added_resistance = &r.added_resistance;
+    in.roll = {&r.coefficients, &r.wave_loads, o};
+    const ch11::CaseGrid g = ch11::case_grid(in, v, h, ch11::deck_plan(r.rao), {});
+    const ch07::Rao cm = ch07::motions_at_roll_amplitude(r.ship, g.coefficients, g.loads, o, v, 0, it->roll_amplitude);
+    const ch07::Rao case_ax = ch11::case_axes(in, g, cm);
+    ch07::CaseSelection sel1;
+    sel1.speed = v;
+    sel1.headings = {0};
+    sel1.motions = &cm;
+    ch08::Options o8c;
+    o8c.viscous = &r.viscous;
+    o8c.cuts = {30.0};
+    o8c.only = &sel1;
+    const ch08::StructuralLoads lc = ch08::structural_loads(r.ship, r.conditions, r.lewis, g.coefficients, case_ax, o8c,
+                                                            quiet);
+    REQUIRE(lc.n_frequencies() == r.rao.n_frequencies());
+    double worst = 0.0;
+    for (std::size_t w = 0; w < r.rao.n_frequencies(); ++w)
+      worst = std::max(worst, std::abs(std::abs(lc.at(0, 0, w, 0)[4]) / torsion->at(0, w) - 1.0));
+    CHECK(worst < 1e-12);
+  }
+  const auto* got = find(coarse, sea, r.rao.speeds_ms[v], 90.0, "loads.x=30.0.torsion");
   REQUIRE(got != nullptr);
-  CHECK(got->stats.significant_amplitude == doctest::Approx(expected).epsilon(1e-9));
+  CHECK(got->stats.significant_amplitude == doctest::Approx(expected).epsilon(1e-2));
   // No "the roll matters" check on the torsion: at x = 30 m the iterated roll changes it by only
   // 3e-4 (the torsion there is dominated by the wave moment), and at midships it is round-off by
   // symmetry (the old check at 50 m compared two noise values). The R_aw check above has the teeth.
