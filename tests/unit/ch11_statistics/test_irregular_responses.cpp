@@ -411,7 +411,7 @@ TEST_CASE("ch11: statistics.csv, events.csv and added_resistance_irregular.csv h
   const Results r = run_text(box(sea_cards));
   auto first_line = [](const std::string& s) { return s.substr(0, s.find('\n')); };
   CHECK(first_line(report::statistics_csv(r)) ==
-        "sea_state,speed_ms,heading_deg,response,m0,m2,significant_amplitude,t1,t2,grid_change");
+        "sea_state,speed_ms,heading_deg,response,m0,m2,significant_amplitude,t1,t2,grid_change,near_steady_share,flag");
   CHECK(first_line(report::events_csv(r)) == "sea_state,speed_ms,heading_deg,point,event,level_m,probability,per_hour");
   CHECK(first_line(report::added_resistance_irregular_csv(r)) == "sea_state,speed_ms,heading_deg,method,mean_raw");
   const std::string csv = report::statistics_csv(r);
