@@ -2,7 +2,9 @@
 // concept [R815 ch.6; manual/theory/ch06_wave_loads.md §6.1-6.3]. Local names follow the report:
 // X_FK', Y_FK', Z_FK',
 // K_FK' (about O), zeta_ddot* (equivalent orbital acceleration), E(x) = exp(-i k x_b cos mu).
+#include <algorithm>
 #include <cmath>
+#include <unordered_map>
 #include <map>
 
 #include "core/parallel.hpp"
@@ -116,6 +118,31 @@ SectionExcitation section_excitation(const ch03::LewisForm& form, double k, doub
   return excitation_on(nodes, form.breadth, k, omega, heading_rad, depth, rho, g, options);
 }
 
+namespace {
+/// ch02::contour_rule(section.wet_contour, 6), remembered per thread and section (ch.11 asks for
+/// the same section at hundreds of frequencies; the rule depends on the contour only). The entry is
+/// used only while the section's contour is the one it was made from, so a new section at the same
+/// address gets its own rule: the same numbers as computing it every time.
+std::vector<ContourNode> wet_rule(const ch02::Section& section) {
+  struct Entry {
+    std::vector<ch02::Point2> contour;
+    std::vector<ContourNode> rule;
+  };
+  thread_local std::unordered_map<const ch02::Section*, Entry> cache;
+  auto same = [](const std::vector<ch02::Point2>& a, const std::vector<ch02::Point2>& b) {
+    return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(),
+                                              [](const auto& p, const auto& q) { return p.y == q.y && p.z == q.z; });
+  };
+  auto it = cache.find(&section);
+  if (it != cache.end() && same(it->second.contour, section.wet_contour)) return it->second.rule;
+  if (cache.size() > 4096) cache.clear();  // bounded: many ships in one process (tests)
+  Entry e{section.wet_contour, ch02::contour_rule(section.wet_contour, 6)};
+  std::vector<ContourNode> rule = e.rule;
+  cache[&section] = std::move(e);
+  return rule;
+}
+}  // namespace
+
 SectionExcitation section_excitation(const ch02::Section& section, double draught, double k, double omega,
                                      double heading_rad, double depth, double rho, double g, const Options& options) {
   // The wet contour of the offsets on the curve ch.2 integrates A_s, its centroid and hence the
@@ -124,7 +151,7 @@ SectionExcitation section_excitation(const ch02::Section& section, double draugh
   // [manual/theory/ch06_wave_loads.md §6.1].
   if (section.wet_contour.size() < 2 || section.breadth <= 0.0 || section.area <= 0.0)
     return point_limit(k, heading_rad, depth, g);
-  std::vector<ContourNode> nodes = ch02::contour_rule(section.wet_contour, 6);
+  std::vector<ContourNode> nodes = wet_rule(section);
   for (ContourNode& q : nodes) q.z -= draught;
   return excitation_on(nodes, section.breadth, k, omega, heading_rad, depth, rho, g, options);
 }
