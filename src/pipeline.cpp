@@ -4,12 +4,9 @@
 
 #include <algorithm>
 #include <chrono>
-<<<<<<< HEAD
-#include <ctime>
-=======
 #include <cstdlib>
 #include <cstring>
->>>>>>> s5-reliab
+#include <ctime>
 #include <memory>
 
 #include "core/dof.hpp"
@@ -159,7 +156,6 @@ ch11::Statistics statistics_of_run(const Results& r, const ChapterOptions& o, co
   return ch11::gather(in, std::move(parts));
 }
 
-<<<<<<< HEAD
 /// The speeds `only` (indices, in the order given) of a speed grid; the table of ch.3 is made before,
 /// for all of them (RunOptions::only_speeds).
 SpeedGrid speed_subset(const SpeedGrid& all, const std::vector<std::size_t>& only) {
@@ -172,7 +168,8 @@ SpeedGrid speed_subset(const SpeedGrid& all, const std::vector<std::size_t>& onl
     if (i < all.as_given.size()) out.as_given.push_back(all.as_given[i]);
   }
   return out;
-=======
+}
+
 /// Test hook (tests only; no deck or option reaches it): SEASTRIP_TEST_FAIL_AT=ch.N makes the run fail
 /// with a numerical failure (exit 5) right after chapter N has run, as a real failure there would,
 /// with the warnings gathered until then. tests/run_cli.cmake and run_commit.cmake use it to test
@@ -184,7 +181,6 @@ void test_fault_after(const char* chapter) {
   const std::size_t n = std::strlen(at);
   if (std::strncmp(chapter, at, n) == 0 && chapter[n] == ' ')
     throw CalcError({std::string(at) + " (test fault)"}, "SEASTRIP_TEST_FAIL_AT asked for a failure here");
->>>>>>> s5-reliab
 }
 
 /// Wall time of each chapter, for `--timing` and the benchmark (bookkeeping only).
@@ -194,15 +190,12 @@ struct ChapterClock {
   std::chrono::steady_clock::time_point last = std::chrono::steady_clock::now();
   std::clock_t last_cpu = std::clock();
   void lap(const char* chapter) {
-<<<<<<< HEAD
+    test_fault_after(chapter);
     if (cpu_out != nullptr) {
       const std::clock_t now = std::clock();
       cpu_out->emplace_back(chapter, static_cast<double>(now - last_cpu) / CLOCKS_PER_SEC);
       last_cpu = now;
     }
-=======
-    test_fault_after(chapter);
->>>>>>> s5-reliab
     if (out == nullptr) return;
     const auto now = std::chrono::steady_clock::now();
     out->emplace_back(chapter, std::chrono::duration<double>(now - last).count());
