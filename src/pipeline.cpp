@@ -50,7 +50,7 @@ ch11::CaseData case_data(const Results& r, const ChapterOptions& o, std::size_t 
   o6.threads = 1;
   Diagnostics quiet;
   ch11::CaseData d;
-  d.coefficients = ch05::ship_coefficients(r.ship, r.lewis, *r.section_table, c, o5, quiet);
+  d.coefficients = ch05::ship_coefficients(r.ship, r.lewis, *r.section_table, ch02::make_axes(r.ship, c), o5, quiet);
   d.loads = ch06::wave_loads(r.ship, r.lewis, c, d.coefficients, o6);
   return d;
 }
@@ -74,7 +74,7 @@ ch11::Statistics statistics_of_run(const Results& r, const ChapterOptions& o, co
   in.event_options = ch11::event_options(r.ship, o.swell, o.slam_threshold, o.slam_speed_term);
   in.sites = ch11::event_sites(r.ship, r.point_motions.points, in.event_options);
   ch11::RunPlan plan = ch11::plan_run(in, r.spectra);
-  const std::size_t nv = r.rao.n_speeds(), nh = r.rao.n_headings();
+  const std::size_t nv = r.rao.axes->n_speeds(), nh = r.rao.axes->n_headings();
   // The program's own frequency grid of every case a sea state needs, with ch.5 and ch.6 at its
   // extra frequencies (none when every |omega_e| is floored); sea-state independent, made once.
   double we_hi = 0.0;
@@ -136,6 +136,7 @@ Results run_case(const deck::Deck& deck, Diagnostics& diag, const RunOptions& op
   Results r;
   r.ship = ch02::build_ship(deck, diag);  // ch.2
   r.conditions = ch02::build_conditions(deck, r.ship, diag);
+  r.axes = ch02::make_axes(r.ship, r.conditions);  // the one set of loop axes every result shares
   clock.lap("ch.2 ship and hydrostatics");
   r.lewis = ch03::lewis_forms(r.ship, diag);  // ch.3
   r.section_table = std::make_shared<const ch03::SectionTable>(r.ship, r.lewis, table_range(r, o), o.table, diag);
@@ -143,7 +144,7 @@ Results run_case(const deck::Deck& deck, Diagnostics& diag, const RunOptions& op
   clock.lap("ch.3 2-D coefficients");
   r.viscous = ch04::viscous_damping(r.ship, r.lewis, r.section_table, r.conditions.speeds, viscous_options(r, o), diag);
   clock.lap("ch.4 viscous damping");
-  r.coefficients = ch05::ship_coefficients(r.ship, r.lewis, *r.section_table, r.conditions, o.coefficients, diag);
+  r.coefficients = ch05::ship_coefficients(r.ship, r.lewis, *r.section_table, r.axes, o.coefficients, diag);
   clock.lap("ch.5 hydromechanic coefficients");
   r.wave_loads = ch06::wave_loads(r.ship, r.lewis, r.conditions, r.coefficients, o.wave);
   clock.lap("ch.6 wave loads");

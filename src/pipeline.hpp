@@ -24,7 +24,8 @@ namespace seastrip {
 /// Everything a run computes, in chapter order.
 struct Results {
   ch02::Ship ship;                     // ch.2
-  ch02::Conditions conditions;         // ch.2 (the loop axes)
+  ch02::Conditions conditions;         // ch.2 (the deck's loop axes and the water)
+  SharedAxes axes;                     // ch.2.2: the one immutable axes object every result below shares
   std::vector<ch03::LewisForm> lewis;  // ch.3 introduction
   /// ch.3.2-3.4: the run's one table of 2-D coefficients (read by ch.4, ch.5 and, through ch.5's
   /// sectional values, ch.6, ch.8, ch.9); shared with ch.4's RollHull

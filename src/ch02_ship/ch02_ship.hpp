@@ -17,6 +17,7 @@
 
 #include <Eigen/Dense>
 
+#include "core/axes.hpp"
 #include "core/diagnostics.hpp"
 #include "core/grid.hpp"
 
@@ -146,5 +147,10 @@ double wave_number(double omega, double g, double depth);
 double wave_frequency(double k, double g, double depth);
 /// Encounter frequency omega_e = omega - k V cos(mu) [R815 ch.2.2].
 double encounter_frequency(double omega, double k, double speed, double heading_rad);
+
+/// The run's one loop axes (core/axes.hpp) of these conditions: Froude numbers V/sqrt(g L_pp), the
+/// wave number of every frequency at the water depth and the encounter frequency of every case
+/// [R815 ch.2.2]. Made once per run by the pipeline and shared by every result.
+SharedAxes make_axes(const Ship& ship, const Conditions& conditions);
 
 }  // namespace seastrip::ch02

@@ -1,6 +1,7 @@
 // ch02_ship/waves.cpp — dispersion relation and encounter frequency [R815 ch.2.2].
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include "ch02_ship/ch02_ship.hpp"
 
@@ -31,6 +32,21 @@ double wave_frequency(double k, double g, double depth) {
 
 double encounter_frequency(double omega, double k, double speed, double heading_rad) {
   return omega - k * speed * std::cos(heading_rad);
+}
+
+SharedAxes make_axes(const Ship& ship, const Conditions& conditions) {
+  Axes a;
+  a.speeds_ms = conditions.speeds.speeds_ms;
+  for (double v : a.speeds_ms) a.froude.push_back(v / std::sqrt(ship.g * ship.lpp));
+  a.headings_rad = conditions.headings.headings_rad;
+  a.omegas = conditions.frequencies.omegas;
+  for (double w : a.omegas) a.wave_numbers.push_back(wave_number(w, ship.g, conditions.water_depth));
+  a.omega_e.reserve(a.size());
+  for (double v : a.speeds_ms)
+    for (double mu : a.headings_rad)
+      for (std::size_t j = 0; j < a.n_frequencies(); ++j)
+        a.omega_e.push_back(encounter_frequency(a.omegas[j], a.wave_numbers[j], v, mu));
+  return Axes::share(std::move(a));
 }
 
 }  // namespace seastrip::ch02

@@ -49,6 +49,7 @@
 
 #include "ch02_ship/ch02_ship.hpp"
 #include "ch03_potential_2d/ch03_potential_2d.hpp"
+#include "core/axes.hpp"
 #include "core/diagnostics.hpp"
 
 namespace seastrip::ch05 {
@@ -77,9 +78,7 @@ struct EncounterCoefficients {
 };
 
 struct ShipCoefficients {
-  std::vector<double> speeds_ms;     ///< [m/s]
-  std::size_t n_headings = 0;        ///< of the run
-  std::size_t n_frequencies = 0;     ///< wave frequencies of the run
+  SharedAxes axes = Axes::none();    ///< the run's loop axes (shared, core/axes.hpp)
   double omega_e_floor = 0.0;        ///< [rad/s]
   Matrix6d mass = Matrix6d::Zero();  ///< rigid-body mass matrix about G (ch02) [kg, kg m^2]
   /// Zero-speed added mass in the limit omega -> infinity (infinite_frequency_added_mass), and which
@@ -87,18 +86,10 @@ struct ShipCoefficients {
   Matrix6d added_mass_infinite = Matrix6d::Zero();
   Eigen::Matrix<bool, 6, 6> added_mass_infinite_known = Eigen::Matrix<bool, 6, 6>::Constant(false);
   std::vector<std::vector<EncounterCoefficients>> values;  ///< [speed][entry], increasing omega_e
-  std::vector<double> omega_e;                             ///< signed encounter frequency [flat(s, h, w)] [rad/s]
-  std::vector<std::size_t> entry;                          ///< index into values[s] [flat(s, h, w)]
+  std::vector<std::size_t> entry;                          ///< index into values[s] [axes->flat(s, h, w)]
 
-  [[nodiscard]] std::size_t n_speeds() const { return speeds_ms.size(); }
-  [[nodiscard]] std::size_t flat(std::size_t s, std::size_t h, std::size_t w) const {
-    return (s * n_headings + h) * n_frequencies + w;
-  }
   [[nodiscard]] const EncounterCoefficients& at(std::size_t s, std::size_t h, std::size_t w) const {
-    return values[s][entry[flat(s, h, w)]];
-  }
-  [[nodiscard]] double encounter_frequency(std::size_t s, std::size_t h, std::size_t w) const {
-    return omega_e[flat(s, h, w)];
+    return values[s][entry[axes->flat(s, h, w)]];
   }
 };
 
@@ -110,6 +101,10 @@ EncounterCoefficients strip_coefficients(const ch02::Ship& ship, const std::vect
 /// a diagnostic; a non-finite coefficient throws CalcError (chapter, speed, frequency).
 /// The 2-D coefficients come from ch.3's table at |omega_e| (floored); it must cover
 /// encounter_range() (frequencies outside its range are clamped into it).
+ShipCoefficients ship_coefficients(const ch02::Ship& ship, const std::vector<ch03::LewisForm>& forms,
+                                   const ch03::SectionTable& table, const SharedAxes& axes, const Options& options,
+                                   Diagnostics& diag);
+/// The same on the axes of `conditions` (ch02::make_axes; for tests and sub-grids).
 ShipCoefficients ship_coefficients(const ch02::Ship& ship, const std::vector<ch03::LewisForm>& forms,
                                    const ch03::SectionTable& table, const ch02::Conditions& conditions,
                                    const Options& options, Diagnostics& diag);

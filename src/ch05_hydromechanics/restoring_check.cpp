@@ -45,16 +45,16 @@ void warn_restoring_sign_changes(const ch02::Ship& ship, const ShipCoefficients&
     double worst = std::numeric_limits<double>::infinity(), worst_speed = 0.0, worst_omega = 0.0;
     double first_fn = std::numeric_limits<double>::infinity();
     std::size_t n_negative = 0, n_total = 0;
-    for (std::size_t s = 0; s < coefficients.n_speeds(); ++s)
+    for (std::size_t s = 0; s < coefficients.axes->n_speeds(); ++s)
       for (const EncounterCoefficients& e : coefficients.values[s]) {
         ++n_total;
         const double c = e.C(t.dof, t.dof);
         if (c > 0.0) continue;
         ++n_negative;
-        first_fn = std::min(first_fn, coefficients.speeds_ms[s] / sqrt_gl);
+        first_fn = std::min(first_fn, coefficients.axes->speeds_ms[s] / sqrt_gl);
         if (c < worst) {
           worst = c;
-          worst_speed = coefficients.speeds_ms[s];
+          worst_speed = coefficients.axes->speeds_ms[s];
           worst_omega = e.omega_e;
         }
       }

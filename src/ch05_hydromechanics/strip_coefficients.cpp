@@ -239,14 +239,18 @@ ch03::FrequencyRange encounter_range(const ch02::Ship& ship, const ch02::Conditi
 ShipCoefficients ship_coefficients(const ch02::Ship& ship, const std::vector<ch03::LewisForm>& forms,
                                    const ch03::SectionTable& table, const ch02::Conditions& conditions,
                                    const Options& options, Diagnostics& diag) {
+  return ship_coefficients(ship, forms, table, ch02::make_axes(ship, conditions), options, diag);
+}
+
+ShipCoefficients ship_coefficients(const ch02::Ship& ship, const std::vector<ch03::LewisForm>& forms,
+                                   const ch03::SectionTable& table, const SharedAxes& axes, const Options& options,
+                                   Diagnostics& diag) {
   ShipCoefficients out;
-  out.speeds_ms = conditions.speeds.speeds_ms;
-  out.n_headings = conditions.headings.size();
-  out.n_frequencies = conditions.frequencies.size();
+  out.axes = axes;
+  const Axes& ax = *axes;
   out.omega_e_floor = encounter_floor(ship, options);
   out.mass = ship.loading.mass_matrix;
-  const std::size_t ns = out.n_speeds(), nh = out.n_headings, nw = out.n_frequencies;
-  out.omega_e.assign(ns * nh * nw, 0.0);
+  const std::size_t ns = ax.n_speeds(), nh = ax.n_headings(), nw = ax.n_frequencies();
   out.entry.assign(ns * nh * nw, 0);
   out.values.resize(ns);
   infinite_frequency_added_mass(ship, forms, table.options().surge, options, out);
@@ -258,11 +262,8 @@ ShipCoefficients ship_coefficients(const ch02::Ship& ship, const std::vector<ch0
   for (std::size_t s = 0; s < ns; ++s)
     for (std::size_t h = 0; h < nh; ++h)
       for (std::size_t j = 0; j < nw; ++j) {
-        const double omega = conditions.frequencies.omegas[j];
-        const double k = ch02::wave_number(omega, ship.g, conditions.water_depth);
-        const double we = ch02::encounter_frequency(omega, k, out.speeds_ms[s], conditions.headings.headings_rad[h]);
-        const std::size_t f = out.flat(s, h, j);
-        out.omega_e[f] = we;
+        const std::size_t f = ax.flat(s, h, j);
+        const double we = ax.omega_e[f];
         if (we < 0.0) ++n_negative;
         if (std::abs(we) < out.omega_e_floor) ++n_floored;
         used[f] = std::max(std::abs(we), out.omega_e_floor);
@@ -295,7 +296,7 @@ ShipCoefficients ship_coefficients(const ch02::Ship& ship, const std::vector<ch0
   }
 
   // Dry-transom end terms on an end section that is no transom (issue 16 item 6; manual ch05).
-  const bool moving = std::any_of(out.speeds_ms.begin(), out.speeds_ms.end(), [](double v) { return v != 0.0; });
+  const bool moving = std::any_of(ax.speeds_ms.begin(), ax.speeds_ms.end(), [](double v) { return v != 0.0; });
   if (options.end_terms && moving) {
     for (const EndSectionCheck& c : check_end_sections(ship, forms)) {
       const ch02::Section& sec = ship.sections[c.station];
@@ -320,7 +321,7 @@ ShipCoefficients ship_coefficients(const ch02::Ship& ship, const std::vector<ch0
     // Distinct |omega_e| of this speed, increasing.
     std::vector<double> distinct;
     for (std::size_t h = 0; h < nh; ++h)
-      for (std::size_t j = 0; j < nw; ++j) distinct.push_back(used[out.flat(s, h, j)]);
+      for (std::size_t j = 0; j < nw; ++j) distinct.push_back(used[ax.flat(s, h, j)]);
     std::sort(distinct.begin(), distinct.end());
     distinct.erase(std::unique(distinct.begin(), distinct.end(),
                                [](double p, double q) { return std::abs(p - q) <= 1e-12 * std::max(p, q); }),
@@ -328,21 +329,21 @@ ShipCoefficients ship_coefficients(const ch02::Ship& ship, const std::vector<ch0
     out.values[s].resize(distinct.size());
     parallel_for(distinct.size(), options.threads, [&](std::size_t d) {
       const double we = distinct[d];
-      EncounterCoefficients e = strip_coefficients(ship, table.at(we), out.speeds_ms[s], options);
+      EncounterCoefficients e = strip_coefficients(ship, table.at(we), ax.speeds_ms[s], options);
       e.omega_e = we;
       e.floored = we <= out.omega_e_floor;
       if (!e.A.allFinite() || !e.B.allFinite() || !e.C.allFinite()) {
         CalcContext where;
         where.chapter = "ch.5 (hydromechanic coefficients)";
         where.omega = we;
-        where.speed_ms = out.speeds_ms[s];
+        where.speed_ms = ax.speeds_ms[s];
         throw CalcError(where, "a ship coefficient is not finite");
       }
       out.values[s][d] = std::move(e);
     });
     for (std::size_t h = 0; h < nh; ++h)
       for (std::size_t j = 0; j < nw; ++j) {
-        const std::size_t f = out.flat(s, h, j);
+        const std::size_t f = ax.flat(s, h, j);
         const auto it = std::lower_bound(distinct.begin(), distinct.end(), used[f] * (1.0 - 1e-12));
         out.entry[f] = static_cast<std::size_t>(it - distinct.begin());
       }

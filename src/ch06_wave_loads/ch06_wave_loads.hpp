@@ -39,6 +39,7 @@
 #include "ch02_ship/ch02_ship.hpp"
 #include "ch03_potential_2d/ch03_potential_2d.hpp"
 #include "ch05_hydromechanics/ch05_hydromechanics.hpp"
+#include "core/axes.hpp"
 
 namespace seastrip::ch06 {
 
@@ -74,22 +75,14 @@ SectionExcitation section_excitation(const ch02::Section& section, double draugh
                                      double heading_rad, double depth, double rho, double g, const Options& options);
 
 struct WaveLoads {
-  std::vector<double> speeds_ms;                         ///< [m/s]
-  std::vector<double> headings_rad;                      ///< [rad]
-  std::vector<double> omegas;                            ///< wave frequencies [rad/s]
-  std::vector<double> wave_numbers;                      ///< k per omega [rad/m]
-  std::vector<double> omega_e;                           ///< signed encounter frequency [flat] [rad/s]
+  SharedAxes axes = Axes::none();                        ///< the run's loop axes (shared, core/axes.hpp)
   std::vector<Vector6cd> force;                          ///< [flat]: X, Y, Z [N/m], K, M, N [N m/m] per unit amplitude
   OrbitalVelocity orbital = OrbitalVelocity::area_mean;  ///< definition used
   bool end_terms = true;                                 ///< end terms kept
 
-  [[nodiscard]] std::size_t n_speeds() const { return speeds_ms.size(); }
-  [[nodiscard]] std::size_t n_headings() const { return headings_rad.size(); }
-  [[nodiscard]] std::size_t n_frequencies() const { return omegas.size(); }
-  [[nodiscard]] std::size_t flat(std::size_t s, std::size_t h, std::size_t w) const {
-    return (s * n_headings() + h) * n_frequencies() + w;
+  [[nodiscard]] const Vector6cd& at(std::size_t s, std::size_t h, std::size_t w) const {
+    return force[axes->flat(s, h, w)];
   }
-  [[nodiscard]] const Vector6cd& at(std::size_t s, std::size_t h, std::size_t w) const { return force[flat(s, h, w)]; }
 };
 
 /// All speeds, headings and frequencies of the run [R815 ch.6]. Throws CalcError on a

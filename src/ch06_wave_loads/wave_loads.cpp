@@ -133,16 +133,13 @@ WaveLoads wave_loads(const ch02::Ship& ship, const std::vector<ch03::LewisForm>&
                      const ch02::Conditions& conditions, const ch05::ShipCoefficients& coefficients,
                      const Options& options) {
   WaveLoads out;
-  out.speeds_ms = conditions.speeds.speeds_ms;
-  out.headings_rad = conditions.headings.headings_rad;
-  out.omegas = conditions.frequencies.omegas;
+  out.axes = coefficients.axes;  // the run's axes, as ch.5's
+  const Axes& ax = *out.axes;
   out.orbital = options.orbital;
   out.end_terms = options.end_terms;
-  const std::size_t ns = out.n_speeds(), nh = out.n_headings(), nw = out.n_frequencies();
+  const std::size_t ns = ax.n_speeds(), nh = ax.n_headings(), nw = ax.n_frequencies();
   const std::size_t n = ship.n_sections();
   out.force.assign(ns * nh * nw, Vector6cd::Zero());
-  out.omega_e.assign(ns * nh * nw, 0.0);
-  for (double w : out.omegas) out.wave_numbers.push_back(ch02::wave_number(w, ship.g, conditions.water_depth));
 
   const double xg = ship.loading.xg;
   const double zG = ship.loading.kg - ship.draught;  // called z_G in [R815 ch.5/6]
@@ -160,10 +157,10 @@ WaveLoads wave_loads(const ch02::Ship& ship, const std::vector<ch03::LewisForm>&
     std::vector<SectionExcitation> exc(n);
     std::vector<cd> E(n);
     std::vector<double> m22(n), m33(n), m42(n);
-    const double mu = out.headings_rad[h];
+    const double mu = ax.headings_rad[h];
     {
-      const double omega = out.omegas[j];
-      const double k = out.wave_numbers[j];
+      const double omega = ax.omegas[j];
+      const double k = ax.wave_numbers[j];
       // Speed-independent part: FK loads and orbital accelerations of every section.
       for (std::size_t i = 0; i < n; ++i) {
         exc[i] = section_excitation(ship.sections[i], ship.draught, k, omega, mu, conditions.water_depth, ship.rho,
@@ -171,7 +168,7 @@ WaveLoads wave_loads(const ch02::Ship& ship, const std::vector<ch03::LewisForm>&
         E[i] = std::exp(-I * k * x[i] * std::cos(mu));  // E(x) = e^{-i k x_b cos mu}
       }
       for (std::size_t s = 0; s < ns; ++s) {
-        const double V = out.speeds_ms[s];
+        const double V = ax.speeds_ms[s];
         const auto& co = coefficients.at(s, h, j);
         // Sectional loads [manual/theory/ch06_wave_loads.md §6.3]:
         // F_w' = F_FK' + M' zeta_ddot* + (N' - V M'_x) zeta_dot*.
@@ -212,9 +209,7 @@ WaveLoads wave_loads(const ch02::Ship& ship, const std::vector<ch03::LewisForm>&
           where.speed_ms = V;
           throw CalcError(where, "a wave load is not finite");
         }
-        const std::size_t f = out.flat(s, h, j);
-        out.force[f] = F;
-        out.omega_e[f] = coefficients.encounter_frequency(s, h, j);
+        out.force[ax.flat(s, h, j)] = F;
       }
     }
   });

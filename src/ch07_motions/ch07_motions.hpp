@@ -87,36 +87,28 @@ double low_encounter_limit(double omega_e_floor);
 inline bool in_low_encounter_band(double omega_e, double limit) { return std::abs(omega_e) < limit; }
 
 struct Rao {
-  std::vector<double> speeds_ms, froude;  ///< [m/s], [-]
-  std::vector<double> headings_rad;       ///< [rad]
-  std::vector<double> omegas;             ///< wave frequencies [rad/s]
-  std::vector<double> wave_numbers;       ///< [rad/m]
-  std::vector<double> omega_e;            ///< signed encounter frequency [flat] [rad/s]
-  std::vector<Vector6cd> motion;          ///< s_hat per unit wave amplitude [flat]
-  std::vector<double> residual;           ///< scaled residual of the solve [flat] [-]
-  std::vector<double> roll_amplitude;     ///< roll amplitude the viscous roll damping was linearised at [flat] [rad]
-  std::vector<int> roll_iterations;       ///< iterations of the roll linearisation [flat] (0: not iterated)
-  std::size_t n_not_converged = 0;        ///< entries whose roll linearisation did not converge
-  double wave_amplitude = 0.0;            ///< regular-wave amplitude of the linearisation [m]; 0: fixed amplitude
-  CourseKeeping course_keeping;           ///< the yaw autopilot the motions were solved with
-  double band_limit = 0.0;                ///< low_encounter_limit of the run's ch.5 floor [rad/s]
+  SharedAxes axes = Axes::none();      ///< the run's loop axes (shared, core/axes.hpp)
+  std::vector<Vector6cd> motion;       ///< s_hat per unit wave amplitude [flat]
+  std::vector<double> residual;        ///< scaled residual of the solve [flat] [-]
+  std::vector<double> roll_amplitude;  ///< roll amplitude the viscous roll damping was linearised at [flat] [rad]
+  std::vector<int> roll_iterations;    ///< iterations of the roll linearisation [flat] (0: not iterated)
+  std::size_t n_not_converged = 0;     ///< entries whose roll linearisation did not converge
+  double wave_amplitude = 0.0;         ///< regular-wave amplitude of the linearisation [m]; 0: fixed amplitude
+  CourseKeeping course_keeping;        ///< the yaw autopilot the motions were solved with
+  double band_limit = 0.0;             ///< low_encounter_limit of the run's ch.5 floor [rad/s]
 
-  [[nodiscard]] std::size_t n_speeds() const { return speeds_ms.size(); }
-  [[nodiscard]] std::size_t n_headings() const { return headings_rad.size(); }
-  [[nodiscard]] std::size_t n_frequencies() const { return omegas.size(); }
-  [[nodiscard]] std::size_t flat(std::size_t s, std::size_t h, std::size_t w) const {
-    return (s * n_headings() + h) * n_frequencies() + w;
+  [[nodiscard]] const Vector6cd& at(std::size_t s, std::size_t h, std::size_t w) const {
+    return motion[axes->flat(s, h, w)];
   }
-  [[nodiscard]] const Vector6cd& at(std::size_t s, std::size_t h, std::size_t w) const { return motion[flat(s, h, w)]; }
   /// Does mode `dof` (0-5) have restoring at speed index s? Heave, roll, pitch always; yaw with
   /// course keeping at forward speed; surge and sway never.
   [[nodiscard]] bool has_restoring(int dof, std::size_t s) const {
-    return dof == 2 || dof == 3 || dof == 4 || (dof == 5 && course_keeping.applies(speeds_ms[s]));
+    return dof == 2 || dof == 3 || dof == 4 || (dof == 5 && course_keeping.applies(axes->speeds_ms[s]));
   }
   /// Is the transfer function of mode `dof` at (s, h, w) physical? false in the low-encounter band
   /// for a mode without restoring (a zero, restrained or by symmetry, stays physical).
   [[nodiscard]] bool physical(int dof, std::size_t s, std::size_t h, std::size_t w) const {
-    return has_restoring(dof, s) || !in_low_encounter_band(omega_e[flat(s, h, w)], band_limit) ||
+    return has_restoring(dof, s) || !in_low_encounter_band(axes->encounter_frequency(s, h, w), band_limit) ||
            at(s, h, w)(dof) == std::complex<double>(0.0, 0.0);
   }
   /// Velocity i omega_e s_hat and acceleration -omega_e^2 s_hat of G [R815 ch.7.1].
@@ -147,8 +139,8 @@ inline const Vector6cd& motion_of(const Rao& rao, const CaseSelection* only, std
 /// The roll amplitude the viscous roll damping of case (s, h, w) was linearised at (same rule).
 inline double roll_amplitude_of(const Rao& rao, const CaseSelection* only, std::size_t s, std::size_t h, std::size_t w) {
   return only != nullptr && only->motions != nullptr && s == only->speed
-             ? only->motions->roll_amplitude[only->motions->flat(0, h, w)]
-             : rao.roll_amplitude[rao.flat(s, h, w)];
+             ? only->motions->roll_amplitude[only->motions->axes->flat(0, h, w)]
+             : rao.roll_amplitude[rao.axes->flat(s, h, w)];
 }
 
 /// How the viscous damping of ch.4 enters the equations.

@@ -18,16 +18,12 @@ namespace seastrip::ch07 {
 Rao motions_at_roll_amplitude(const ch02::Ship& ship, const ch05::ShipCoefficients& coefficients,
                               const ch06::WaveLoads& loads, const MotionOptions& options, std::size_t speed,
                               std::size_t heading, double roll_amplitude) {
-  SEASTRIP_ASSERT(speed < loads.n_speeds() && heading < loads.n_headings(),
+  const Axes& ax = *loads.axes;
+  SEASTRIP_ASSERT(speed < ax.n_speeds() && heading < ax.n_headings(),
                   "motions_at_roll_amplitude: speed or heading index out of range");
   Rao rao;
-  rao.speeds_ms = {loads.speeds_ms[speed]};
-  rao.froude = {loads.speeds_ms[speed] / std::sqrt(ship.g * ship.lpp)};
-  rao.headings_rad = {loads.headings_rad[heading]};
-  rao.omegas = loads.omegas;
-  rao.wave_numbers = loads.wave_numbers;
-  const std::size_t n = loads.n_frequencies();
-  rao.omega_e.assign(n, 0.0);
+  rao.axes = Axes::share(ax.select(speed, {heading}));  // one speed, one heading
+  const std::size_t n = ax.n_frequencies();
   rao.motion.assign(n, Vector6cd::Zero());
   rao.residual.assign(n, 0.0);
   rao.roll_iterations.assign(n, 0);
@@ -36,14 +32,13 @@ Rao motions_at_roll_amplitude(const ch02::Ship& ship, const ch05::ShipCoefficien
   rao.course_keeping = options.course_keeping;
   rao.band_limit = low_encounter_limit(coefficients.omega_e_floor);
   for (std::size_t w = 0; w < n; ++w) {
-    const std::size_t f = loads.flat(speed, heading, w);
-    const double we = loads.omega_e[f];
+    const std::size_t f = ax.flat(speed, heading, w);
+    const double we = ax.omega_e[f];
     CalcContext where;
     where.chapter = "ch.7 (equations of motion, irregular-sea roll linearisation)";
-    where.omega = rao.omegas[w];
-    where.heading_deg = rad_to_deg(rao.headings_rad[0]);
-    where.speed_ms = rao.speeds_ms[0];
-    rao.omega_e[w] = we;
+    where.omega = ax.omegas[w];
+    where.heading_deg = rad_to_deg(ax.headings_rad[heading]);
+    where.speed_ms = ax.speeds_ms[speed];
     const CaseEquations eq = case_equations(ship, coefficients, options, speed, heading, w, we, roll_amplitude);
     rao.motion[w] = solve_case(ship, coefficients, eq, loads.force[f], where, &rao.residual[w]);
   }

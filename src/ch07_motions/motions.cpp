@@ -22,10 +22,10 @@ constexpr cd I{0.0, 1.0};
 }  // namespace
 
 Vector6cd Rao::velocity(std::size_t s, std::size_t h, std::size_t w) const {
-  return (I * omega_e[flat(s, h, w)]) * at(s, h, w);
+  return (I * axes->encounter_frequency(s, h, w)) * at(s, h, w);
 }
 Vector6cd Rao::acceleration(std::size_t s, std::size_t h, std::size_t w) const {
-  const double we = omega_e[flat(s, h, w)];
+  const double we = axes->encounter_frequency(s, h, w);
   return (-we * we) * at(s, h, w);
 }
 
@@ -55,7 +55,7 @@ CaseEquations case_equations(const ch02::Ship& ship, const ch05::ShipCoefficient
                              const MotionOptions& options, std::size_t s, std::size_t h, std::size_t w, double omega_e,
                              double roll_amplitude) {
   const double floor = coefficients.omega_e_floor;
-  const double speed = coefficients.speeds_ms[s];
+  const double speed = coefficients.axes->speeds_ms[s];
   CaseEquations eq;
   // In the floored band the equation is solved at the floor frequency with the sign of omega_e.
   eq.omega_e = std::abs(omega_e) < floor ? (omega_e < 0.0 ? -floor : floor) : omega_e;
@@ -146,13 +146,9 @@ Vector6cd solve_motion(const ch05::Matrix6d& mass, const ch05::EncounterCoeffici
 Rao motions(const ch02::Ship& ship, const ch05::ShipCoefficients& coefficients, const ch06::WaveLoads& loads,
             const MotionOptions& options) {
   Rao rao;
-  rao.speeds_ms = loads.speeds_ms;
-  for (double v : rao.speeds_ms) rao.froude.push_back(v / std::sqrt(ship.g * ship.lpp));
-  rao.headings_rad = loads.headings_rad;
-  rao.omegas = loads.omegas;
-  rao.wave_numbers = loads.wave_numbers;
+  rao.axes = loads.axes;  // the run's axes, as ch.5's and ch.6's
+  const Axes& ax = *rao.axes;
   const std::size_t n = loads.force.size();
-  rao.omega_e.assign(n, 0.0);
   rao.motion.assign(n, Vector6cd::Zero());
   rao.residual.assign(n, 0.0);
   rao.roll_amplitude.assign(n, 0.0);
@@ -165,16 +161,15 @@ Rao motions(const ch02::Ship& ship, const ch05::ShipCoefficients& coefficients, 
   const int i4 = idx(Dof::roll);
   // Every (speed, heading, frequency) is independent and writes only its own slots.
   std::vector<char> not_converged(n, 0);
-  const std::size_t nh = rao.n_headings(), nw = rao.n_frequencies();
+  const std::size_t nh = ax.n_headings(), nw = ax.n_frequencies();
   parallel_for(n, options.threads, [&](std::size_t f) {
     const std::size_t s = f / (nh * nw), h = (f / nw) % nh, w = f % nw;
-    const double we = loads.omega_e[f];
+    const double we = ax.omega_e[f];
     CalcContext where;
     where.chapter = "ch.7 (equations of motion)";
-    where.omega = rao.omegas[w];
-    where.heading_deg = rad_to_deg(rao.headings_rad[h]);
-    where.speed_ms = rao.speeds_ms[s];
-    rao.omega_e[f] = we;
+    where.omega = ax.omegas[w];
+    where.heading_deg = rad_to_deg(ax.headings_rad[h]);
+    where.speed_ms = ax.speeds_ms[s];
     // Viscous roll damping (R815 ch.4.2) by equivalent linearisation: b44 depends on the roll
     // amplitude phi_a; with a wave amplitude zeta_a the amplitude is iterated to
     // phi_a = zeta_a |s_4|, with under-relaxation (the fixed point is stable and monotone for
@@ -220,12 +215,13 @@ PointMotions point_motions(const ch02::Ship& ship, const Rao& rao, const std::ve
   for (const auto& p : points) {
     const double xb = p.x - ship.loading.xg, yb = p.y, zb = p.z - ship.loading.kg;  // G-system
     std::vector<PointResponse> resp(rao.motion.size());
-    for (std::size_t s = 0; s < rao.n_speeds(); ++s)
-      for (std::size_t h = 0; h < rao.n_headings(); ++h)
-        for (std::size_t w = 0; w < rao.n_frequencies(); ++w) {
-          const std::size_t f = rao.flat(s, h, w);
+    const Axes& ax = *rao.axes;
+    for (std::size_t s = 0; s < ax.n_speeds(); ++s)
+      for (std::size_t h = 0; h < ax.n_headings(); ++h)
+        for (std::size_t w = 0; w < ax.n_frequencies(); ++w) {
+          const std::size_t f = ax.flat(s, h, w);
           const Vector6cd& m = rao.motion[f];
-          const double we = rao.omega_e[f];
+          const double we = ax.omega_e[f];
           PointResponse r;
           r.displacement = local_displacement(m, xb, yb, zb);
           r.acceleration = (-we * we) * r.displacement;
@@ -235,7 +231,7 @@ PointMotions point_motions(const ch02::Ship& ship, const Rao& rao, const std::ve
           r.felt_acceleration(0) -= g * m(idx(Dof::pitch));
           r.felt_acceleration(1) += g * m(idx(Dof::roll));
           // ch07.3: s_P = zeta(x_P, y_P) - z_P, zeta = e^{-i k (x_b cos mu + y_b sin mu)} per unit amplitude.
-          const double k = rao.wave_numbers[w], mu = rao.headings_rad[h];
+          const double k = ax.wave_numbers[w], mu = ax.headings_rad[h];
           const cd zeta = std::exp(-I * k * (xb * std::cos(mu) + yb * std::sin(mu)));
           r.relative_motion = zeta - r.displacement(2);
           resp[f] = r;

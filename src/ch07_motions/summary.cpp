@@ -57,7 +57,7 @@ NaturalPeriod natural_period(const ch05::ShipCoefficients& c, std::size_t s, Eig
 
 MotionSummary summarise(const Rao& rao, const ch05::ShipCoefficients& coefficients, double lpp) {
   MotionSummary out;
-  const std::size_t ns = rao.n_speeds(), nh = rao.n_headings(), nw = rao.n_frequencies();
+  const std::size_t ns = rao.axes->n_speeds(), nh = rao.axes->n_headings(), nw = rao.axes->n_frequencies();
   out.peaks.assign(ns, std::vector<std::array<RaoPeak, 6>>(nh));
   for (std::size_t s = 0; s < ns; ++s)
     for (std::size_t h = 0; h < nh; ++h)
@@ -66,7 +66,7 @@ MotionSummary summarise(const Rao& rao, const ch05::ShipCoefficients& coefficien
         std::size_t best = nw;
         for (std::size_t w = 0; w < nw; ++w) {
           // rotations per wave slope k zeta_a, as the ch.7 tables of the report
-          const double a = std::abs(rao.at(s, h, w)(idx(d))) / (is_rotation(d) ? rao.wave_numbers[w] : 1.0);
+          const double a = std::abs(rao.at(s, h, w)(idx(d))) / (is_rotation(d) ? rao.axes->wave_numbers[w] : 1.0);
           // round-off of a response that is zero by symmetry (roll in head seas) is not a peak:
           // 1e-12 of the table's own scale (1 m/m, 1 rad/rad), as report::printed_amplitude
           if (a > 1e-12 && a > p.amplitude) {
@@ -75,12 +75,12 @@ MotionSummary summarise(const Rao& rao, const ch05::ShipCoefficients& coefficien
           }
         }
         if (best == nw) continue;
-        p.omega = rao.omegas[best];
-        p.omega_e = rao.omega_e[rao.flat(s, h, best)];
-        p.wave_length_ratio = 2.0 * pi / rao.wave_numbers[best] / lpp;
+        p.omega = rao.axes->omegas[best];
+        p.omega_e = rao.axes->encounter_frequency(s, h, best);
+        p.wave_length_ratio = 2.0 * pi / rao.axes->wave_numbers[best] / lpp;
         p.at_end = nw > 1 && (best == 0 || best == nw - 1);
       }
-  for (std::size_t s = 0; s < coefficients.n_speeds(); ++s) {
+  for (std::size_t s = 0; s < coefficients.axes->n_speeds(); ++s) {
     out.heave.push_back(natural_period(coefficients, s, idx(Dof::heave)));
     out.pitch.push_back(natural_period(coefficients, s, idx(Dof::pitch)));
     out.roll.push_back(natural_period(coefficients, s, idx(Dof::roll)));

@@ -124,24 +124,18 @@ using Loads5 = std::array<cd, 5>;  ///< per Component [N/m, N m/m per unit wave 
 struct StructuralLoads {
   MassDistribution mass;
   StillWaterLoads still_water;
-  std::vector<double> cuts;                                      ///< forward of the AP [m]
-  double torsion_axis = 0.0;                                     ///< above the base line [m]
-  std::vector<double> speeds_ms, headings_rad, omegas, omega_e;  ///< loop axes (omega_e [flat])
-  std::vector<Loads5> values;                                    ///< [flat * n_cuts + cut]
-  std::vector<Loads5> closure;                                   ///< just forward of the bow [flat]
-  double force_scale = 0.0;                                      ///< rho g nabla [N]
-  double moment_scale = 0.0;                                     ///< rho g nabla L_pp [N m]
+  std::vector<double> cuts;        ///< forward of the AP [m]
+  double torsion_axis = 0.0;       ///< above the base line [m]
+  SharedAxes axes = Axes::none();  ///< loop axes (shared, core/axes.hpp; a CaseSelection's own)
+  std::vector<Loads5> values;      ///< [flat * n_cuts + cut]
+  std::vector<Loads5> closure;     ///< just forward of the bow [flat]
+  double force_scale = 0.0;        ///< rho g nabla [N]
+  double moment_scale = 0.0;       ///< rho g nabla L_pp [N m]
 
   [[nodiscard]] bool empty() const { return values.empty(); }
   [[nodiscard]] std::size_t n_cuts() const { return cuts.size(); }
-  [[nodiscard]] std::size_t n_speeds() const { return speeds_ms.size(); }
-  [[nodiscard]] std::size_t n_headings() const { return headings_rad.size(); }
-  [[nodiscard]] std::size_t n_frequencies() const { return omegas.size(); }
-  [[nodiscard]] std::size_t flat(std::size_t s, std::size_t h, std::size_t w) const {
-    return (s * n_headings() + h) * n_frequencies() + w;
-  }
   [[nodiscard]] const Loads5& at(std::size_t s, std::size_t h, std::size_t w, std::size_t c) const {
-    return values[flat(s, h, w) * n_cuts() + c];
+    return values[axes->flat(s, h, w) * n_cuts() + c];
   }
   /// Largest |closure| / scale over all cases: forces by rho g nabla, moments by rho g nabla L.
   [[nodiscard]] double max_closure_force() const;

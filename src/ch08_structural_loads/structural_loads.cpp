@@ -47,6 +47,7 @@ StructuralLoads structural_loads(const ch02::Ship& ship, const ch02::Conditions&
                                  const std::vector<ch03::LewisForm>& forms, const ch05::ShipCoefficients& coefficients,
                                  const ch07::Rao& rao, const Options& options, Diagnostics& diag) {
   StructuralLoads out;
+  const Axes& axes = *rao.axes;
   const std::size_t n = ship.n_sections();
   if (n < 2) return out;
   const double xg = ship.loading.xg, T = ship.draught;
@@ -116,24 +117,14 @@ StructuralLoads structural_loads(const ch02::Ship& ship, const ch02::Conditions&
   // per sea state, speed and heading: guards issue 27 item 3).
   std::vector<std::pair<std::size_t, std::size_t>> cases;
   if (options.only == nullptr) {
-    for (std::size_t s = 0; s < rao.n_speeds(); ++s)
-      for (std::size_t h = 0; h < rao.n_headings(); ++h) cases.emplace_back(s, h);
-    out.speeds_ms = rao.speeds_ms;
-    out.headings_rad = rao.headings_rad;
+    for (std::size_t s = 0; s < axes.n_speeds(); ++s)
+      for (std::size_t h = 0; h < axes.n_headings(); ++h) cases.emplace_back(s, h);
+    out.axes = rao.axes;  // the run's axes
   } else {
-    SEASTRIP_ASSERT(options.only->speed < rao.n_speeds(), "ch08: selected speed outside the Rao");
-    out.speeds_ms = {rao.speeds_ms[options.only->speed]};
-    for (const std::size_t h : options.only->headings) {
-      SEASTRIP_ASSERT(h < rao.n_headings(), "ch08: selected heading outside the Rao");
-      cases.emplace_back(options.only->speed, h);
-      out.headings_rad.push_back(rao.headings_rad[h]);
-    }
+    for (const std::size_t h : options.only->headings) cases.emplace_back(options.only->speed, h);
+    out.axes = Axes::share(axes.select(options.only->speed, options.only->headings));  // checks the indices
   }
-  out.omegas = rao.omegas;
-  out.omega_e.reserve(cases.size() * rao.n_frequencies());
-  for (const auto& [s, h] : cases)
-    for (std::size_t w = 0; w < rao.n_frequencies(); ++w) out.omega_e.push_back(rao.omega_e[rao.flat(s, h, w)]);
-  const std::size_t nflat = out.omega_e.size();  // = out.flat(..) range
+  const std::size_t nflat = out.axes->size();  // = out.axes->flat(..) range
   out.values.assign(nflat * nc, Loads5{});
   out.closure.assign(nflat, Loads5{});
 
@@ -143,12 +134,12 @@ StructuralLoads structural_loads(const ch02::Ship& ship, const ch02::Conditions&
   std::vector<double> M33(n), A22(n), A24(n), A42(n), A44(n);
   std::vector<cd> qz(n), qy(n), my(n), mx(n);
   for (std::size_t k = 0; k < cases.size(); ++k)
-    for (std::size_t w = 0; w < rao.n_frequencies(); ++w) {
+    for (std::size_t w = 0; w < axes.n_frequencies(); ++w) {
       const std::size_t s = cases[k].first, h = cases[k].second;
-      const std::size_t f = k * rao.n_frequencies() + w;  // in the result (the Rao's flat when all)
+      const std::size_t f = k * axes.n_frequencies() + w;  // in the result (the Rao's flat when all)
       const auto& co = coefficients.at(s, h, w);
-      const double V = rao.speeds_ms[s];  // called V in [R815]
-      const double we = rao.omega_e[rao.flat(s, h, w)];
+      const double V = axes.speeds_ms[s];  // called V in [R815]
+      const double we = axes.encounter_frequency(s, h, w);
       // The case's equations of motion as ch.7 solved them (one assembly, ch07::case_equations):
       // the omega_e solved at and the ch.4 damping at the roll amplitude of those motions.
       const ch07::CaseEquations eq = ch07::case_equations(ship, coefficients, motion_options, s, h, w, we,
@@ -159,7 +150,7 @@ StructuralLoads structural_loads(const ch02::Ship& ship, const ch02::Conditions&
       const cd sx = m(idx(Dof::surge)), sy = m(idx(Dof::sway)), sz = m(idx(Dof::heave));
       const cd phi = m(idx(Dof::roll)), theta = m(idx(Dof::pitch)), psi = m(idx(Dof::yaw));
       const std::vector<ch06::Vector6cd> wave = ch06::sectional_wave_loads(ship, forms, conditions.water_depth, co, V,
-                                                                           rao.headings_rad[h], rao.omegas[w],
+                                                                           axes.headings_rad[h], axes.omegas[w],
                                                                            options.wave);
       // ch.4 damping as ch.7 adds it: pitch moment of the viscous surge force, viscous roll moment.
       cd visc_pitch = 0.0, visc_roll = 0.0;

@@ -43,8 +43,8 @@ OrbitalVelocities orbital_velocities(const ch02::Ship& ship,
                                      const ch02::Conditions& conditions, const ch06::WaveLoads& loads,
                                      const Options& options, const ch07::CaseSelection* only) {
   OrbitalVelocities ov;
-  ov.n_headings = loads.n_headings();
-  ov.n_frequencies = loads.n_frequencies();
+  ov.n_headings = loads.axes->n_headings();
+  ov.n_frequencies = loads.axes->n_frequencies();
   ov.n_sections = ship.n_sections();
   ov.vz.assign(ov.n_headings * ov.n_frequencies * ov.n_sections, cd(0.0));
   ov.vy = ov.vz;
@@ -57,11 +57,11 @@ OrbitalVelocities orbital_velocities(const ch02::Ship& ship,
   for (std::size_t h = 0; h < ov.n_headings; ++h) {
     if (only != nullptr && !only->contains(only->speed, h)) continue;
     ov.computed[h] = true;
-    const double mu = loads.headings_rad[h];
+    const double mu = loads.axes->headings_rad[h];
     const double cmu = std::cos(mu);
     for (std::size_t w = 0; w < ov.n_frequencies; ++w) {
-      const double omega = loads.omegas[w];
-      const double k = loads.wave_numbers[w];
+      const double omega = loads.axes->omegas[w];
+      const double k = loads.axes->wave_numbers[w];
       for (std::size_t i = 0; i < ov.n_sections; ++i) {
         const ch06::SectionExcitation q = ch06::section_excitation(ship.sections[i], ship.draught, k, omega, mu,
                                                                    conditions.water_depth, ship.rho, ship.g,
@@ -80,12 +80,8 @@ AddedResistance added_resistance(const ch02::Ship& ship, const std::vector<ch03:
                                  const ch06::WaveLoads& loads, const ch07::Rao& rao, const Options& options,
                                  Diagnostics& diag) {
   AddedResistance out;
-  out.speeds_ms = rao.speeds_ms;
-  out.froude = rao.froude;
-  out.headings_rad = rao.headings_rad;
-  out.omegas = rao.omegas;
-  out.wave_numbers = rao.wave_numbers;
-  out.omega_e = rao.omega_e;
+  out.axes = rao.axes;  // the run's axes
+  const Axes& ax = *out.axes;
   out.lpp = ship.lpp;
   out.omega_e_floor = coefficients.omega_e_floor;
   out.short_wave_ratio = options.short_wave_ratio;
@@ -93,7 +89,7 @@ AddedResistance added_resistance(const ch02::Ship& ship, const std::vector<ch03:
   const double rho = ship.rho, g = ship.g;
   // rho g B^2/L [manual/theory/ch09_added_resistance.md, check 5]
   out.scale = rho * g * ship.breadth * ship.breadth / ship.lpp;
-  const std::size_t ns = out.n_speeds(), nh = out.n_headings(), nw = out.n_frequencies();
+  const std::size_t ns = ax.n_speeds(), nh = ax.n_headings(), nw = ax.n_frequencies();
   const std::size_t n = ship.n_sections();
   out.entries.assign(ns * nh * nw, Entry{});
   if (n == 0) return out;
@@ -124,11 +120,11 @@ AddedResistance added_resistance(const ch02::Ship& ship, const std::vector<ch03:
   std::size_t n_low = 0;
   for (std::size_t h = 0; h < nh; ++h) {
     if (options.only != nullptr && !options.only->contains(options.only->speed, h)) continue;
-    const double mu = out.headings_rad[h];
+    const double mu = ax.headings_rad[h];
     const double cmu = std::cos(mu), smu = std::sin(mu);
     for (std::size_t w = 0; w < nw; ++w) {
-      const double omega = out.omegas[w];
-      const double k = out.wave_numbers[w];
+      const double omega = ax.omegas[w];
+      const double k = ax.wave_numbers[w];
       SEASTRIP_ASSERT(ov.computed[h], "added_resistance: orbital velocities of this heading not computed");
       for (std::size_t i = 0; i < n; ++i) {
         E[i] = std::exp(-I * k * x[i] * cmu);  // E(x) = e^{-i k x_b cos mu}
@@ -138,9 +134,9 @@ AddedResistance added_resistance(const ch02::Ship& ship, const std::vector<ch03:
       const double lambda = 2.0 * pi / k;
       for (std::size_t s = 0; s < ns; ++s) {
         if (options.only != nullptr && !options.only->contains(s, h)) continue;
-        const double V = out.speeds_ms[s];
-        const std::size_t f = out.flat(s, h, w);
-        const double we = out.omega_e[f];  // signed omega_e
+        const double V = ax.speeds_ms[s];
+        const std::size_t f = ax.flat(s, h, w);
+        const double we = ax.omega_e[f];  // signed omega_e
         const auto& co = coefficients.at(s, h, w);
         const ch07::Vector6cd& sh = ch07::motion_of(rao, options.only, s, h, w);
         const cd z = sh(idx(Dof::heave)), th = sh(idx(Dof::pitch));

@@ -123,25 +123,17 @@ struct Entry {
 };
 
 struct AddedResistance {
-  std::vector<double> speeds_ms, froude;  ///< [m/s], [-]
-  std::vector<double> headings_rad;       ///< [rad]
-  std::vector<double> omegas;             ///< wave frequencies [rad/s]
-  std::vector<double> wave_numbers;       ///< [rad/m]
-  std::vector<double> omega_e;            ///< signed encounter frequency [flat] [rad/s]
-  std::vector<Entry> entries;             ///< [flat]
-  double scale = 0.0;                     ///< rho g B^2 / L [N/m^2]: sigma_aw = (R_aw/zeta_a^2) / scale
-  double lpp = 0.0;                       ///< [m] (for lambda/L)
-  double omega_e_floor = 0.0;             ///< ch05 floor [rad/s]
-  double short_wave_ratio = 0.5;          ///< of the Options [-]
-  bool lateral = true;                    ///< lateral term included in the radiated energy method
+  SharedAxes axes = Axes::none();  ///< the run's loop axes (shared, core/axes.hpp)
+  std::vector<Entry> entries;      ///< [axes->flat]
+  double scale = 0.0;              ///< rho g B^2 / L [N/m^2]: sigma_aw = (R_aw/zeta_a^2) / scale
+  double lpp = 0.0;                ///< [m] (for lambda/L)
+  double omega_e_floor = 0.0;      ///< ch05 floor [rad/s]
+  double short_wave_ratio = 0.5;   ///< of the Options [-]
+  bool lateral = true;             ///< lateral term included in the radiated energy method
 
-  [[nodiscard]] std::size_t n_speeds() const { return speeds_ms.size(); }
-  [[nodiscard]] std::size_t n_headings() const { return headings_rad.size(); }
-  [[nodiscard]] std::size_t n_frequencies() const { return omegas.size(); }
-  [[nodiscard]] std::size_t flat(std::size_t s, std::size_t h, std::size_t w) const {
-    return (s * n_headings() + h) * n_frequencies() + w;
+  [[nodiscard]] const Entry& at(std::size_t s, std::size_t h, std::size_t w) const {
+    return entries[axes->flat(s, h, w)];
   }
-  [[nodiscard]] const Entry& at(std::size_t s, std::size_t h, std::size_t w) const { return entries[flat(s, h, w)]; }
   /// R_aw/zeta_a^2 [N/m^2] of method m.
   [[nodiscard]] double per_za2(Method m, std::size_t s, std::size_t h, std::size_t w) const {
     return at(s, h, w).value(m);

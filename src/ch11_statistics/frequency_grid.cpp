@@ -97,7 +97,7 @@ std::vector<Resonance> resonances(const ch02::Ship& ship, const ch05::ShipCoeffi
       const double mass = coefficients.mass(k, k) + v[i - 1].A(k, k) + t * (v[i].A(k, k) - v[i - 1].A(k, k));
       double b = v[i - 1].B(k, k) + t * (v[i].B(k, k) - v[i - 1].B(k, k));
       if (d == Dof::roll && viscous != nullptr && viscous->method != ch04::RollDampingMethod::none)
-        b += ch04::viscous_roll_damping(*viscous, coefficients.speeds_ms[speed], wn, phi_width);
+        b += ch04::viscous_roll_damping(*viscous, coefficients.axes->speeds_ms[speed], wn, phi_width);
       // zeta = b / (2 omega_n (M + A)), the single-degree-of-freedom damping ratio
       const double zeta = std::max(zeta_min, b / (2.0 * wn * mass));
       out.push_back({d, wn, zeta});
@@ -174,9 +174,9 @@ FrequencyPlan case_plan(const RunInputs& in, std::size_t speed, std::size_t head
   SEASTRIP_ASSERT(in.ship != nullptr && in.rao != nullptr && in.roll.coefficients != nullptr,
                   "case_plan: ship, Rao and ch.5 coefficients are required");
   const ch07::Rao& rao = *in.rao;
-  if (rao.n_frequencies() < 2) return deck_plan(rao);
-  return frequency_plan(rao.omegas, resonances(*in.ship, *in.roll.coefficients, speed, in.roll.motion.viscous),
-                        rao.speeds_ms[speed], rao.headings_rad[heading], water, band_limit);
+  if (rao.axes->n_frequencies() < 2) return deck_plan(rao);
+  return frequency_plan(rao.axes->omegas, resonances(*in.ship, *in.roll.coefficients, speed, in.roll.motion.viscous),
+                        rao.axes->speeds_ms[speed], rao.axes->headings_rad[heading], water, band_limit);
 }
 
 std::vector<double> extra_frequencies(const FrequencyPlan& plan) {
@@ -195,52 +195,53 @@ CaseGrid case_grid(const RunInputs& in, std::size_t speed, std::size_t heading, 
   CaseGrid g;
   g.speed = speed;
   g.heading = heading;
-  const double mu = rao.headings_rad[heading];
+  const double mu = rao.axes->headings_rad[heading];
   g.plan = std::move(plan);
-  const std::size_t n = g.plan.omegas.size(), ns = rao.n_speeds();
+  const std::size_t n = g.plan.omegas.size(), ns = rao.axes->n_speeds();
   const std::size_t n_extra = extra_frequencies(g.plan).size();
-  SEASTRIP_ASSERT(x.loads.n_frequencies() == n_extra && x.coefficients.n_frequencies == n_extra,
+  SEASTRIP_ASSERT(x.loads.axes->n_frequencies() == n_extra && x.coefficients.axes->n_frequencies() == n_extra,
                   "case_grid: the ch.5/ch.6 data are not at the plan's extra frequencies");
+  // The case's own axes, shared by its ch.5 and ch.6 data: every speed, the one heading, the
+  // plan's frequencies; omega_e of the case's speed only (0 at the others, never read).
+  Axes a;
+  a.speeds_ms = co.axes->speeds_ms;
+  a.froude = co.axes->froude;
+  a.headings_rad = {mu};
+  a.omegas = g.plan.omegas;
+  a.wave_numbers.resize(n);
+  a.omega_e.assign(ns * n, 0.0);
   ch05::ShipCoefficients& c = g.coefficients;
-  c.speeds_ms = co.speeds_ms;
-  c.n_headings = 1;
-  c.n_frequencies = n;
   c.omega_e_floor = co.omega_e_floor;
   c.mass = co.mass;
   c.values.resize(ns);
-  c.omega_e.assign(ns * n, 0.0);
   c.entry.assign(ns * n, 0);
   ch06::WaveLoads& l = g.loads;
-  l.speeds_ms = lo.speeds_ms;
-  l.headings_rad = {mu};
-  l.omegas = g.plan.omegas;
   l.orbital = lo.orbital;
   l.end_terms = lo.end_terms;
-  l.wave_numbers.resize(n);
-  l.omega_e.assign(ns * n, 0.0);
   l.force.assign(ns * n, ch06::Vector6cd::Zero());
   std::size_t k = 0;  // next extra point
   for (std::size_t i = 0; i < n; ++i) {
-    const std::size_t f = c.flat(speed, 0, i);
+    const std::size_t f = a.flat(speed, 0, i);
     ch05::EncounterCoefficients e;
     if (g.plan.deck_index[i] >= 0) {
       const auto w = static_cast<std::size_t>(g.plan.deck_index[i]);
       e = co.at(speed, heading, w);
-      c.omega_e[f] = co.encounter_frequency(speed, heading, w);
+      a.omega_e[f] = co.axes->encounter_frequency(speed, heading, w);
       l.force[f] = lo.at(speed, heading, w);
-      l.wave_numbers[i] = lo.wave_numbers[w];
+      a.wave_numbers[i] = lo.axes->wave_numbers[w];
     } else {
       e = x.coefficients.at(0, 0, k);
-      c.omega_e[f] = x.coefficients.encounter_frequency(0, 0, k);
+      a.omega_e[f] = x.coefficients.axes->encounter_frequency(0, 0, k);
       l.force[f] = x.loads.at(0, 0, k);
-      l.wave_numbers[i] = x.loads.wave_numbers[k];
+      a.wave_numbers[i] = x.loads.axes->wave_numbers[k];
       ++k;
     }
     e.sections.clear();  // the motions need A, B, C only
-    l.omega_e[f] = c.omega_e[f];
     c.entry[f] = c.values[speed].size();
     c.values[speed].push_back(std::move(e));
   }
+  c.axes = Axes::share(std::move(a));
+  l.axes = c.axes;
   return g;
 }
 

@@ -10,12 +10,13 @@ std::vector<TransferFunction> relative_motion_transfer_functions(const ch07::Rao
                                                                  const ch07::PointMotions& points) {
   std::vector<TransferFunction> out;
   for (std::size_t p = 0; p < points.points.size(); ++p)
-    for (std::size_t s = 0; s < rao.n_speeds(); ++s) {
+    for (std::size_t s = 0; s < rao.axes->n_speeds(); ++s) {
       TransferFunction tf = empty_transfer_function(rao, s, points.points[p].name, "m/m");
       tf.key = ResponseKey::of_point(ResponseKey::Kind::relative_motion, p);
-      for (std::size_t h = 0; h < rao.n_headings(); ++h)
-        for (std::size_t w = 0; w < rao.n_frequencies(); ++w)
-          tf.amplitude[h * rao.n_frequencies() + w] = std::abs(points.response[p][rao.flat(s, h, w)].relative_motion);
+      for (std::size_t h = 0; h < rao.axes->n_headings(); ++h)
+        for (std::size_t w = 0; w < rao.axes->n_frequencies(); ++w)
+          tf.amplitude[h * rao.axes->n_frequencies() + w] = std::abs(
+              points.response[p][rao.axes->flat(s, h, w)].relative_motion);
       out.push_back(std::move(tf));
     }
   return out;

@@ -17,6 +17,7 @@
 #include <complex>
 #include <iterator>
 #include <limits>
+#include <numeric>
 #include <optional>
 
 #include <fmt/format.h>
@@ -45,10 +46,10 @@ TransferFunction empty_transfer_function(const ch07::Rao& rao, std::size_t speed
   TransferFunction tf;
   tf.response = std::move(response);
   tf.unit = std::move(unit);
-  tf.speed_ms = rao.speeds_ms[speed];
-  tf.headings_rad = rao.headings_rad;
-  tf.omegas = rao.omegas;
-  tf.amplitude.resize(rao.n_headings() * rao.n_frequencies());
+  tf.speed_ms = rao.axes->speeds_ms[speed];
+  tf.headings_rad = rao.axes->headings_rad;
+  tf.omegas = rao.axes->omegas;
+  tf.amplitude.resize(rao.axes->n_headings() * rao.axes->n_frequencies());
   tf.omega_e_floor = floor;
   return tf;
 }
@@ -58,9 +59,9 @@ namespace {
 /// |value(flat)| for every heading and frequency of one speed.
 template <class F>
 void fill(TransferFunction& tf, const ch07::Rao& rao, std::size_t speed, F&& value) {
-  for (std::size_t h = 0; h < rao.n_headings(); ++h)
-    for (std::size_t w = 0; w < rao.n_frequencies(); ++w)
-      tf.amplitude[h * rao.n_frequencies() + w] = std::abs(value(rao.flat(speed, h, w)));
+  for (std::size_t h = 0; h < rao.axes->n_headings(); ++h)
+    for (std::size_t w = 0; w < rao.axes->n_frequencies(); ++w)
+      tf.amplitude[h * rao.axes->n_frequencies() + w] = std::abs(value(rao.axes->flat(speed, h, w)));
 }
 
 StatisticsEntry entry(const TransferFunction& tf, const SpectralGrid& grid, std::size_t sea_index) {
@@ -80,14 +81,9 @@ StatisticsEntry entry(const TransferFunction& tf, const SpectralGrid& grid, std:
 
 namespace {
 /// The entries [first, first + count) of a Rao's flat arrays, with the given axes.
-ch07::Rao sub_rao(const ch07::Rao& rao, std::size_t first, std::size_t count, std::vector<double> speeds,
-                  std::vector<double> froude, std::vector<double> headings) {
+ch07::Rao sub_rao(const ch07::Rao& rao, std::size_t first, std::size_t count, Axes axes) {
   ch07::Rao out;
-  out.speeds_ms = std::move(speeds);
-  out.froude = std::move(froude);
-  out.headings_rad = std::move(headings);
-  out.omegas = rao.omegas;
-  out.wave_numbers = rao.wave_numbers;
+  out.axes = Axes::share(std::move(axes));
   out.wave_amplitude = rao.wave_amplitude;
   out.course_keeping = rao.course_keeping;
   out.band_limit = rao.band_limit;
@@ -95,7 +91,6 @@ ch07::Rao sub_rao(const ch07::Rao& rao, std::size_t first, std::size_t count, st
     return std::vector(v.begin() + static_cast<std::ptrdiff_t>(first),
                        v.begin() + static_cast<std::ptrdiff_t>(first + count));
   };
-  out.omega_e = part(rao.omega_e);
   out.motion = part(rao.motion);
   out.residual = part(rao.residual);
   out.roll_amplitude = part(rao.roll_amplitude);
@@ -105,14 +100,15 @@ ch07::Rao sub_rao(const ch07::Rao& rao, std::size_t first, std::size_t count, st
 }  // namespace
 
 ch07::Rao speed_slice(const ch07::Rao& rao, std::size_t speed) {
-  SEASTRIP_ASSERT(speed < rao.n_speeds(), "speed_slice: speed index out of range");
-  return sub_rao(rao, rao.flat(speed, 0, 0), rao.n_headings() * rao.n_frequencies(), {rao.speeds_ms[speed]},
-                 {rao.froude[speed]}, rao.headings_rad);
+  std::vector<std::size_t> all(rao.axes->n_headings());
+  std::iota(all.begin(), all.end(), std::size_t{0});
+  return sub_rao(rao, rao.axes->flat(speed, 0, 0), rao.axes->n_headings() * rao.axes->n_frequencies(),
+                 rao.axes->select(speed, all));
 }
 
 std::vector<TransferFunction> kinematic_transfer_functions(const ch07::Rao& rao, double omega_e_floor) {
   std::vector<TransferFunction> out;
-  for (std::size_t s = 0; s < rao.n_speeds(); ++s)
+  for (std::size_t s = 0; s < rao.axes->n_speeds(); ++s)
     for (Dof d : all_dofs) {
       const std::string n(name(d));
       const std::string u = is_rotation(d) ? "rad" : "m";
@@ -148,7 +144,7 @@ std::vector<TransferFunction> point_transfer_functions(const ch07::Rao& rao, con
   for (std::size_t p = 0; p < points.points.size(); ++p) {
     const std::string& pn = points.points[p].name;
     const auto& resp = points.response[p];
-    for (std::size_t s = 0; s < rao.n_speeds(); ++s) {
+    for (std::size_t s = 0; s < rao.axes->n_speeds(); ++s) {
       for (int a = 0; a < 3; ++a) {
         TransferFunction tf = empty_transfer_function(rao, s, pn + "." + axes[a], "m/m", omega_e_floor);
         tf.key = ResponseKey::of_point(ResponseKey::Kind::point_displacement, p, a);
@@ -180,10 +176,10 @@ std::vector<TransferFunction> point_transfer_functions(const ch07::Rao& rao, con
       rel.key = ResponseKey::of_point(ResponseKey::Kind::relative_velocity, p);
       rel.response = pn + ".relative_velocity";
       rel.unit = "m/s/m";
-      const double V = rao.speeds_ms[s];
+      const double V = rao.axes->speeds_ms[s];
       if (speed_term && V != 0.0) {
         fill(rel, rao, s, [&](std::size_t f) {
-          return std::complex<double>(0.0, rao.omega_e[f]) * resp[f].relative_motion -
+          return std::complex<double>(0.0, rao.axes->omega_e[f]) * resp[f].relative_motion -
                  V * rao.motion[f](idx(Dof::pitch));
         });
       } else {
@@ -207,21 +203,21 @@ std::vector<TransferFunction> load_transfer_functions(const ch08::StructuralLoad
   if (loads.empty()) return out;
   for (std::size_t c = 0; c < loads.n_cuts(); ++c)
     for (std::size_t k = 0; k < ch08::component_names.size(); ++k)
-      for (std::size_t s = 0; s < loads.n_speeds(); ++s) {
+      for (std::size_t s = 0; s < loads.axes->n_speeds(); ++s) {
         if (only_speed && s != *only_speed) continue;
         const bool shear = k == 0 || k == 2;
         TransferFunction tf;
         tf.key = ResponseKey::of_load(c, static_cast<ch08::Component>(k));
         tf.response = fmt::format("loads.x={}.{}", cut_label(loads.cuts[c]), ch08::component_names[k]);
         tf.unit = shear ? "N/m" : "N m/m";
-        tf.speed_ms = loads.speeds_ms[s];
-        tf.headings_rad = loads.headings_rad;
-        tf.omegas = loads.omegas;
+        tf.speed_ms = loads.axes->speeds_ms[s];
+        tf.headings_rad = loads.axes->headings_rad;
+        tf.omegas = loads.axes->omegas;
         tf.omega_e_floor = omega_e_floor;
-        tf.amplitude.resize(loads.n_headings() * loads.n_frequencies());
-        for (std::size_t h = 0; h < loads.n_headings(); ++h)
-          for (std::size_t w = 0; w < loads.n_frequencies(); ++w)
-            tf.amplitude[h * loads.n_frequencies() + w] = std::abs(loads.at(s, h, w, c)[k]);
+        tf.amplitude.resize(loads.axes->n_headings() * loads.axes->n_frequencies());
+        for (std::size_t h = 0; h < loads.axes->n_headings(); ++h)
+          for (std::size_t w = 0; w < loads.axes->n_frequencies(); ++w)
+            tf.amplitude[h * loads.axes->n_frequencies() + w] = std::abs(loads.at(s, h, w, c)[k]);
         out.push_back(std::move(tf));
       }
   return out;
@@ -272,37 +268,37 @@ CaseGrid base_case(const CaseGrid& g, bool base) {
   CaseGrid b;
   b.speed = g.speed;
   b.heading = g.heading;
-  const std::size_t ns = g.coefficients.n_speeds(), n = g.plan.omegas.size();
-  b.coefficients = g.coefficients;
-  b.coefficients.values.assign(ns, {});
-  b.coefficients.omega_e.clear();
-  b.coefficients.entry.clear();
-  b.loads = g.loads;
-  b.loads.omegas.clear();
-  b.loads.wave_numbers.clear();
-  b.loads.omega_e.clear();
-  b.loads.force.clear();
+  const Axes& ga = *g.coefficients.axes;  // the case grid's ch.5 and ch.6 share it
+  const std::size_t ns = ga.n_speeds(), n = g.plan.omegas.size();
   std::vector<std::size_t> keep;
   for (std::size_t i = 0; i < n; ++i)
     if (g.plan.in_base[i] == base) keep.push_back(i);
-  b.coefficients.n_frequencies = keep.size();
-  b.coefficients.omega_e.assign(ns * keep.size(), 0.0);
+  Axes a;
+  a.speeds_ms = ga.speeds_ms;
+  a.froude = ga.froude;
+  a.headings_rad = ga.headings_rad;
+  for (const std::size_t i : keep) {
+    a.omegas.push_back(ga.omegas[i]);
+    a.wave_numbers.push_back(ga.wave_numbers[i]);
+  }
+  a.omega_e.assign(a.size(), 0.0);
+  b.coefficients = g.coefficients;
+  b.coefficients.values.assign(ns, {});
   b.coefficients.entry.assign(ns * keep.size(), 0);
-  b.loads.omega_e.assign(ns * keep.size(), 0.0);
+  b.loads = g.loads;
   b.loads.force.assign(ns * keep.size(), ch06::Vector6cd::Zero());
   for (std::size_t k = 0; k < keep.size(); ++k) {
-    const std::size_t i = keep[k], f = g.coefficients.flat(g.speed, 0, i), fb = b.coefficients.flat(g.speed, 0, k);
+    const std::size_t i = keep[k], f = ga.flat(g.speed, 0, i), fb = a.flat(g.speed, 0, k);
     b.plan.omegas.push_back(g.plan.omegas[i]);
     b.plan.in_base.push_back(base);
     b.plan.deck_index.push_back(g.plan.deck_index[i]);
-    b.coefficients.omega_e[fb] = g.coefficients.omega_e[f];
+    a.omega_e[fb] = ga.omega_e[f];
     b.coefficients.entry[fb] = k;
     b.coefficients.values[g.speed].push_back(g.coefficients.values[g.speed][g.coefficients.entry[f]]);
-    b.loads.omegas.push_back(g.loads.omegas[i]);
-    b.loads.wave_numbers.push_back(g.loads.wave_numbers[i]);
-    b.loads.omega_e[fb] = g.loads.omega_e[f];
     b.loads.force[fb] = g.loads.force[f];
   }
+  b.coefficients.axes = Axes::share(std::move(a));
+  b.loads.axes = b.coefficients.axes;
   return b;
 }
 
@@ -330,7 +326,7 @@ RollIterationResult iterate_irregular_roll(const RunInputs& in, std::size_t spee
   RollIterationResult out;
   out.rao = speed_slice(rao, speed);
   const int i4 = idx(Dof::roll);
-  const std::vector<double> weights = ch10::spreading_weights(rao.headings_rad, rao.headings_rad[heading],
+  const std::vector<double> weights = ch10::spreading_weights(rao.axes->headings_rad, rao.axes->headings_rad[heading],
                                                               sea.spec.spreading_n);
   // Per direction with weight: its base grid (solved in every iteration), the check-only points
   // (solved once at the end) and the spectral grid of its roll; m0 is integrated on the program's
@@ -350,8 +346,8 @@ RollIterationResult iterate_irregular_roll(const RunInputs& in, std::size_t spee
     Direction d{j, base_case(*grids[j], true), base_case(*grids[j], false), {}, {}, {}};
     d.tf.response = "roll";
     d.tf.unit = "rad/m";
-    d.tf.speed_ms = rao.speeds_ms[speed];
-    d.tf.headings_rad = {rao.headings_rad[j]};
+    d.tf.speed_ms = rao.axes->speeds_ms[speed];
+    d.tf.headings_rad = {rao.axes->headings_rad[j]};
     d.tf.omegas = d.base.plan.omegas;
     d.tf.amplitude.assign(d.tf.omegas.size(), 0.0);
     d.grid = for_family(*check_grids[j], d.tf);
@@ -362,15 +358,15 @@ RollIterationResult iterate_irregular_roll(const RunInputs& in, std::size_t spee
     std::vector<DirectionalResponse> dr;
     for (Direction& d : dirs) {
       d.last = case_motions(in, d.base, phi_a);
-      for (std::size_t w = 0; w < d.last.n_frequencies(); ++w) d.tf.amplitude[w] = std::abs(d.last.motion[w](i4));
+      for (std::size_t w = 0; w < d.last.axes->n_frequencies(); ++w) d.tf.amplitude[w] = std::abs(d.last.motion[w](i4));
       dr.push_back({weights[d.j], &d.tf, &d.grid, 0});
     }
     return response_statistics(dr).significant_amplitude;
   };
   IrregularRoll& rec = out.roll;
   rec.sea_state = sea_index;
-  rec.speed_ms = rao.speeds_ms[speed];
-  rec.heading_rad = rao.headings_rad[heading];
+  rec.speed_ms = rao.axes->speeds_ms[speed];
+  rec.heading_rad = rao.axes->headings_rad[heading];
   rec.start = std::max(lin.motion.viscous->roll_amplitude, phi_min);
   // g(phi) = F(phi) - phi decreases (more damping, less roll): its root is bracketed by lo (g > 0)
   // and hi (g < 0); secant steps, bisection when a step leaves the bracket, a plain fixed-point step first.
@@ -408,9 +404,10 @@ RollIterationResult iterate_irregular_roll(const RunInputs& in, std::size_t spee
     const ch07::Rao x = d.extra.plan.omegas.empty() ? ch07::Rao{} : case_motions(in, d.extra, rec.roll_amplitude);
     ch07::Rao& c = out.case_rao[d.j];
     c = d.last;
-    c.omegas.clear();
-    c.wave_numbers.clear();
-    c.omega_e.clear();
+    Axes a;  // one speed, one heading (d.last's), the case grid's frequencies
+    a.speeds_ms = d.last.axes->speeds_ms;
+    a.froude = d.last.axes->froude;
+    a.headings_rad = d.last.axes->headings_rad;
     c.motion.clear();
     c.residual.clear();
     c.roll_amplitude.clear();
@@ -419,21 +416,22 @@ RollIterationResult iterate_irregular_roll(const RunInputs& in, std::size_t spee
     for (std::size_t i = 0; i < g.plan.omegas.size(); ++i) {
       const ch07::Rao& src = g.plan.in_base[i] ? d.last : x;
       const std::size_t k = g.plan.in_base[i] ? kb++ : kx++;
-      c.omegas.push_back(src.omegas[k]);
-      c.wave_numbers.push_back(src.wave_numbers[k]);
-      c.omega_e.push_back(src.omega_e[k]);
+      a.omegas.push_back(src.axes->omegas[k]);
+      a.wave_numbers.push_back(src.axes->wave_numbers[k]);
+      a.omega_e.push_back(src.axes->omega_e[k]);
       c.motion.push_back(src.motion[k]);
       c.residual.push_back(src.residual[k]);
       c.roll_amplitude.push_back(src.roll_amplitude[k]);
       c.roll_iterations.push_back(src.roll_iterations[k]);
       if (g.plan.deck_index[i] >= 0) {
-        const std::size_t f = out.rao.flat(0, d.j, static_cast<std::size_t>(g.plan.deck_index[i]));
+        const std::size_t f = out.rao.axes->flat(0, d.j, static_cast<std::size_t>(g.plan.deck_index[i]));
         out.rao.motion[f] = src.motion[k];
         out.rao.residual[f] = src.residual[k];
         out.rao.roll_amplitude[f] = src.roll_amplitude[k];
         out.rao.roll_iterations[f] = 0;
       }
     }
+    c.axes = Axes::share(std::move(a));
   }
   return out;
 }
@@ -447,17 +445,15 @@ RunPlan plan_run(const RunInputs& in, const std::vector<ch10::WaveSpectrum>& sea
   plan.iterate = irregular_roll_active(in);
   if (in.loads != nullptr) plan.all_loads = load_transfer_functions(*in.loads, plan.band_limit);
   if (in.added_resistance != nullptr && !in.added_resistance->empty()) {
-    const ch09::AddedResistance* ar = in.added_resistance;
-    SEASTRIP_ASSERT(ar->n_speeds() == rao.n_speeds() && ar->n_headings() == rao.n_headings() &&
-                        ar->n_frequencies() == rao.n_frequencies(),
-                    "plan_run: added resistance and Rao on different axes");
+    SEASTRIP_ASSERT(in.added_resistance->axes == rao.axes, "plan_run: added resistance and Rao on different axes");
   }
-  const std::size_t nv = rao.n_speeds(), nh = rao.n_headings();
+  const std::size_t nv = rao.axes->n_speeds(), nh = rao.axes->n_headings();
   // Which (speed, heading) cases some sea state needs (long-crested: every main heading itself).
   plan.needed.assign(nv * nh, 0);
   for (const auto& sea : seas)
     for (std::size_t h = 0; h < nh; ++h) {
-      const std::vector<double> w = ch10::spreading_weights(rao.headings_rad, rao.headings_rad[h], sea.spec.spreading_n);
+      const std::vector<double> w = ch10::spreading_weights(rao.axes->headings_rad, rao.axes->headings_rad[h],
+                                                            sea.spec.spreading_n);
       for (std::size_t j = 0; j < nh; ++j)
         if (w[j] > 0.0)
           for (std::size_t v = 0; v < nv; ++v) plan.needed[v * nh + j] = 1;
@@ -469,8 +465,8 @@ RunPlan plan_run(const RunInputs& in, const std::vector<ch10::WaveSpectrum>& sea
 
 FrequencyPlan deck_plan(const ch07::Rao& rao) {
   FrequencyPlan p;
-  for (std::size_t w = 0; w < rao.n_frequencies(); ++w) {
-    p.omegas.push_back(rao.omegas[w]);
+  for (std::size_t w = 0; w < rao.axes->n_frequencies(); ++w) {
+    p.omegas.push_back(rao.axes->omegas[w]);
     p.in_base.push_back(true);
     p.deck_index.push_back(static_cast<long>(w));
   }
@@ -479,11 +475,11 @@ FrequencyPlan deck_plan(const ch07::Rao& rao) {
 
 void fixed_case_motions(const RunInputs& in, RunPlan& plan, std::size_t c) {
   const ch07::Rao& rao = *in.rao;
-  const std::size_t nh = rao.n_headings(), v = c / nh, j = c % nh;
+  const std::size_t nh = rao.axes->n_headings(), v = c / nh, j = c % nh;
   if (!plan.needed[c] || plan.iterate) return;
-  plan.fixed[c] = plan.solvable ? case_motions(in, plan.grids[c], fixed_roll_amplitude(in))
-                                : sub_rao(rao, rao.flat(v, j, 0), rao.n_frequencies(), {rao.speeds_ms[v]},
-                                          {rao.froude[v]}, {rao.headings_rad[j]});
+  plan.fixed[c] = plan.solvable
+                      ? case_motions(in, plan.grids[c], fixed_roll_amplitude(in))
+                      : sub_rao(rao, rao.axes->flat(v, j, 0), rao.axes->n_frequencies(), rao.axes->select(v, {j}));
 }
 
 ch07::CaseSelection SeaStateMotions::selection() const {
@@ -497,12 +493,12 @@ ch07::CaseSelection SeaStateMotions::selection() const {
 SeaStateMotions sea_state_motions(const RunInputs& in, const RunPlan& plan, const std::vector<ch10::WaveSpectrum>& seas,
                                   const Water& water, std::size_t s, std::size_t v, std::size_t h) {
   const ch07::Rao& rao = *in.rao;
-  const std::size_t nh = rao.n_headings();
+  const std::size_t nh = rao.axes->n_headings();
   SeaStateMotions m;
   m.sea_state = s;
   m.speed = v;
   m.heading = h;
-  m.weights = ch10::spreading_weights(rao.headings_rad, rao.headings_rad[h], seas[s].spec.spreading_n);
+  m.weights = ch10::spreading_weights(rao.axes->headings_rad, rao.axes->headings_rad[h], seas[s].spec.spreading_n);
   m.case_rao.resize(nh);
   // The spectral grid of every weighted direction on its check frequencies (this sea state); the
   // base grid's transfer functions use the same nodes (for_family).
@@ -513,8 +509,8 @@ SeaStateMotions sea_state_motions(const RunInputs& in, const RunPlan& plan, cons
     if (m.weights[j] <= 0.0) continue;
     g[j] = &plan.grids[v * nh + j];
     TransferFunction family;
-    family.speed_ms = rao.speeds_ms[v];
-    family.headings_rad = {rao.headings_rad[j]};
+    family.speed_ms = rao.axes->speeds_ms[v];
+    family.headings_rad = {rao.axes->headings_rad[j]};
     family.omegas = g[j]->plan.omegas;
     family.amplitude.assign(family.omegas.size(), 0.0);
     m.check_grid[j] = long_crested_grid(family, 0, seas[s], water);
@@ -541,7 +537,7 @@ Statistics sea_state_statistics(const RunInputs& in, const RunPlan& plan, const 
                                 const ch08::StructuralLoads* iterated_loads,
                                 const ch09::AddedResistance* iterated_added_resistance) {
   const ch07::Rao& rao = *in.rao;
-  const std::size_t nh = rao.n_headings(), s = motions.sea_state, v = motions.speed, h = motions.heading;
+  const std::size_t nh = rao.axes->n_headings(), s = motions.sea_state, v = motions.speed, h = motions.heading;
   const double floor = plan.band_limit;
   const std::vector<double>& weights = motions.weights;
   Statistics o;
@@ -554,7 +550,7 @@ Statistics sea_state_statistics(const RunInputs& in, const RunPlan& plan, const 
   if (iterated_loads != nullptr && !iterated_loads->empty() && !plan.all_loads.empty()) {
     iterated = load_transfer_functions(*iterated_loads, floor);
     if (seas[s].spec.spreading_n > 0)
-      for (auto& tf : iterated) tf = on_headings(tf, rao.headings_rad);
+      for (auto& tf : iterated) tf = on_headings(tf, rao.axes->headings_rad);
     loads_th = seas[s].spec.spreading_n > 0 ? h : 0;
   }
   const std::vector<TransferFunction>& loads_tfs = iterated.empty() ? plan.all_loads : iterated;
@@ -623,8 +619,8 @@ Statistics sea_state_statistics(const RunInputs& in, const RunPlan& plan, const 
     for (std::size_t r = 0; r < t0.motion.size(); ++r) {
       StatisticsEntry e;
       e.sea_state = s;
-      e.speed_ms = rao.speeds_ms[v];
-      e.heading_rad = rao.headings_rad[h];
+      e.speed_ms = rao.axes->speeds_ms[v];
+      e.heading_rad = rao.axes->headings_rad[h];
       e.speed = v;
       e.heading = h;
       e.key = t0.motion[r].key;
@@ -641,8 +637,8 @@ Statistics sea_state_statistics(const RunInputs& in, const RunPlan& plan, const 
           std::optional<ResponseStatistics> vel;
           for (std::size_t m = 0; m < t0.motion.size(); ++m)
             if (t0.motion[m].response == site.name + ".relative_velocity") vel = stats_of(false, m);
-          EventEntry ev = event_entry(stats_of(true, r), t0.relative[r], rao.headings_rad[h], site, s, in.event_options,
-                                      water.g, vel ? &*vel : nullptr);
+          EventEntry ev = event_entry(stats_of(true, r), t0.relative[r], rao.axes->headings_rad[h], site, s,
+                                      in.event_options, water.g, vel ? &*vel : nullptr);
           ev.speed = v;
           ev.heading = h;
           o.events.push_back(std::move(ev));
@@ -650,8 +646,8 @@ Statistics sea_state_statistics(const RunInputs& in, const RunPlan& plan, const 
     // The response spectra of the six motions of G, as integrated (report/plots.cpp).
     SpectrumRecord rec;
     rec.sea_state = s;
-    rec.speed_ms = rao.speeds_ms[v];
-    rec.heading_rad = rao.headings_rad[h];
+    rec.speed_ms = rao.axes->speeds_ms[v];
+    rec.heading_rad = rao.axes->headings_rad[h];
     for (const Direction& d : dirs) {
       rec.weights.push_back(d.weight);
       for (std::size_t m = 0; m < d.base.motion.size() && m < 18; m += 3) rec.motions.push_back(d.base.motion[m]);
@@ -664,7 +660,7 @@ Statistics sea_state_statistics(const RunInputs& in, const RunPlan& plan, const 
   }
   std::optional<SpectralGrid> loads_grid;
   for (const auto& tf : loads_tfs) {
-    if (tf.speed_ms != rao.speeds_ms[v]) continue;
+    if (tf.speed_ms != rao.axes->speeds_ms[v]) continue;
     if (!loads_grid) loads_grid = spectral_grid(tf, loads_th, seas[s], water);
     StatisticsEntry e = entry(tf, *loads_grid, s);
     e.speed = v;
@@ -674,20 +670,20 @@ Statistics sea_state_statistics(const RunInputs& in, const RunPlan& plan, const 
   if (ar_used == nullptr) return o;
   // R_aw mean = 2 int (R_aw/zeta_a^2) S_zeta d omega, directions summed with the spreading weights.
   TransferFunction ar_family;  // the axes of the added resistance (S_zeta and interpolation only)
-  ar_family.speed_ms = rao.speeds_ms[v];
-  ar_family.headings_rad = ar_used->headings_rad;
-  ar_family.omegas = ar_used->omegas;
-  ar_family.amplitude.assign(ar_used->n_headings() * ar_used->n_frequencies(), 0.0);
+  ar_family.speed_ms = rao.axes->speeds_ms[v];
+  ar_family.headings_rad = ar_used->axes->headings_rad;
+  ar_family.omegas = ar_used->axes->omegas;
+  ar_family.amplitude.assign(ar_used->axes->n_headings() * ar_used->axes->n_frequencies(), 0.0);
   const SpectralGrid ar_grid = spectral_grid(ar_family, h, seas[s], water);
   for (ch09::Method m : ch09::all_methods) {
     double mean = 0.0;
     for (std::size_t j = 0; j < ar_grid.weights.size(); ++j) {
       if (ar_grid.weights[j] <= 0.0) continue;
-      std::vector<double> raw(ar_used->n_frequencies());
+      std::vector<double> raw(ar_used->axes->n_frequencies());
       for (std::size_t w = 0; w < raw.size(); ++w) raw[w] = ar_used->per_za2(m, v, j, w);
       mean += ar_grid.weights[j] * mean_added_resistance(raw, ar_grid);
     }
-    o.added_resistance.push_back({s, rao.speeds_ms[v], rao.headings_rad[h], m, mean});
+    o.added_resistance.push_back({s, rao.axes->speeds_ms[v], rao.axes->headings_rad[h], m, mean});
   }
   return o;
 }
@@ -706,7 +702,7 @@ Statistics gather(const RunInputs& in, std::vector<Statistics>&& part) {
   auto rank = [&](const EventEntry& e) {
     std::size_t site = 0, speed = 0;
     while (site < in.sites.size() && in.sites[site].name != e.point) ++site;
-    while (speed < rao.n_speeds() && rao.speeds_ms[speed] != e.speed_ms) ++speed;
+    while (speed < rao.axes->n_speeds() && rao.axes->speeds_ms[speed] != e.speed_ms) ++speed;
     return std::array<std::size_t, 3>{e.sea_state, site, speed};
   };
   std::stable_sort(out.events.begin(), out.events.end(),
@@ -764,11 +760,11 @@ Statistics run_statistics(const RunInputs& in, const std::vector<ch10::WaveSpect
   RunPlan plan = plan_run(in, seas);
   for (std::size_t c = 0; c < plan.grids.size(); ++c) {
     if (!plan.needed[c]) continue;
-    const std::size_t v = c / rao.n_headings(), j = c % rao.n_headings();
+    const std::size_t v = c / rao.axes->n_headings(), j = c % rao.axes->n_headings();
     plan.grids[c] = plan.solvable ? case_grid(in, v, j, deck_plan(rao), {}) : CaseGrid{v, j, deck_plan(rao), {}, {}};
     fixed_case_motions(in, plan, c);
   }
-  const std::size_t nv = rao.n_speeds(), nh = rao.n_headings();
+  const std::size_t nv = rao.axes->n_speeds(), nh = rao.axes->n_headings();
   std::vector<Statistics> part(seas.size() * nv * nh);
   for (std::size_t item = 0; item < part.size(); ++item) {
     const std::size_t s = item / (nv * nh), v = (item / nh) % nv, h = item % nh;

@@ -68,7 +68,7 @@ std::string ch05_part(const Results& r) {
                   {"B66", "kg.m2/s", 11, 3, 'E'}});
   const CoefficientScales sc(r.ship);
   const int i2 = idx(Dof::sway), i3 = idx(Dof::heave), i4 = idx(Dof::roll), i5 = idx(Dof::pitch), i6 = idx(Dof::yaw);
-  for (std::size_t s = 0; s < co.n_speeds(); ++s) {
+  for (std::size_t s = 0; s < co.axes->n_speeds(); ++s) {
     const auto& vals = co.values[s];
     if (vals.empty()) continue;
     const auto& C = vals.front().C;
@@ -93,12 +93,12 @@ std::string coefficients_csv(const Results& r) {
   std::string out = "speed_ms,omega_e,i,j,added_mass,damping,restoring\n";
   const auto& co = r.coefficients;
   const CoefficientScales sc(r.ship);
-  for (std::size_t s = 0; s < co.n_speeds(); ++s)
+  for (std::size_t s = 0; s < co.axes->n_speeds(); ++s)
     for (const auto& e : co.values[s])
       for (int i = 0; i < 6; ++i)
         for (int j = 0; j < 6; ++j)
-          out += fmt::format("{},{},{},{},{},{},{}\n", csv_number(co.speeds_ms[s]), csv_number(e.omega_e), i + 1, j + 1,
-                             csv_number(sc.A(e, i, j)), csv_number(sc.B(e, i, j)), csv_number(sc.C(e, i, j)));
+          out += fmt::format("{},{},{},{},{},{},{}\n", csv_number(co.axes->speeds_ms[s]), csv_number(e.omega_e), i + 1,
+                             j + 1, csv_number(sc.A(e, i, j)), csv_number(sc.B(e, i, j)), csv_number(sc.C(e, i, j)));
   return out;
 }
 

@@ -54,16 +54,16 @@ std::string ch06_part(const Results& r) {
                   {"N_A", "N.m/m", 11, 3, 'E'},
                   {"EPS_N", "deg", 7, 1, 'F'}});
   const double fscale = r.ship.rho * r.ship.g * r.ship.hydrostatics.waterplane_area;
-  for (std::size_t s = 0; s < wl.n_speeds(); ++s)
-    for (std::size_t h = 0; h < wl.n_headings(); ++h) {
+  for (std::size_t s = 0; s < wl.axes->n_speeds(); ++s)
+    for (std::size_t h = 0; h < wl.axes->n_headings(); ++h) {
       out += fmt::format("\n SPEED {}   WAVE HEADING {:.1f} deg\n", speed_text(r.conditions.speeds, s),
-                         rad_to_deg(wl.headings_rad[h]));
+                         rad_to_deg(wl.axes->headings_rad[h]));
       out += tf.header();
-      for (std::size_t w = 0; w < wl.n_frequencies(); ++w) {
+      for (std::size_t w = 0; w < wl.axes->n_frequencies(); ++w) {
         const auto& F = wl.at(s, h, w);
-        const double lam = 2.0 * pi / wl.wave_numbers[w] / r.ship.lpp;
+        const double lam = 2.0 * pi / wl.axes->wave_numbers[w] / r.ship.lpp;
         const double ms = fscale * r.ship.lpp;
-        out += tf.row({wl.omegas[w], wl.omega_e[wl.flat(s, h, w)], lam, printed_amplitude(F(0), fscale),
+        out += tf.row({wl.axes->omegas[w], wl.axes->encounter_frequency(s, h, w), lam, printed_amplitude(F(0), fscale),
                        phase_deg(F(0), fscale), printed_amplitude(F(1), fscale), phase_deg(F(1), fscale),
                        printed_amplitude(F(2), fscale), phase_deg(F(2), fscale), printed_amplitude(F(3), ms),
                        phase_deg(F(3), ms), printed_amplitude(F(4), ms), phase_deg(F(4), ms),
@@ -79,17 +79,17 @@ std::string wave_loads_csv(const Results& r) {
   std::string out = "speed_ms,heading_deg,omega,omega_e,dof,amplitude,phase_deg\n";
   const auto& wl = r.wave_loads;
   const double fscale = r.ship.rho * r.ship.g * r.ship.hydrostatics.waterplane_area;
-  for (std::size_t s = 0; s < wl.n_speeds(); ++s)
-    for (std::size_t h = 0; h < wl.n_headings(); ++h)
-      for (std::size_t w = 0; w < wl.n_frequencies(); ++w) {
+  for (std::size_t s = 0; s < wl.axes->n_speeds(); ++s)
+    for (std::size_t h = 0; h < wl.axes->n_headings(); ++h)
+      for (std::size_t w = 0; w < wl.axes->n_frequencies(); ++w) {
         const auto& F = wl.at(s, h, w);
         for (Dof d : all_dofs) {
           const auto v = F(idx(d));
           const double sc = is_rotation(d) ? fscale * r.ship.lpp : fscale;
-          out += fmt::format("{},{},{},{},{},{},{}\n", csv_number(wl.speeds_ms[s]),
-                             csv_number(rad_to_deg(wl.headings_rad[h])), csv_number(wl.omegas[w]),
-                             csv_number(wl.omega_e[wl.flat(s, h, w)]), name(d), csv_number(printed_amplitude(v, sc)),
-                             csv_number(phase_deg(v, sc)));
+          out += fmt::format("{},{},{},{},{},{},{}\n", csv_number(wl.axes->speeds_ms[s]),
+                             csv_number(rad_to_deg(wl.axes->headings_rad[h])), csv_number(wl.axes->omegas[w]),
+                             csv_number(wl.axes->encounter_frequency(s, h, w)), name(d),
+                             csv_number(printed_amplitude(v, sc)), csv_number(phase_deg(v, sc)));
         }
       }
   return out;

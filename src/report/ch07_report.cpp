@@ -41,9 +41,10 @@ std::string mark_not_physical(const ch07::Rao& rao, std::size_t s, std::size_t h
 std::string band_note(const Results& r) {
   const auto& rao = r.rao;
   bool any = false;
-  for (std::size_t s = 0; s < rao.n_speeds() && !any; ++s)
-    for (std::size_t h = 0; h < rao.n_headings() && !any; ++h)
-      for (std::size_t w = 0; w < rao.n_frequencies() && !any; ++w) any = !not_physical_modes(rao, s, h, w).empty();
+  for (std::size_t s = 0; s < rao.axes->n_speeds() && !any; ++s)
+    for (std::size_t h = 0; h < rao.axes->n_headings() && !any; ++h)
+      for (std::size_t w = 0; w < rao.axes->n_frequencies() && !any; ++w)
+        any = !not_physical_modes(rao, s, h, w).empty();
   if (!any) return {};
   return fmt::format(
       " NOT PHYSICAL: |omega_e| < {:.4f} rad/s (encounter period > {:.0f} s). {} have no restoring and\n"
@@ -97,21 +98,21 @@ std::string ch07_part(const Results& r) {
                  {"EPS", "deg", 7, 1, 'F'},
                  {"YAW", "rad/rad", 10, 4, 'F'},
                  {"EPS", "deg", 7, 1, 'F'}});
-  for (std::size_t s = 0; s < rao.n_speeds(); ++s)
-    for (std::size_t h = 0; h < rao.n_headings(); ++h) {
+  for (std::size_t s = 0; s < rao.axes->n_speeds(); ++s)
+    for (std::size_t h = 0; h < rao.axes->n_headings(); ++h) {
       out += fmt::format(
           "\n SPEED {}   WAVE HEADING {:.1f} deg   (ROLL, PITCH, YAW: "
           "amplitude / (k zeta_a))\n",
-          speed_text(r.conditions.speeds, s), rad_to_deg(rao.headings_rad[h]));
+          speed_text(r.conditions.speeds, s), rad_to_deg(rao.axes->headings_rad[h]));
       out += t.header();
-      for (std::size_t w = 0; w < rao.n_frequencies(); ++w) {
+      for (std::size_t w = 0; w < rao.axes->n_frequencies(); ++w) {
         const auto& m = rao.at(s, h, w);
-        const double k = rao.wave_numbers[w];
+        const double k = rao.axes->wave_numbers[w];
         const double lam = 2.0 * pi / k / r.ship.lpp;
         auto a = [&](int j) { return std::abs(m(j)) / (j >= 3 ? k : 1.0); };
         auto p = [&](int j) { return phase_deg(m(j), j >= 3 ? k : 1.0); };
-        std::string row = t.row({rao.omegas[w], rao.omega_e[rao.flat(s, h, w)], lam, a(0), p(0), a(1), p(1), a(2), p(2),
-                                 a(3), p(3), a(4), p(4), a(5), p(5)});
+        std::string row = t.row({rao.axes->omegas[w], rao.axes->encounter_frequency(s, h, w), lam, a(0), p(0), a(1),
+                                 p(1), a(2), p(2), a(3), p(3), a(4), p(4), a(5), p(5)});
         out += mark_not_physical(rao, s, h, w, std::move(row));
       }
     }
@@ -133,15 +134,15 @@ std::string ch07_part(const Results& r) {
                     {"S_REL", "m/m", 9, 4, 'F'},
                     {"EPS", "deg", 7, 1, 'F'}});
     for (std::size_t i = 0; i < r.point_motions.points.size(); ++i)
-      for (std::size_t s = 0; s < rao.n_speeds(); ++s)
-        for (std::size_t h = 0; h < rao.n_headings(); ++h) {
+      for (std::size_t s = 0; s < rao.axes->n_speeds(); ++s)
+        for (std::size_t h = 0; h < rao.axes->n_headings(); ++h) {
           out += fmt::format("\n POINT {}   SPEED {}   WAVE HEADING {:.1f} deg (per unit wave amplitude)\n",
                              r.point_motions.points[i].name, speed_text(r.conditions.speeds, s),
-                             rad_to_deg(rao.headings_rad[h]));
+                             rad_to_deg(rao.axes->headings_rad[h]));
           out += tr.header();
-          for (std::size_t w = 0; w < rao.n_frequencies(); ++w) {
-            const auto& q = r.point_motions.response[i][rao.flat(s, h, w)];
-            out += tr.row({rao.omegas[w], rao.omega_e[rao.flat(s, h, w)], std::abs(q.displacement(2)),
+          for (std::size_t w = 0; w < rao.axes->n_frequencies(); ++w) {
+            const auto& q = r.point_motions.response[i][rao.axes->flat(s, h, w)];
+            out += tr.row({rao.axes->omegas[w], rao.axes->encounter_frequency(s, h, w), std::abs(q.displacement(2)),
                            phase_deg(q.displacement(2), 1.0), std::abs(q.acceleration(2)),
                            std::abs(q.felt_acceleration(1)), phase_deg(q.felt_acceleration(1), 1.0),
                            std::abs(q.relative_motion), phase_deg(q.relative_motion, 1.0)});
@@ -161,17 +162,17 @@ std::string rao_csv(const Results& r) {
       "speed_ms,froude,heading_deg,omega,omega_e,wave_length,dof,amplitude,amplitude_unit,phase_deg,"
       "amplitude_deg,physical\n";
   const auto& rao = r.rao;
-  for (std::size_t s = 0; s < rao.n_speeds(); ++s)
-    for (std::size_t h = 0; h < rao.n_headings(); ++h)
-      for (std::size_t w = 0; w < rao.n_frequencies(); ++w) {
+  for (std::size_t s = 0; s < rao.axes->n_speeds(); ++s)
+    for (std::size_t h = 0; h < rao.axes->n_headings(); ++h)
+      for (std::size_t w = 0; w < rao.axes->n_frequencies(); ++w) {
         const auto& m = rao.at(s, h, w);
-        const double k = rao.wave_numbers[w];
+        const double k = rao.axes->wave_numbers[w];
         for (Dof d : all_dofs) {
           const auto v = m(idx(d));
           const double amp = printed_amplitude(v, is_rotation(d) ? k : 1.0);
-          out += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{}\n", csv_number(rao.speeds_ms[s]),
-                             csv_number(rao.froude[s]), csv_number(rad_to_deg(rao.headings_rad[h])),
-                             csv_number(rao.omegas[w]), csv_number(rao.omega_e[rao.flat(s, h, w)]),
+          out += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{}\n", csv_number(rao.axes->speeds_ms[s]),
+                             csv_number(rao.axes->froude[s]), csv_number(rad_to_deg(rao.axes->headings_rad[h])),
+                             csv_number(rao.axes->omegas[w]), csv_number(rao.axes->encounter_frequency(s, h, w)),
                              csv_number(2.0 * pi / k), name(d), csv_number(amp), is_rotation(d) ? "rad/m" : "m/m",
                              csv_number(phase_deg(v, is_rotation(d) ? k : 1.0)),
                              csv_number(is_rotation(d) ? rad_to_deg(amp) : amp), rao.physical(idx(d), s, h, w) ? 1 : 0);
@@ -190,16 +191,17 @@ std::string points_csv(const Results& r) {
   const auto& rao = r.rao;
   const char* comp[3] = {"x", "y", "z"};
   for (std::size_t i = 0; i < r.point_motions.points.size(); ++i)
-    for (std::size_t s = 0; s < rao.n_speeds(); ++s)
-      for (std::size_t h = 0; h < rao.n_headings(); ++h)
-        for (std::size_t w = 0; w < rao.n_frequencies(); ++w) {
-          const auto& q = r.point_motions.response[i][rao.flat(s, h, w)];
+    for (std::size_t s = 0; s < rao.axes->n_speeds(); ++s)
+      for (std::size_t h = 0; h < rao.axes->n_headings(); ++h)
+        for (std::size_t w = 0; w < rao.axes->n_frequencies(); ++w) {
+          const auto& q = r.point_motions.response[i][rao.axes->flat(s, h, w)];
           for (int c = 0; c < 3; ++c)
             out += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{}\n", r.point_motions.points[i].name,
-                               csv_number(rao.speeds_ms[s]), csv_number(rad_to_deg(rao.headings_rad[h])),
-                               csv_number(rao.omegas[w]), csv_number(rao.omega_e[rao.flat(s, h, w)]), comp[c],
-                               csv_number(std::abs(q.displacement(c))), csv_number(phase_deg(q.displacement(c), 1.0)),
-                               csv_number(std::abs(q.acceleration(c))), csv_number(phase_deg(q.acceleration(c), 1.0)),
+                               csv_number(rao.axes->speeds_ms[s]), csv_number(rad_to_deg(rao.axes->headings_rad[h])),
+                               csv_number(rao.axes->omegas[w]), csv_number(rao.axes->encounter_frequency(s, h, w)),
+                               comp[c], csv_number(std::abs(q.displacement(c))),
+                               csv_number(phase_deg(q.displacement(c), 1.0)), csv_number(std::abs(q.acceleration(c))),
+                               csv_number(phase_deg(q.acceleration(c), 1.0)),
                                csv_number(std::abs(q.felt_acceleration(c))),
                                csv_number(phase_deg(q.felt_acceleration(c), 1.0)));
         }
@@ -219,18 +221,18 @@ std::string relative_motions_csv(const Results& r) {
   const auto& rao = r.rao;
   const ch11::PointSwellUp& sw = r.swell_up;
   for (std::size_t i = 0; i < r.point_motions.points.size(); ++i) {
-    for (std::size_t s = 0; s < rao.n_speeds(); ++s) {
+    for (std::size_t s = 0; s < rao.axes->n_speeds(); ++s) {
       const double stat = sw.static_rise.at(i).at(s);
       const double dyn = sw.dynamic_factor.at(i);
-      for (std::size_t h = 0; h < rao.n_headings(); ++h)
-        for (std::size_t w = 0; w < rao.n_frequencies(); ++w) {
-          const std::size_t f = rao.flat(s, h, w);
+      for (std::size_t h = 0; h < rao.axes->n_headings(); ++h)
+        for (std::size_t w = 0; w < rao.axes->n_frequencies(); ++w) {
+          const std::size_t f = rao.axes->flat(s, h, w);
           const auto& q = r.point_motions.response[i][f];
           out += fmt::format("{},{},{},{},{},{},{},{},{},{}\n", r.point_motions.points[i].name,
-                             csv_number(rao.speeds_ms[s]), csv_number(rad_to_deg(rao.headings_rad[h])),
-                             csv_number(rao.omegas[w]), csv_number(rao.omega_e[f]),
+                             csv_number(rao.axes->speeds_ms[s]), csv_number(rad_to_deg(rao.axes->headings_rad[h])),
+                             csv_number(rao.axes->omegas[w]), csv_number(rao.axes->omega_e[f]),
                              csv_number(std::abs(q.relative_motion)), csv_number(phase_deg(q.relative_motion, 1.0)),
-                             csv_number(std::abs(rao.omega_e[f]) * std::abs(q.relative_motion)),
+                             csv_number(std::abs(rao.axes->omega_e[f]) * std::abs(q.relative_motion)),
                              csv_number(dyn * std::abs(q.relative_motion)), csv_number(stat));
         }
     }

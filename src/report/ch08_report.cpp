@@ -90,16 +90,16 @@ std::string ch08_part(const Results& r) {
                  {"EPS", "deg", 7, 1, 'F'},
                  {"TORSION", "Nm/m", 11, 4, 'E'},
                  {"EPS", "deg", 7, 1, 'F'}});
-  for (std::size_t s = 0; s < L.n_speeds(); ++s)
-    for (std::size_t h = 0; h < L.n_headings(); ++h) {
+  for (std::size_t s = 0; s < L.axes->n_speeds(); ++s)
+    for (std::size_t h = 0; h < L.axes->n_headings(); ++h) {
       out += fmt::format("\n SPEED {}   WAVE HEADING {:.1f} deg\n", speed_text(r.conditions.speeds, s),
-                         rad_to_deg(L.headings_rad[h]));
+                         rad_to_deg(L.axes->headings_rad[h]));
       out += t.header();
-      for (std::size_t w = 0; w < L.n_frequencies(); ++w) {
+      for (std::size_t w = 0; w < L.axes->n_frequencies(); ++w) {
         const auto& v = L.at(s, h, w, cm);
         auto a = [&](std::size_t j) { return amplitude(v[j], scale_of(L, j)); };
         auto p = [&](std::size_t j) { return phase_deg(v[j], scale_of(L, j)); };
-        out += t.row({L.omegas[w], a(0), p(0), a(1), p(1), a(2), p(2), a(3), p(3), a(4), p(4)});
+        out += t.row({L.axes->omegas[w], a(0), p(0), a(1), p(1), a(2), p(2), a(3), p(3), a(4), p(4)});
       }
     }
   return out;
@@ -110,14 +110,14 @@ std::string loads_csv(const Results& r) {
   // relative to the wave elevation at G; x_cut forward of the AP [m].
   const auto& L = r.structural_loads;
   std::string out = "speed_ms,heading_deg,omega,x_cut,component,amplitude,phase_deg\n";
-  for (std::size_t s = 0; s < L.n_speeds(); ++s)
-    for (std::size_t h = 0; h < L.n_headings(); ++h)
-      for (std::size_t w = 0; w < L.n_frequencies(); ++w)
+  for (std::size_t s = 0; s < L.axes->n_speeds(); ++s)
+    for (std::size_t h = 0; h < L.axes->n_headings(); ++h)
+      for (std::size_t w = 0; w < L.axes->n_frequencies(); ++w)
         for (std::size_t c = 0; c < L.n_cuts(); ++c) {
           const auto& v = L.at(s, h, w, c);
           for (std::size_t j = 0; j < 5; ++j)
-            out += fmt::format("{},{},{},{},{},{},{}\n", csv_number(L.speeds_ms[s]),
-                               csv_number(rad_to_deg(L.headings_rad[h])), csv_number(L.omegas[w]),
+            out += fmt::format("{},{},{},{},{},{},{}\n", csv_number(L.axes->speeds_ms[s]),
+                               csv_number(rad_to_deg(L.axes->headings_rad[h])), csv_number(L.axes->omegas[w]),
                                csv_number(L.cuts[c]), ch08::component_names[j],
                                csv_number(amplitude(v[j], scale_of(L, j))), csv_number(phase_deg(v[j], scale_of(L, j))));
         }

@@ -42,19 +42,19 @@ std::string ch09_part(const Results& r) {
                  {"IP_WL", "-", 9, 4, 'F'},
                  {"IP_TH", "-", 9, 4, 'F'},
                  {"FLAGS", "", 10, 0, 'S'}});
-  for (std::size_t s = 0; s < ar.n_speeds(); ++s)
-    for (std::size_t h = 0; h < ar.n_headings(); ++h) {
+  for (std::size_t s = 0; s < ar.axes->n_speeds(); ++s)
+    for (std::size_t h = 0; h < ar.axes->n_headings(); ++h) {
       out += fmt::format(
           "\n SPEED {}   WAVE HEADING {:.1f} deg   (SIGMA parts: RE_V, RE_LAT, "
           "IP_WL, IP_TH)\n",
-          speed_text(r.conditions.speeds, s), rad_to_deg(ar.headings_rad[h]));
+          speed_text(r.conditions.speeds, s), rad_to_deg(ar.axes->headings_rad[h]));
       out += t.header();
-      for (std::size_t w = 0; w < ar.n_frequencies(); ++w) {
+      for (std::size_t w = 0; w < ar.axes->n_frequencies(); ++w) {
         const auto& e = ar.at(s, h, w);
-        const double lam = 2.0 * pi / ar.wave_numbers[w] / ar.lpp;
+        const double lam = 2.0 * pi / ar.axes->wave_numbers[w] / ar.lpp;
         // round-off (<= 1e-12 rho g B^2/L, e.g. a symmetric hull in beam seas) is printed as 0
         auto v = [&](double raw) { return printed_value(raw, ar.scale); };
-        out += t.row({ar.omegas[w], ar.omega_e[ar.flat(s, h, w)], lam, v(e.radiated_energy()),
+        out += t.row({ar.axes->omegas[w], ar.axes->encounter_frequency(s, h, w), lam, v(e.radiated_energy()),
                       v(e.radiated_energy()) / ar.scale, v(e.radiated_vertical) / ar.scale,
                       v(e.radiated_lateral) / ar.scale, v(e.integrated_pressure()),
                       v(e.integrated_pressure()) / ar.scale, v(e.pressure_waterline) / ar.scale,
@@ -70,14 +70,15 @@ std::string added_resistance_csv(const Results& r) {
   // Round-off (<= 1e-12 of rho g B^2/L in R_aw/zeta_a^2, 1e-12 in sigma_aw) is printed as 0.
   std::string out = "speed_ms,heading_deg,omega,omega_e,wave_length,method,raw_per_za2,sigma_aw\n";
   const auto& ar = r.added_resistance;
-  for (std::size_t s = 0; s < ar.n_speeds(); ++s)
-    for (std::size_t h = 0; h < ar.n_headings(); ++h)
-      for (std::size_t w = 0; w < ar.n_frequencies(); ++w)
+  for (std::size_t s = 0; s < ar.axes->n_speeds(); ++s)
+    for (std::size_t h = 0; h < ar.axes->n_headings(); ++h)
+      for (std::size_t w = 0; w < ar.axes->n_frequencies(); ++w)
         for (ch09::Method m : ch09::all_methods)
-          out += fmt::format("{},{},{},{},{},{},{},{}\n", csv_number(ar.speeds_ms[s]),
-                             csv_number(rad_to_deg(ar.headings_rad[h])), csv_number(ar.omegas[w]),
-                             csv_number(ar.omega_e[ar.flat(s, h, w)]), csv_number(2.0 * pi / ar.wave_numbers[w]),
-                             ch09::name(m), csv_number(printed_value(ar.per_za2(m, s, h, w), ar.scale)),
+          out += fmt::format("{},{},{},{},{},{},{},{}\n", csv_number(ar.axes->speeds_ms[s]),
+                             csv_number(rad_to_deg(ar.axes->headings_rad[h])), csv_number(ar.axes->omegas[w]),
+                             csv_number(ar.axes->encounter_frequency(s, h, w)),
+                             csv_number(2.0 * pi / ar.axes->wave_numbers[w]), ch09::name(m),
+                             csv_number(printed_value(ar.per_za2(m, s, h, w), ar.scale)),
                              csv_number(printed_value(ar.sigma(m, s, h, w), 1.0)));
   return out;
 }

@@ -20,8 +20,8 @@ namespace {
 constexpr std::size_t none = std::numeric_limits<std::size_t>::max();
 
 std::size_t zero_speed(const Results& r) {
-  for (std::size_t s = 0; s < r.rao.n_speeds(); ++s)
-    if (r.rao.speeds_ms[s] == 0.0) return s;
+  for (std::size_t s = 0; s < r.rao.axes->n_speeds(); ++s)
+    if (r.rao.axes->speeds_ms[s] == 0.0) return s;
   return none;
 }
 
@@ -113,8 +113,8 @@ std::vector<OutputFile> render_wamit(const Results& r, const std::string& deck_n
         if (cf.added_mass_infinite_known(i, j))
           f1 += e(0.0) + fmt::format(" {:5d} {:5d}", i + 1, j + 1) + e(a(i, j)) + "\n";
   }
-  for (std::size_t w = 0; w < rao.n_frequencies(); ++w) {
-    const double om = rao.omegas[w];
+  for (std::size_t w = 0; w < rao.axes->n_frequencies(); ++w) {
+    const double om = rao.axes->omegas[w];
     const double per = 2.0 * pi / om;
     const auto& c = cf.at(s0, 0, w);
     const M6 a = denoised(scaled(c.A, 3, rho)), b = denoised(scaled(c.B, 3, rho * om));
@@ -129,10 +129,10 @@ std::vector<OutputFile> render_wamit(const Results& r, const std::string& deck_n
     force_scale[i] = rho * g * 1.0 * std::pow(L, 2 + rot(i));  // A = 1 m
     motion_scale[i] = 1.0 / std::pow(L, rot(i));               // A / ULEN^n
   }
-  for (std::size_t w = 0; w < rao.n_frequencies(); ++w) {
-    const double per = 2.0 * pi / rao.omegas[w];
-    for (std::size_t h = 0; h < rao.n_headings(); ++h) {
-      const double beta = rad_to_deg(rao.headings_rad[h]);
+  for (std::size_t w = 0; w < rao.axes->n_frequencies(); ++w) {
+    const double per = 2.0 * pi / rao.axes->omegas[w];
+    for (std::size_t h = 0; h < rao.axes->n_headings(); ++h) {
+      const double beta = rad_to_deg(rao.axes->headings_rad[h]);
       complex_rows(f3, per, beta, wl.at(s0, h, w).data(), force_scale);
       complex_rows(f4, per, beta, rao.at(s0, h, w).data(), motion_scale);
     }
@@ -174,10 +174,10 @@ std::vector<OutputFile> render_wamit(const Results& r, const std::string& deck_n
   pot += fmt::format("{}      HBOT [m] (-1: infinite depth)\n",
                      e(std::isfinite(r.conditions.water_depth) ? r.conditions.water_depth : -1.0));
   pot += " 1 1      IRAD IDIFF\n";
-  pot += fmt::format(" {}      NPER\n", rao.n_frequencies());
-  for (std::size_t w = 0; w < rao.n_frequencies(); ++w) pot += e(2.0 * pi / rao.omegas[w]);
-  pot += fmt::format("\n {}      NBETA\n", rao.n_headings());
-  for (std::size_t h = 0; h < rao.n_headings(); ++h) pot += e(rad_to_deg(rao.headings_rad[h]));
+  pot += fmt::format(" {}      NPER\n", rao.axes->n_frequencies());
+  for (std::size_t w = 0; w < rao.axes->n_frequencies(); ++w) pot += e(2.0 * pi / rao.axes->omegas[w]);
+  pot += fmt::format("\n {}      NBETA\n", rao.axes->n_headings());
+  for (std::size_t h = 0; h < rao.axes->n_headings(); ++h) pot += e(rad_to_deg(rao.axes->headings_rad[h]));
   pot += fmt::format(
       "\n 1      NBODY\n {}.gdf\n{}{}{}{}      XBODY (body origin G in the global system)\n"
       " 1 1 1 1 1 1      IMODE\n",
@@ -224,21 +224,22 @@ std::string rao_export_csv(const Results& r) {
       SEASTRIP_VERSION, csv_number(ship.lpp), csv_number(ship.breadth), csv_number(ship.draught), csv_number(ship.rho),
       csv_number(ship.g), csv_number(ship.loading.xg), csv_number(ship.loading.kg),
       csv_number(ship.loading.kg - ship.draught));
-  for (std::size_t s = 0; s < rao.n_speeds(); ++s)
-    for (std::size_t h = 0; h < rao.n_headings(); ++h)
-      for (std::size_t w = 0; w < rao.n_frequencies(); ++w) {
+  for (std::size_t s = 0; s < rao.axes->n_speeds(); ++s)
+    for (std::size_t h = 0; h < rao.axes->n_headings(); ++h)
+      for (std::size_t w = 0; w < rao.axes->n_frequencies(); ++w) {
         const auto& m = rao.at(s, h, w);
-        const double k = rao.wave_numbers[w];
+        const double k = rao.axes->wave_numbers[w];
         for (Dof d : all_dofs) {
           const bool r_ = is_rotation(d);
           const double scale = r_ ? k : 1.0;
           const double amp = printed_amplitude(m(idx(d)), scale);
           const std::complex<double> v = amp > 0.0 ? m(idx(d)) : std::complex<double>{};
-          out += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{}\n", csv_number(rao.speeds_ms[s]),
-                             csv_number(rad_to_deg(rao.headings_rad[h])), csv_number(rao.omegas[w]),
-                             csv_number(rao.omega_e[rao.flat(s, h, w)]), csv_number(2.0 * pi / rao.omegas[w]), name(d),
-                             csv_number(amp), r_ ? "rad/m" : "m/m", csv_number(phase_deg(v, scale)),
-                             csv_number(v.real()), csv_number(v.imag()), csv_number(r_ ? rad_to_deg(amp) : amp));
+          out += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{}\n", csv_number(rao.axes->speeds_ms[s]),
+                             csv_number(rad_to_deg(rao.axes->headings_rad[h])), csv_number(rao.axes->omegas[w]),
+                             csv_number(rao.axes->encounter_frequency(s, h, w)),
+                             csv_number(2.0 * pi / rao.axes->omegas[w]), name(d), csv_number(amp), r_ ? "rad/m" : "m/m",
+                             csv_number(phase_deg(v, scale)), csv_number(v.real()), csv_number(v.imag()),
+                             csv_number(r_ ? rad_to_deg(amp) : amp));
         }
       }
   return out;

@@ -153,32 +153,32 @@ std::string heading_tag(double mu_rad) { return fmt::format("mu{:g}", std::round
 void rao_figures(const Results& r, std::vector<Figure>& out) {
   const auto& rao = r.rao;
   const double L = r.ship.lpp;
-  for (std::size_t s = 0; s < rao.n_speeds(); ++s)
+  for (std::size_t s = 0; s < rao.axes->n_speeds(); ++s)
     for (Dof d : all_dofs) {
       const bool rot = is_rotation(d);
       bool any = false;
-      std::vector<bool> nonzero(rao.n_headings(), false);  // headings where this response is not zero
+      std::vector<bool> nonzero(rao.axes->n_headings(), false);  // headings where this response is not zero
       std::string data = fmt::format(
           "# {} transfer function per unit wave amplitude, {}\n# amplitude [{}], phase [deg] lead relative to "
           "the wave elevation at G\n# omega[rad/s] lambda/L[-]",
           name(d), speed_label(r.conditions.speeds, s), rot ? "deg/m" : "m/m");
-      for (std::size_t h = 0; h < rao.n_headings(); ++h)
-        data += fmt::format(" amp({0}) phase({0})", num(rad_to_deg(rao.headings_rad[h])));
+      for (std::size_t h = 0; h < rao.axes->n_headings(); ++h)
+        data += fmt::format(" amp({0}) phase({0})", num(rad_to_deg(rao.axes->headings_rad[h])));
       // physical(mu): 0 in the low-encounter band of a mode without restoring (ch07::Rao::physical)
       bool any_band = false;
-      for (std::size_t h = 0; h < rao.n_headings(); ++h)
-        data += fmt::format(" physical({})", num(rad_to_deg(rao.headings_rad[h])));
+      for (std::size_t h = 0; h < rao.axes->n_headings(); ++h)
+        data += fmt::format(" physical({})", num(rad_to_deg(rao.axes->headings_rad[h])));
       // the encounter frequency omega_e = omega - k V cos(mu) (R815 ch.2.2), the frequency the ship
       // responds at: a third x axis (issue 18 item 12)
-      const double speed = rao.speeds_ms[s];
-      for (std::size_t h = 0; h < rao.n_headings(); ++h)
-        data += fmt::format(" omega_e({})[rad/s]", num(rad_to_deg(rao.headings_rad[h])));
+      const double speed = rao.axes->speeds_ms[s];
+      for (std::size_t h = 0; h < rao.axes->n_headings(); ++h)
+        data += fmt::format(" omega_e({})[rad/s]", num(rad_to_deg(rao.axes->headings_rad[h])));
       data += "\n";
-      for (std::size_t w = 0; w < rao.n_frequencies(); ++w) {
-        const double k = rao.wave_numbers[w];
-        data += num(rao.omegas[w]);
+      for (std::size_t w = 0; w < rao.axes->n_frequencies(); ++w) {
+        const double k = rao.axes->wave_numbers[w];
+        data += num(rao.axes->omegas[w]);
         col(data, 2.0 * pi / (k * L));
-        for (std::size_t h = 0; h < rao.n_headings(); ++h) {
+        for (std::size_t h = 0; h < rao.axes->n_headings(); ++h) {
           const auto v = rao.at(s, h, w)(idx(d));
           const double scale = rot ? k : 1.0;
           const double a = printed_amplitude(v, scale);
@@ -187,13 +187,13 @@ void rao_figures(const Results& r, std::vector<Figure>& out) {
           col(data, rot ? rad_to_deg(a) : a);
           col(data, phase_deg(v, scale));
         }
-        for (std::size_t h = 0; h < rao.n_headings(); ++h) {
+        for (std::size_t h = 0; h < rao.axes->n_headings(); ++h) {
           const bool phys = rao.physical(idx(d), s, h, w);
           any_band = any_band || !phys;
           col(data, phys ? 1.0 : 0.0);
         }
-        for (std::size_t h = 0; h < rao.n_headings(); ++h)
-          col(data, ch02::encounter_frequency(rao.omegas[w], k, speed, rao.headings_rad[h]));
+        for (std::size_t h = 0; h < rao.axes->n_headings(); ++h)
+          col(data, ch02::encounter_frequency(rao.axes->omegas[w], k, speed, rao.axes->headings_rad[h]));
         data += "\n";
       }
       if (!any) continue;  // restrained, or zero by symmetry at every heading
@@ -207,20 +207,21 @@ void rao_figures(const Results& r, std::vector<Figure>& out) {
                 {},
                 false};
       Panel pha{"omega [rad/s]", "phase lead [deg]", 1, {}, false};
-      for (std::size_t h = 0; h < rao.n_headings(); ++h) {
+      for (std::size_t h = 0; h < rao.axes->n_headings(); ++h) {
         // a response that is zero at every frequency (roll in head seas) is not drawn, nor its phase
         if (!nonzero[h]) continue;
-        amp.curves.push_back({static_cast<int>(3 + 2 * h), heading_label(rao.headings_rad[h]), "linespoints", 1});
-        pha.curves.push_back({static_cast<int>(4 + 2 * h), heading_label(rao.headings_rad[h]), "points", 1});
+        amp.curves.push_back({static_cast<int>(3 + 2 * h), heading_label(rao.axes->headings_rad[h]), "linespoints", 1});
+        pha.curves.push_back({static_cast<int>(4 + 2 * h), heading_label(rao.axes->headings_rad[h]), "points", 1});
       }
       // Overlay: the values in the low-encounter band, not physical (big open circles).
-      const std::size_t nh = rao.n_headings();
+      const std::size_t nh = rao.axes->n_headings();
       for (std::size_t h = 0; h < nh && any_band; ++h)
-        amp.curves.push_back({0,
-                              fmt::format("{}: NOT PHYSICAL, |omega_e| < {} rad/s", heading_label(rao.headings_rad[h]),
-                                          fmt::format("{:.3f}", rao.band_limit)),
-                              "points pointtype 6 pointsize 2", 1,
-                              fmt::format("column({}) == 0 ? column({}) : 1/0", 3 + 2 * nh + h, 3 + 2 * h)});
+        amp.curves.push_back(
+            {0,
+             fmt::format("{}: NOT PHYSICAL, |omega_e| < {} rad/s", heading_label(rao.axes->headings_rad[h]),
+                         fmt::format("{:.3f}", rao.band_limit)),
+             "points pointtype 6 pointsize 2", 1,
+             fmt::format("column({}) == 0 ? column({}) : 1/0", 3 + 2 * nh + h, 3 + 2 * h)});
       // the same amplitudes against lambda/L (column 2, logarithmic), the axis naval architects read
       // ship responses on (issue 18 item 12)
       Panel lam = amp;
@@ -301,7 +302,7 @@ void spectrum_figures(const Results& r, std::vector<Figure>& out) {
   if (r.spectra.empty()) return;
   const auto& rao = r.rao;
   {
-    double om_hi = rao.omegas.empty() ? 2.0 : rao.omegas.back();
+    double om_hi = rao.axes->omegas.empty() ? 2.0 : rao.axes->omegas.back();
     for (const auto& sp : r.spectra) om_hi = std::max(om_hi, 2.5 * sp.omega_peak);
     std::string data = "# wave spectra S_zeta(omega) [m^2 s/rad]\n# omega[rad/s]";
     for (const auto& sp : r.spectra) {
@@ -329,7 +330,7 @@ void spectrum_figures(const Results& r, std::vector<Figure>& out) {
     f.panels = {p};
     out.push_back(std::move(f));
   }
-  if (rao.omegas.size() < 2) return;
+  if (rao.axes->omegas.size() < 2) return;
   // The spectra whose moments ch.11 prints (issue 17), as ch.11 returns them (SpectrumRecord::density:
   // its own frequency grid, the motions of the roll linearised per sea state).
   for (const ch11::SpectrumRecord& rec : r.statistics.spectra) {
@@ -341,7 +342,8 @@ void spectrum_figures(const Results& r, std::vector<Figure>& out) {
         "# translations [m^2 s/rad], rotations [deg^2 s/rad]; 0 where |omega_e| < {:.4f} rad/s for surge,\n"
         "# sway (and yaw without course keeping): left out as in ch.11\n"
         "# omega[rad/s] S_zeta surge sway heave roll pitch yaw\n",
-        sp.spec.name, speed_label(rao.speeds_ms[s], rao.froude[s]), heading_label(rao.headings_rad[h]), rao.band_limit);
+        sp.spec.name, speed_label(rao.axes->speeds_ms[s], rao.axes->froude[s]),
+        heading_label(rao.axes->headings_rad[h]), rao.band_limit);
     const auto& dens = rec.density;
     const std::size_t n = dens.front().omegas.size();
     for (std::size_t k = 0; k < n; ++k) {  // every node of the grid
@@ -356,9 +358,10 @@ void spectrum_figures(const Results& r, std::vector<Figure>& out) {
     }
     Figure f;
     f.name = fmt::format("response_spectra_{}_{}_{}", file_safe(sp.spec.name), speed_tag(r.conditions.speeds, s),
-                         heading_tag(rao.headings_rad[h]));
+                         heading_tag(rao.axes->headings_rad[h]));
     f.title = fmt::format("response spectra, sea state {}, {}, {}", sp.spec.name,
-                          speed_label(rao.speeds_ms[s], rao.froude[s]), heading_label(rao.headings_rad[h]));
+                          speed_label(rao.axes->speeds_ms[s], rao.axes->froude[s]),
+                          heading_label(rao.axes->headings_rad[h]));
     f.data = std::move(data);
     Panel t{"omega [rad/s]", "S [m^2 s/rad]", 1, {}, false};
     t.curves = {{3, "surge", "lines", 1}, {4, "sway", "lines", 1}, {5, "heave", "lines", 1}};
@@ -376,11 +379,11 @@ void load_figures(const Results& r, std::vector<Figure>& out) {
   if (L.empty() || L.n_cuts() == 0) return;
   const auto vb = static_cast<std::size_t>(ch08::Component::vertical_bending);
   const auto vs = static_cast<std::size_t>(ch08::Component::vertical_shear);
-  for (std::size_t s = 0; s < L.n_speeds(); ++s) {
-    std::vector<std::size_t> peak(L.n_headings(), 0);
-    for (std::size_t h = 0; h < L.n_headings(); ++h) {
+  for (std::size_t s = 0; s < L.axes->n_speeds(); ++s) {
+    std::vector<std::size_t> peak(L.axes->n_headings(), 0);
+    for (std::size_t h = 0; h < L.axes->n_headings(); ++h) {
       double best = -1.0;
-      for (std::size_t w = 0; w < L.n_frequencies(); ++w)
+      for (std::size_t w = 0; w < L.axes->n_frequencies(); ++w)
         for (std::size_t c = 0; c < L.n_cuts(); ++c) {
           const double m = std::abs(L.at(s, h, w, c)[vb]);
           if (m > best) {
@@ -392,13 +395,14 @@ void load_figures(const Results& r, std::vector<Figure>& out) {
     std::string data = fmt::format(
         "# vertical bending moment [MN m/m] and vertical shear force [MN/m] amplitude per unit wave amplitude\n"
         "# at the frequency of the largest bending moment of each heading, {}\n# x[m from AP]",
-        speed_label(L.speeds_ms[s], r.rao.froude.size() > s ? r.rao.froude[s] : 0.0));
-    for (std::size_t h = 0; h < L.n_headings(); ++h)
-      data += fmt::format(" M({0},w={1}) D({0},w={1})", num(rad_to_deg(L.headings_rad[h])), num(L.omegas[peak[h]]));
+        speed_label(L.axes->speeds_ms[s], r.rao.axes->froude.size() > s ? r.rao.axes->froude[s] : 0.0));
+    for (std::size_t h = 0; h < L.axes->n_headings(); ++h)
+      data += fmt::format(" M({0},w={1}) D({0},w={1})", num(rad_to_deg(L.axes->headings_rad[h])),
+                          num(L.axes->omegas[peak[h]]));
     data += "\n";
     for (std::size_t c = 0; c < L.n_cuts(); ++c) {
       data += num(L.cuts[c]);
-      for (std::size_t h = 0; h < L.n_headings(); ++h) {
+      for (std::size_t h = 0; h < L.axes->n_headings(); ++h) {
         const auto& v = L.at(s, h, peak[h], c);
         col(data, printed_amplitude(v[vb], L.moment_scale) / 1e6);
         col(data, printed_amplitude(v[vs], L.force_scale) / 1e6);
@@ -407,13 +411,14 @@ void load_figures(const Results& r, std::vector<Figure>& out) {
     }
     Figure f;
     f.name = fmt::format("loads_{}", speed_tag(r.conditions.speeds, s));
-    f.title = fmt::format("vertical loads along the length at the peak frequency, V = {} m/s", num(L.speeds_ms[s]));
+    f.title = fmt::format("vertical loads along the length at the peak frequency, V = {} m/s",
+                          num(L.axes->speeds_ms[s]));
     f.data = std::move(data);
     Panel m{"x forward of the AP [m]", "vertical bending moment [MN m/m]", 1, {}, false};
     Panel d{"x forward of the AP [m]", "vertical shear force [MN/m]", 1, {}, false};
-    for (std::size_t h = 0; h < L.n_headings(); ++h) {
-      const std::string t = fmt::format("{}, omega = {} rad/s", heading_label(L.headings_rad[h]),
-                                        num(L.omegas[peak[h]]));
+    for (std::size_t h = 0; h < L.axes->n_headings(); ++h) {
+      const std::string t = fmt::format("{}, omega = {} rad/s", heading_label(L.axes->headings_rad[h]),
+                                        num(L.axes->omegas[peak[h]]));
       m.curves.push_back({static_cast<int>(2 + 2 * h), t, "linespoints", 1});
       d.curves.push_back({static_cast<int>(3 + 2 * h), t, "linespoints", 1});
     }
@@ -427,19 +432,19 @@ void load_figures(const Results& r, std::vector<Figure>& out) {
 void added_resistance_figures(const Results& r, std::vector<Figure>& out) {
   const auto& a = r.added_resistance;
   if (a.empty() || a.lpp <= 0.0) return;
-  for (std::size_t s = 0; s < a.n_speeds(); ++s) {
+  for (std::size_t s = 0; s < a.axes->n_speeds(); ++s) {
     std::string data = fmt::format(
         "# added resistance sigma_aw = R_aw/(rho g zeta_a^2 B^2/L) [-], {}\n# NaN: flagged by ch.9 as outside the "
         "method's basis (following seas or V = 0 for radiated energy, omega_e below the floor)\n"
         "# lambda/L[-] omega[rad/s]",
         speed_label(r.conditions.speeds, s));
-    for (std::size_t h = 0; h < a.n_headings(); ++h)
-      data += fmt::format(" radiated_energy({0}) integrated_pressure({0})", num(rad_to_deg(a.headings_rad[h])));
+    for (std::size_t h = 0; h < a.axes->n_headings(); ++h)
+      data += fmt::format(" radiated_energy({0}) integrated_pressure({0})", num(rad_to_deg(a.axes->headings_rad[h])));
     data += "\n";
-    for (std::size_t w = a.n_frequencies(); w-- > 0;) {  // increasing lambda/L
-      data += num(2.0 * pi / (a.wave_numbers[w] * a.lpp));
-      col(data, a.omegas[w]);
-      for (std::size_t h = 0; h < a.n_headings(); ++h)
+    for (std::size_t w = a.axes->n_frequencies(); w-- > 0;) {  // increasing lambda/L
+      data += num(2.0 * pi / (a.axes->wave_numbers[w] * a.lpp));
+      col(data, a.axes->omegas[w]);
+      for (std::size_t h = 0; h < a.axes->n_headings(); ++h)
         for (ch09::Method m : ch09::all_methods) {
           // values ch.9 flags as outside the method's basis (following seas and zero speed for the
           // radiated energy method, omega_e below the floor) are NaN, which gnuplot does not draw, so
@@ -457,11 +462,11 @@ void added_resistance_figures(const Results& r, std::vector<Figure>& out) {
     Panel p{"lambda / L [-]", "sigma_aw = R_aw / (rho g zeta_a^2 B^2 / L) [-]", 1, {}, false};
     f.paired = true;  // a heading's two methods: one colour, solid and dashed
     f.x_max = 3.0;    // the default frequencies span lambda/L 0.3 ... 3; longer waves add nothing to see
-    for (std::size_t h = 0; h < a.n_headings(); ++h) {
-      p.curves.push_back(
-          {static_cast<int>(3 + 2 * h), heading_label(a.headings_rad[h]) + ", radiated energy", "linespoints", 1});
-      p.curves.push_back(
-          {static_cast<int>(4 + 2 * h), heading_label(a.headings_rad[h]) + ", integrated pressure", "linespoints", 2});
+    for (std::size_t h = 0; h < a.axes->n_headings(); ++h) {
+      p.curves.push_back({static_cast<int>(3 + 2 * h), heading_label(a.axes->headings_rad[h]) + ", radiated energy",
+                          "linespoints", 1});
+      p.curves.push_back({static_cast<int>(4 + 2 * h), heading_label(a.axes->headings_rad[h]) + ", integrated pressure",
+                          "linespoints", 2});
     }
     f.panels = {p};
     out.push_back(std::move(f));

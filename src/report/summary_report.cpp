@@ -36,16 +36,16 @@ std::string summary_part(const Results& r) {
                  {"OMEGA_E", "rad/s", 9, 4, 'F'},
                  {"L/LPP", "-", 8, 3, 'F'},
                  {"", "", 5, 0, 'S'}});
-  for (std::size_t s = 0; s < r.rao.n_speeds(); ++s) {
+  for (std::size_t s = 0; s < r.rao.axes->n_speeds(); ++s) {
     out += fmt::format("\n SPEED {}   natural periods: heave {}, pitch {}, roll {}\n\n",
                        speed_text(r.conditions.speeds, s), period_text(sm.heave.at(s)), period_text(sm.pitch.at(s)),
                        period_text(sm.roll.at(s)));
     out += t.header();
-    for (std::size_t h = 0; h < r.rao.n_headings(); ++h)
+    for (std::size_t h = 0; h < r.rao.axes->n_headings(); ++h)
       for (Dof d : all_dofs) {
         const ch07::RaoPeak& p = sm.peaks[s][h][idx(d)];
         if (p.omega == 0.0) continue;
-        out += t.row({rad_to_deg(r.rao.headings_rad[h]), std::string(name(d)), p.amplitude,
+        out += t.row({rad_to_deg(r.rao.axes->headings_rad[h]), std::string(name(d)), p.amplitude,
                       is_rotation(d) ? "rad/rad" : "m/m", p.omega, p.omega_e, p.wave_length_ratio,
                       p.at_end ? "end" : ""});
       }

@@ -583,8 +583,8 @@ TEST_CASE("ch04: decay route: ch.7's total roll damping at omega0 is the test's 
     CAPTURE(s);
     const double k2 = (cards[s].second - cards[s].first) / (d10 - d2), k1 = cards[s].first - k2 * d2;
     const double test_b44 = 2.0 * inertia * w0 * (k1 + k2 * phi);
-    const double V = r.rao.speeds_ms[s];
-    REQUIRE(std::abs(r.coefficients.encounter_frequency(s, 0, 0)) == doctest::Approx(w0).epsilon(1e-12));
+    const double V = r.rao.axes->speeds_ms[s];
+    REQUIRE(std::abs(r.coefficients.axes->encounter_frequency(s, 0, 0)) == doctest::Approx(w0).epsilon(1e-12));
     const double ch7_b44 = r.coefficients.at(s, 0, 0).B(3, 3) + ch04::viscous_roll_damping(v, V, w0, phi);
     MESSAGE(fmt::format("V {} m/s: decay test {:.6e}, ch.7 {:.6e} N m s", V, test_b44, ch7_b44));
     // ch.4 subtracts ch.5's b44(V, omega0) from sections solved directly at omega0, ch.7 has ch.5's

@@ -51,7 +51,7 @@ TEST_CASE("ch05: speed relations b35 - b53 = 2V a33 and b26 - b62 = -2V a22 (end
   const auto c = wigley_case("0 0.3");
   Diagnostics diag;
   const auto co = ch05::ship_coefficients(c.ship, c.lewis, test::table_for(c), c.conditions, {}, diag);
-  const double V = co.speeds_ms[1];
+  const double V = co.axes->speeds_ms[1];
   REQUIRE(V > 0.0);
   for (std::size_t j = 0; j < co.values[1].size(); ++j) {
     const auto& e = co.values[1][j];

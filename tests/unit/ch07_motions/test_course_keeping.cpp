@@ -62,10 +62,10 @@ TEST_CASE("ch07: COURSE_KEEPING: yaw at omega_e -> 0 is the static balance N_w /
   const Results free = run_text(barge(quartering));
   const Results kept = run_text(barge(quartering + autopilot));
   const int i2 = idx(Dof::sway), i6 = idx(Dof::yaw);
-  REQUIRE(std::abs(kept.rao.omega_e[kept.rao.flat(0, 0, w0)]) < 1e-4);
+  REQUIRE(std::abs(kept.rao.axes->encounter_frequency(0, 0, w0)) < 1e-4);
   const double C_R = 6.32e8, B_R = 2.81e9;
   CHECK(kept.rao.course_keeping.stiffness == C_R);
-  const std::complex<double> N_w = kept.wave_loads.force[kept.wave_loads.flat(0, 0, w0)](i6);
+  const std::complex<double> N_w = kept.wave_loads.force[kept.wave_loads.axes->flat(0, 0, w0)](i6);
   const std::complex<double> psi = kept.rao.at(0, 0, w0)(i6);
   const std::complex<double> psi_static = N_w / C_R;
   // The yaw row at the solved omega_e (the ch.5 floor w_f = 0.05 sqrt(g/L) = 0.0157 rad/s):
@@ -97,7 +97,7 @@ TEST_CASE("ch07: COURSE_KEEPING: yaw at omega_e -> 0 is the static balance N_w /
   for (const Results* r : {&free, &kept}) {
     const auto& c = r->coefficients.at(0, 0, w0);
     const double m = r->ship.loading.mass_matrix(i2, i2);
-    const std::complex<double> F2 = r->wave_loads.force[r->wave_loads.flat(0, 0, w0)](i2);
+    const std::complex<double> F2 = r->wave_loads.force[r->wave_loads.axes->flat(0, 0, w0)](i2);
     const std::complex<double> p = r->rao.at(0, 0, w0)(i6);
     const double bound = (std::abs(F2) + wf * std::abs(c.B(i2, i6)) * std::abs(p) +
                           wf * wf * std::abs(c.A(i2, i6)) * std::abs(p)) /
@@ -118,12 +118,12 @@ TEST_CASE("ch07: case_equations assembles the one system ch.7, ch.11's re-solve 
   ch07::MotionOptions o;
   o.viscous = &r.viscous;
   o.course_keeping = r.rao.course_keeping;
-  REQUIRE(o.course_keeping.applies(r.rao.speeds_ms[0]));
+  REQUIRE(o.course_keeping.applies(r.rao.axes->speeds_ms[0]));
   const int i1 = idx(Dof::surge), i4 = idx(Dof::roll), i5 = idx(Dof::pitch), i6 = idx(Dof::yaw);
   const double floor = r.coefficients.omega_e_floor;
-  for (std::size_t w = 0; w < r.rao.n_frequencies(); ++w) {
+  for (std::size_t w = 0; w < r.rao.axes->n_frequencies(); ++w) {
     CAPTURE(w);
-    const double we = r.rao.omega_e[r.rao.flat(0, 0, w)], phi = deg_to_rad(7.0);
+    const double we = r.rao.axes->encounter_frequency(0, 0, w), phi = deg_to_rad(7.0);
     const ch07::CaseEquations eq = ch07::case_equations(r.ship, r.coefficients, o, 0, 0, w, we, phi);
     const ch05::EncounterCoefficients& c5 = r.coefficients.at(0, 0, w);
     CHECK(eq.omega_e == (std::abs(we) < floor ? std::copysign(floor, we) : we));
@@ -136,7 +136,7 @@ TEST_CASE("ch07: case_equations assembles the one system ch.7, ch.11's re-solve 
     B(i1, i5) += sd.n15;
     B(i5, i1) += sd.n15;
     B(i5, i5) += sd.n55;
-    const double b44 = ch04::viscous_roll_damping(r.viscous, r.rao.speeds_ms[0], std::abs(eq.omega_e), phi);
+    const double b44 = ch04::viscous_roll_damping(r.viscous, r.rao.axes->speeds_ms[0], std::abs(eq.omega_e), phi);
     CHECK(b44 > 0.0);
     B(i4, i4) += b44;
     CHECK(eq.coefficients.C == C);
@@ -145,7 +145,7 @@ TEST_CASE("ch07: case_equations assembles the one system ch.7, ch.11's re-solve 
     CHECK(eq.viscous(i5, i1) == sd.n15);
     CHECK(eq.roll_amplitude == phi);
     // its solve: K s = F
-    const ch07::Vector6cd F = r.wave_loads.force[r.wave_loads.flat(0, 0, w)];
+    const ch07::Vector6cd F = r.wave_loads.force[r.wave_loads.axes->flat(0, 0, w)];
     const ch07::Vector6cd s = ch07::solve_case(r.ship, r.coefficients, eq, F, {"test"});
     const double wq = eq.omega_e;
     ch07::Vector6cd Ks = ch07::Vector6cd::Zero();
@@ -157,7 +157,7 @@ TEST_CASE("ch07: case_equations assembles the one system ch.7, ch.11's re-solve 
                  s(j);
     CHECK((Ks - F).cwiseAbs().maxCoeff() <= 1e-9 * F.cwiseAbs().maxCoeff());
     // ch.7's motions are this solve at the amplitude they were linearised at (exactly: one code path)
-    const double used = r.rao.roll_amplitude[r.rao.flat(0, 0, w)];
+    const double used = r.rao.roll_amplitude[r.rao.axes->flat(0, 0, w)];
     const ch07::Vector6cd m = ch07::solve_case(r.ship, r.coefficients,
                                                ch07::case_equations(r.ship, r.coefficients, o, 0, 0, w, we, used), F,
                                                {"test"});

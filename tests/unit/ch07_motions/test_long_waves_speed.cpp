@@ -60,11 +60,12 @@ TEST_CASE("ch07: long head and bow-quartering waves at speed: heave -> 1, pitch 
     for (std::size_t s = 0; s < 2; ++s)
       for (std::size_t h = 0; h < 2; ++h)
         for (std::size_t w = 0; w < 2; ++w) {
-          const double k = r.rao.wave_numbers[w];
-          const double cmu = std::abs(std::cos(r.rao.headings_rad[h]));
+          const double k = r.rao.axes->wave_numbers[w];
+          const double cmu = std::abs(std::cos(r.rao.axes->headings_rad[h]));
           const double z = amp(r, s, h, w, Dof::heave), t = amp(r, s, h, w, Dof::pitch) / (k * cmu);
-          MESSAGE(hull.name << " Fn " << r.rao.froude[s] << " mu " << rad_to_deg(r.rao.headings_rad[h]) << " lambda/L "
-                            << 2 * pi / k / r.c.ship.lpp << ": heave " << z << ", pitch/(k|cos mu|) " << t);
+          MESSAGE(hull.name << " Fn " << r.rao.axes->froude[s] << " mu " << rad_to_deg(r.rao.axes->headings_rad[h])
+                            << " lambda/L " << 2 * pi / k / r.c.ship.lpp << ": heave " << z << ", pitch/(k|cos mu|) "
+                            << t);
           // Measured after the fix: heave within 0.04 %, pitch 0.988-0.995 at speed (1.000 at V = 0),
           // the same at lambda/L = 100 and 400: a discretisation residual of the 21 stations (one-sided
           // slopes at the ends, the section-to-section variation of the area-mean orbital velocity),
@@ -98,15 +99,15 @@ TEST_CASE(
              deck.substr(deck.find('\n', at));
     }
     const auto r = run(deck);
-    for (std::size_t s = 0; s < r.rao.n_speeds(); ++s)
+    for (std::size_t s = 0; s < r.rao.axes->n_speeds(); ++s)
       for (std::size_t w = 0; w < 2; ++w) {
-        const double k = r.rao.wave_numbers[w];
-        const double we = std::abs(r.rao.omega_e[r.rao.flat(s, 0, w)]);
+        const double k = r.rao.axes->wave_numbers[w];
+        const double we = std::abs(r.rao.axes->encounter_frequency(s, 0, w));
         const auto& co = r.co.at(s, 0, w);
         const int i4 = idx(Dof::roll);
         const double omega0_sq = co.C(i4, i4) / (r.co.mass(i4, i4) + co.A(i4, i4));
         const double roll = amp(r, s, 0, w, Dof::roll) / k * (1.0 - we * we / omega0_sq);
-        MESSAGE("Series 60 GM " << r.c.ship.hydrostatics.gm_t << " V " << r.rao.speeds_ms[s] << " lambda/L "
+        MESSAGE("Series 60 GM " << r.c.ship.hydrostatics.gm_t << " V " << r.rao.axes->speeds_ms[s] << " lambda/L "
                                 << 2 * pi / k / r.c.ship.lpp << ": roll/(k zeta_a) (1 - (w/w0)^2) " << roll
                                 << ", heave " << amp(r, s, 0, w, Dof::heave));
         CHECK(roll == doctest::Approx(1.0).epsilon(2 * pi / k / r.c.ship.lpp < 200 ? 0.02 : 0.005));  // 100 : 400
@@ -125,11 +126,11 @@ TEST_CASE("ch07: long bow-quartering waves on the Series 60, all modes free: swa
   // below (0.65 at 400, 0.14 at 100); the speed terms c26, c66 (no restoring) make that simple
   // limit wrong at speed, and no sourced long-wave yaw limit is checked here (open, issue 16 item 4).
   const auto r = run(series60("SPEEDS KNOTS 0 10\nHEADINGS 135\nLAMBDA_L 100 400"));
-  const double mu = r.rao.headings_rad[0];
-  for (std::size_t s = 0; s < r.rao.n_speeds(); ++s)
+  const double mu = r.rao.axes->headings_rad[0];
+  for (std::size_t s = 0; s < r.rao.axes->n_speeds(); ++s)
     for (std::size_t w = 0; w < 2; ++w) {
-      const double k = r.rao.wave_numbers[w], omega = r.rao.omegas[w];
-      const double we = std::abs(r.rao.omega_e[r.rao.flat(s, 0, w)]);
+      const double k = r.rao.axes->wave_numbers[w], omega = r.rao.axes->omegas[w];
+      const double we = std::abs(r.rao.axes->encounter_frequency(s, 0, w));
       const auto& co = r.co.at(s, 0, w);
       const int i4 = idx(Dof::roll);
       const double omega0_sq = co.C(i4, i4) / (r.co.mass(i4, i4) + co.A(i4, i4));
@@ -137,8 +138,8 @@ TEST_CASE("ch07: long bow-quartering waves on the Series 60, all modes free: swa
       const double sway = amp(r, s, 0, w, Dof::sway) / (std::sin(mu) * f);
       const double roll = amp(r, s, 0, w, Dof::roll) / (k * std::sin(mu)) * (1.0 - we * we / omega0_sq);
       const double yaw = amp(r, s, 0, w, Dof::yaw) / (k * std::abs(std::sin(mu) * std::cos(mu)) * f);
-      MESSAGE("V " << r.rao.speeds_ms[s] << " lambda/L " << 2 * pi / k / r.c.ship.lpp << ": sway " << sway << " roll "
-                   << roll << " yaw " << yaw << " heave " << amp(r, s, 0, w, Dof::heave) << " pitch "
+      MESSAGE("V " << r.rao.axes->speeds_ms[s] << " lambda/L " << 2 * pi / k / r.c.ship.lpp << ": sway " << sway
+                   << " roll " << roll << " yaw " << yaw << " heave " << amp(r, s, 0, w, Dof::heave) << " pitch "
                    << amp(r, s, 0, w, Dof::pitch) / (k * std::abs(std::cos(mu))));
       const bool longest = 2 * pi / k / r.c.ship.lpp > 200;  // lambda/L 400 : 100
       CHECK(sway == doctest::Approx(1.0).epsilon(longest ? 0.005 : 0.02));

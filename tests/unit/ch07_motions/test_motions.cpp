@@ -28,7 +28,7 @@ TEST_CASE("ch07: long head waves: heave -> 1 and pitch -> wave slope, with and w
   // the diffraction term ~ k a33/(rho A_w) adds ~1 % to the force but cancels in the response. 2 %.
   const auto r = run(barge + "SPEEDS FROUDE 0 0.2\nHEADINGS 180\nLAMBDA_L 40\n");
   for (std::size_t s = 0; s < 2; ++s) {
-    const double k = r.rao.wave_numbers[0];
+    const double k = r.rao.axes->wave_numbers[0];
     CHECK(std::abs(m(r.rao, s, 0, 0, Dof::heave)) == doctest::Approx(1.0).epsilon(0.02));
     CHECK(std::abs(m(r.rao, s, 0, 0, Dof::pitch)) / k == doctest::Approx(1.0).epsilon(0.02));
     // phases: heave in phase with the wave at G; pitch = k sin(omega_e t) (bow down on the up-slope): -90 deg
@@ -40,7 +40,7 @@ TEST_CASE("ch07: long head waves: heave -> 1 and pitch -> wave slope, with and w
 TEST_CASE("ch07: long beam waves at zero speed: heave -> 1, roll -> wave slope, sway -> 1 at -90 deg") {
   // lambda = 40 L = 4000 m, omega = 0.12 rad/s, far below roll resonance (0.9 rad/s): 2 %.
   const auto r = run(barge + "HEADINGS 90\nLAMBDA_L 40\n");
-  const double k = r.rao.wave_numbers[0];
+  const double k = r.rao.axes->wave_numbers[0];
   CHECK(std::abs(m(r.rao, 0, 0, 0, Dof::heave)) == doctest::Approx(1.0).epsilon(0.02));
   CHECK(std::abs(m(r.rao, 0, 0, 0, Dof::roll)) / k == doctest::Approx(1.0).epsilon(0.02));
   // sway follows the orbital displacement zeta sin(chi) at G: complex amplitude -i.
@@ -84,11 +84,11 @@ TEST_CASE("ch07: every solved motion satisfies its equations of motion") {
   // singular), while a wrong sign, a missing term or a dropped coupling leaves O(1e-3..1).
   const auto r = run(barge + "SPEEDS KNOTS 0 10 20\nHEADINGS 0 30 60 90 120 150 180\nOMEGA_RANGE 0.2 1.6 0.1\n");
   double worst = 0.0;
-  for (std::size_t s = 0; s < r.rao.n_speeds(); ++s)
-    for (std::size_t h = 0; h < r.rao.n_headings(); ++h)
-      for (std::size_t w = 0; w < r.rao.n_frequencies(); ++w) {
-        const std::size_t f = r.rao.flat(s, h, w);
-        const double we = r.rao.omega_e[f], fl = r.co.omega_e_floor;
+  for (std::size_t s = 0; s < r.rao.axes->n_speeds(); ++s)
+    for (std::size_t h = 0; h < r.rao.axes->n_headings(); ++h)
+      for (std::size_t w = 0; w < r.rao.axes->n_frequencies(); ++w) {
+        const std::size_t f = r.rao.axes->flat(s, h, w);
+        const double we = r.rao.axes->omega_e[f], fl = r.co.omega_e_floor;
         const double om = std::abs(we) < fl ? (we < 0.0 ? -fl : fl) : we;
         const auto& c = r.co.at(s, h, w);
         const ch07::Vector6cd& x = r.rao.motion[f];
@@ -114,7 +114,7 @@ TEST_CASE("ch07: following seas with omega_e through zero are solved at the floo
   // Fn 0.3 following seas: omega_e = 0 at omega = g/V = 1.81 rad/s for L = 100 m.
   const auto r = run(barge + "SPEEDS FROUDE 0.3\nHEADINGS 0 45\nOMEGA_RANGE 0.3 3.0 0.05\n");
   bool negative = false;
-  for (double we : r.rao.omega_e) negative = negative || we < 0.0;
+  for (double we : r.rao.axes->omega_e) negative = negative || we < 0.0;
   CHECK(negative);
   for (const auto& v : r.rao.motion) CHECK(v.allFinite());
 }
@@ -137,11 +137,14 @@ TEST_CASE("ch07: a singular system throws CalcError naming the chapter") {
 
 TEST_CASE("ch07: points of interest: kinematics, gravity component and relative motion") {
   ch07::Rao rao;
-  rao.speeds_ms = {0.0};
-  rao.headings_rad = {pi};
-  rao.omegas = {1.0};
-  rao.wave_numbers = {1.0 / 9.81};
-  rao.omega_e = {1.0};
+  Axes axes;
+  axes.speeds_ms = {0.0};
+  axes.froude = {0.0};
+  axes.headings_rad = {pi};
+  axes.omegas = {1.0};
+  axes.wave_numbers = {1.0 / 9.81};
+  axes.omega_e = {1.0};
+  rao.axes = Axes::share(axes);
   rao.motion = {ch07::Vector6cd::Zero()};
   rao.residual = {0.0};
   ch02::Ship ship;
@@ -152,7 +155,8 @@ TEST_CASE("ch07: points of interest: kinematics, gravity component and relative 
   auto p = ch07::point_motions(ship, rao, {{"bow", 95.0, 0.0, 12.0}});
   CHECK(std::abs(p.response[0][0].relative_motion) == doctest::Approx(1.0));
   // (4) static heel phi > 0 (port up): felt a_y = +g phi; static bow-down trim theta: a_x = -g theta.
-  rao.omega_e = {0.0};
+  axes.omega_e = {0.0};
+  rao.axes = Axes::share(axes);
   rao.motion[0](idx(Dof::roll)) = 0.01;
   rao.motion[0](idx(Dof::pitch)) = 0.02;
   p = ch07::point_motions(ship, rao, {{"g", 50.0, 0.0, 5.0}});
@@ -191,8 +195,8 @@ TEST_CASE("ch07: Wigley III at zero speed vs the measurements of Journee (1992),
     in >> lam >> heave >> pitch >> ez >> et;
     if (lam < 1.0) continue;
     // find the computed wave length
-    for (std::size_t w = 0; w < r.rao.n_frequencies(); ++w) {
-      const double lam_c = 2.0 * pi / r.rao.wave_numbers[w] / L;
+    for (std::size_t w = 0; w < r.rao.axes->n_frequencies(); ++w) {
+      const double lam_c = 2.0 * pi / r.rao.axes->wave_numbers[w] / L;
       if (std::abs(lam_c - lam) > 1e-6) continue;
       const double z = std::abs(m(r.rao, 0, 0, w, Dof::heave));
       const double t = std::abs(m(r.rao, 0, 0, w, Dof::pitch)) * L / (2.0 * pi);

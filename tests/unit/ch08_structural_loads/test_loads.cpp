@@ -177,9 +177,9 @@ TEST_CASE("ch08: long head waves: midship bending of a uniform barge -> -F0 k^2 
                                             mass_t)));
   const auto& Ld = r.structural_loads;
   REQUIRE(Ld.n_cuts() == 1);
-  const double k = r.rao.wave_numbers[0];
+  const double k = r.rao.axes->wave_numbers[0];
   const auto wave = ch06::sectional_wave_loads(r.ship, r.lewis, r.conditions.water_depth, r.coefficients.at(0, 0, 0),
-                                               0.0, pi, r.rao.omegas[0], {});
+                                               0.0, pi, r.rao.axes->omegas[0], {});
   const std::complex<double> F0 = wave[20](2);  // station 21 at x = 50 m = G: E = 1
   CHECK(std::abs(F0) == doctest::Approx(1025.0 * 9.81 * B).epsilon(0.05));
   const std::complex<double> expected = -F0 * k * k * std::pow(L, 4) / 384.0;
@@ -234,15 +234,15 @@ TEST_CASE("ch08: a case selection returns its own cases only, equal to those of 
   const ch08::StructuralLoads part = ch08::structural_loads(r.ship, r.conditions, r.lewis, r.coefficients, r.rao, o,
                                                             quiet);
   const ch08::StructuralLoads& all = r.structural_loads;
-  REQUIRE(part.n_speeds() == 1);
-  REQUIRE(part.n_headings() == 2);
-  CHECK(part.speeds_ms[0] == all.speeds_ms[1]);
-  CHECK(part.headings_rad[0] == all.headings_rad[3]);
-  CHECK(part.headings_rad[1] == all.headings_rad[0]);
-  CHECK(part.values.size() == 2 * all.n_frequencies() * all.n_cuts());
+  REQUIRE(part.axes->n_speeds() == 1);
+  REQUIRE(part.axes->n_headings() == 2);
+  CHECK(part.axes->speeds_ms[0] == all.axes->speeds_ms[1]);
+  CHECK(part.axes->headings_rad[0] == all.axes->headings_rad[3]);
+  CHECK(part.axes->headings_rad[1] == all.axes->headings_rad[0]);
+  CHECK(part.values.size() == 2 * all.axes->n_frequencies() * all.n_cuts());
   for (std::size_t k = 0; k < 2; ++k)
-    for (std::size_t w = 0; w < all.n_frequencies(); ++w) {
-      CHECK(part.omega_e[part.flat(0, k, w)] == all.omega_e[all.flat(1, sel.headings[k], w)]);
+    for (std::size_t w = 0; w < all.axes->n_frequencies(); ++w) {
+      CHECK(part.axes->encounter_frequency(0, k, w) == all.axes->encounter_frequency(1, sel.headings[k], w));
       for (std::size_t c = 0; c < all.n_cuts(); ++c)
         for (std::size_t q = 0; q < 5; ++q) CHECK(part.at(0, k, w, c)[q] == all.at(1, sel.headings[k], w, c)[q]);
     }

@@ -78,11 +78,11 @@ TEST_CASE("ch09: the radiated energy method is non-negative in head to beam seas
   const auto r0 = run(test::wigley_deck(3, 0.6, 0.1875,
                                         "KG 0.1\nGYRADII 0.21 0.75 0.75\nHEADINGS 180 150 120 90 60 30 0\n"
                                         "LAMBDA_L 0.5 0.75 1 1.5 2 3\n"));
-  for (std::size_t h = 0; h < r0.ar.n_headings(); ++h)
-    for (std::size_t w = 0; w < r0.ar.n_frequencies(); ++w) {
-      const double c = std::cos(r0.ar.headings_rad[h]);
+  for (std::size_t h = 0; h < r0.ar.axes->n_headings(); ++h)
+    for (std::size_t w = 0; w < r0.ar.axes->n_frequencies(); ++w) {
+      const double c = std::cos(r0.ar.axes->headings_rad[h]);
       const double sig = r0.ar.sigma(Method::radiated_energy, 0, h, w);
-      INFO("heading ", rad_to_deg(r0.ar.headings_rad[h]), " omega ", r0.ar.omegas[w]);
+      INFO("heading ", rad_to_deg(r0.ar.axes->headings_rad[h]), " omega ", r0.ar.axes->omegas[w]);
       CHECK(-sig * c >= -1e-12);
       if (c <= 0.0) CHECK(sig >= -1e-12);
     }
@@ -90,7 +90,8 @@ TEST_CASE("ch09: the radiated energy method is non-negative in head to beam seas
   // property of the integral, not of the integrand; it holds for Wigley III in head seas at every lambda/L.
   const auto r = run(wigley3 + "SPEEDS FROUDE 0.2 0.3\nHEADINGS 180\n" + wigley3_grid);
   for (std::size_t s = 0; s < 2; ++s)
-    for (std::size_t w = 0; w < r.ar.n_frequencies(); ++w) CHECK(r.ar.sigma(Method::radiated_energy, s, 0, w) > 0.0);
+    for (std::size_t w = 0; w < r.ar.axes->n_frequencies(); ++w)
+      CHECK(r.ar.sigma(Method::radiated_energy, s, 0, w) > 0.0);
 }
 
 TEST_CASE("ch09: the two methods agree in magnitude near the peak (Wigley III, head seas, Fn 0.2 and 0.3)") {
@@ -102,16 +103,16 @@ TEST_CASE("ch09: the two methods agree in magnitude near the peak (Wigley III, h
   const auto r = run(wigley3 + "SPEEDS FROUDE 0.2 0.3\nHEADINGS 180\n" + wigley3_grid);
   for (std::size_t s = 0; s < 2; ++s) {
     std::size_t w_re = 0, w_ip = 0;
-    for (std::size_t w = 0; w < r.ar.n_frequencies(); ++w) {
+    for (std::size_t w = 0; w < r.ar.axes->n_frequencies(); ++w) {
       if (r.ar.sigma(Method::radiated_energy, s, 0, w) > r.ar.sigma(Method::radiated_energy, s, 0, w_re)) w_re = w;
       if (r.ar.sigma(Method::integrated_pressure, s, 0, w) > r.ar.sigma(Method::integrated_pressure, s, 0, w_ip))
         w_ip = w;
     }
     const double re = r.ar.sigma(Method::radiated_energy, s, 0, w_re);
     const double ip = r.ar.sigma(Method::integrated_pressure, s, 0, w_ip);
-    const double lam = 2.0 * pi / r.ar.wave_numbers[w_re] / r.ar.lpp;
-    MESSAGE(fmt::format("Fn {:.1f}: peak at lambda/L {:.3f}: sigma RE {:.3f}, IP {:.3f}, IP/RE {:.3f}", r.ar.froude[s],
-                        lam, re, ip, ip / re));
+    const double lam = 2.0 * pi / r.ar.axes->wave_numbers[w_re] / r.ar.lpp;
+    MESSAGE(fmt::format("Fn {:.1f}: peak at lambda/L {:.3f}: sigma RE {:.3f}, IP {:.3f}, IP/RE {:.3f}",
+                        r.ar.axes->froude[s], lam, re, ip, ip / re));
     CHECK(w_re == w_ip);
     CHECK(ip / re > 0.75);
     CHECK(ip / re < 1.33);
@@ -129,9 +130,9 @@ TEST_CASE("ch09: a symmetric hull at zero speed in beam seas gives no longitudin
   const auto r = run(test::wigley_deck(3, 0.6, 0.1875,
                                        "KG 0.1\nGYRADII 0.21 0.75 0.75\nHEADINGS 90\n"
                                        "LAMBDA_L 0.5 0.75 1 1.5 2 3\n"));
-  for (std::size_t w = 0; w < r.ar.n_frequencies(); ++w)
+  for (std::size_t w = 0; w < r.ar.axes->n_frequencies(); ++w)
     for (Method m : ch09::all_methods) {
-      INFO("omega ", r.ar.omegas[w], " method ", ch09::name(m));
+      INFO("omega ", r.ar.axes->omegas[w], " method ", ch09::name(m));
       CHECK(std::abs(r.ar.sigma(m, 0, 0, w)) < 1e-9);
     }
 }
@@ -164,7 +165,7 @@ TEST_CASE("ch09: hand check of the radiated energy integral on a restrained box 
                                     "KG 4\nGYRADII 7 25 25\nFREE_MODES surge\nHEADINGS 180\n"
                                     "LAMBDA_L 0.5 1 2\n"));
   for (std::size_t w = 0; w < 3; ++w) {
-    const double k = r.ar.wave_numbers[w], omega = r.ar.omegas[w];
+    const double k = r.ar.axes->wave_numbers[w], omega = r.ar.axes->omegas[w];
     // the orbital acceleration on the section's own contour, as ch.6 and ch.9 (issue 16 item 7)
     const auto q = ch06::section_excitation(r.c.ship.sections[10], r.c.ship.draught, k, omega, pi,
                                             r.c.conditions.water_depth, r.c.ship.rho, r.c.ship.g, {});
@@ -182,7 +183,7 @@ TEST_CASE("ch09: Boese's pitch term from the motions of G") {
   for (std::size_t w = 0; w < 2; ++w) {
     const auto& m = r.rao.at(0, 0, w);
     const auto z = m(idx(Dof::heave)), th = m(idx(Dof::pitch));
-    const double we = r.ar.omega_e[r.ar.flat(0, 0, w)];
+    const double we = r.ar.axes->encounter_frequency(0, 0, w);
     const double hand = 0.5 * r.c.ship.hydrostatics.displacement * we * we * std::abs(z) * std::abs(th) *
                         std::cos(std::arg(z) - std::arg(th));
     CHECK(r.ar.at(0, 0, w).pressure_pitch == doctest::Approx(hand).epsilon(1e-12));
@@ -196,16 +197,16 @@ TEST_CASE("ch09: following seas through omega_e = 0: finite values and flags") {
   const auto r = run(wigley3 + "SPEEDS FROUDE 0 0.3\nHEADINGS 0\nLAMBDA_L 0.45 0.55 0.565 0.58 0.7\n");
   bool any_low = false;
   for (std::size_t s = 0; s < 2; ++s)
-    for (std::size_t w = 0; w < r.ar.n_frequencies(); ++w) {
+    for (std::size_t w = 0; w < r.ar.axes->n_frequencies(); ++w) {
       const auto& e = r.ar.at(s, 0, w);
       CHECK(std::isfinite(e.radiated_energy()));
       CHECK(std::isfinite(e.integrated_pressure()));
-      const bool low = std::abs(r.ar.omega_e[r.ar.flat(s, 0, w)]) < r.ar.omega_e_floor;
+      const bool low = std::abs(r.ar.axes->encounter_frequency(s, 0, w)) < r.ar.omega_e_floor;
       CHECK(((e.flags & ch09::flag_low_encounter) != 0U) == low);
       CHECK(((e.flags & ch09::flag_zero_speed) != 0U) == (s == 0));
       CHECK(((e.flags & ch09::flag_following) != 0U) == (s == 1));
       CHECK((e.flags_of(Method::integrated_pressure) & ch09::radiated_energy_only_flags) == 0U);
-      CHECK(((e.flags & ch09::flag_short_wave) != 0U) == (w + 1 == r.ar.n_frequencies()));  // 0.45 only
+      CHECK(((e.flags & ch09::flag_short_wave) != 0U) == (w + 1 == r.ar.axes->n_frequencies()));  // 0.45 only
       any_low = any_low || low;
     }
   CHECK(any_low);

@@ -144,22 +144,21 @@ TEST_CASE("ch11: mean added resistance of a constant R_aw/zeta_a^2 = c is 2 c m0
     CAPTURE(spreading);
     const ch10::WaveSpectrum sea = bretschneider(4.0, 10.0, spreading);
     ch07::Rao rao;  // no motions: only the axes matter here
-    rao.speeds_ms = {0.0, 5.0};
-    rao.froude = {0.0, 0.1};
-    rao.headings_rad = {pi, 0.5 * pi, 0.0};
-    for (int i = 0; i < 120; ++i) rao.omegas.push_back(0.05 + 0.05 * i);
-    for (double w : rao.omegas) rao.wave_numbers.push_back(w * w / deep.g);
-    const std::size_t n = rao.n_speeds() * rao.n_headings() * rao.n_frequencies();
-    rao.omega_e.assign(n, 1.0);
+    Axes axes;
+    axes.speeds_ms = {0.0, 5.0};
+    axes.froude = {0.0, 0.1};
+    axes.headings_rad = {pi, 0.5 * pi, 0.0};
+    for (int i = 0; i < 120; ++i) axes.omegas.push_back(0.05 + 0.05 * i);
+    for (double w : axes.omegas) axes.wave_numbers.push_back(w * w / deep.g);
+    const std::size_t n = axes.size();
+    axes.omega_e.assign(n, 1.0);
+    rao.axes = Axes::share(axes);
     rao.motion.assign(n, ch07::Vector6cd::Zero());
     rao.residual.assign(n, 0.0);
     rao.roll_amplitude.assign(n, 0.0);
     rao.roll_iterations.assign(n, 0);
     ch09::AddedResistance ar;
-    ar.speeds_ms = rao.speeds_ms;
-    ar.headings_rad = rao.headings_rad;
-    ar.omegas = rao.omegas;
-    ar.omega_e = rao.omega_e;
+    ar.axes = rao.axes;
     ch09::Entry e;
     e.radiated_vertical = c;
     e.pressure_waterline = 0.5 * c;
@@ -170,10 +169,10 @@ TEST_CASE("ch11: mean added resistance of a constant R_aw/zeta_a^2 = c is 2 c m0
     in.rao = &rao;
     in.added_resistance = &ar;
     const ch11::Statistics st = ch11::run_statistics(in, {sea}, deep);
-    REQUIRE(st.added_resistance.size() == 2 * rao.n_speeds() * rao.n_headings());
+    REQUIRE(st.added_resistance.size() == 2 * rao.axes->n_speeds() * rao.axes->n_headings());
     CHECK(st.roll.empty());  // no ch.4 damping given: no iteration
-    const std::vector<double> ones(rao.omegas.size(), c);
-    const double quadrature = ch11::mean_added_resistance(rao.omegas, ones, sea);  // 2 c m0 on the fine grid
+    const std::vector<double> ones(rao.axes->omegas.size(), c);
+    const double quadrature = ch11::mean_added_resistance(rao.axes->omegas, ones, sea);  // 2 c m0 on the fine grid
     for (const auto& a : st.added_resistance) {
       const double scale = a.method == ch09::Method::radiated_energy ? 1.0 : 0.5;
       CHECK(a.mean == doctest::Approx(scale * quadrature).epsilon(1e-12));
@@ -276,12 +275,12 @@ TEST_CASE("ch11: the irregular-sea roll iteration converges to the significant r
   // At the fixed ROLL_AMPLITUDE (no WAVE_AMPLITUDE) the re-solve reproduces ch.7 exactly.
   ch07::MotionOptions o;
   o.viscous = &r.viscous;
-  for (std::size_t s = 0; s < r.rao.n_speeds(); ++s)
-    for (std::size_t h = 0; h < r.rao.n_headings(); ++h) {
+  for (std::size_t s = 0; s < r.rao.axes->n_speeds(); ++s)
+    for (std::size_t h = 0; h < r.rao.axes->n_headings(); ++h) {
       const ch07::Rao one = ch07::motions_at_roll_amplitude(r.ship, r.coefficients, r.wave_loads, o, s, h,
                                                             r.viscous.roll_amplitude);
-      REQUIRE(one.n_frequencies() == r.rao.n_frequencies());
-      for (std::size_t w = 0; w < one.n_frequencies(); ++w)
+      REQUIRE(one.axes->n_frequencies() == r.rao.axes->n_frequencies());
+      for (std::size_t w = 0; w < one.axes->n_frequencies(); ++w)
         for (int j = 0; j < 6; ++j) {
           const double ref = std::abs(r.rao.at(s, h, w)(j));
           CHECK(std::abs(one.motion[w](j) - r.rao.at(s, h, w)(j)) <= 1e-12 * std::max(ref, 1e-6));
@@ -308,16 +307,17 @@ TEST_CASE("ch11: loads and added resistance in irregular seas follow the iterate
   const std::size_t sea = 0, v = 0, h = 1;  // zero speed, beam seas (HEADINGS 180 90 45 0)
   const ch11::IrregularRoll* it = nullptr;
   for (const auto& e : r.statistics.roll)
-    if (e.sea_state == sea && e.speed_ms == r.rao.speeds_ms[v] && e.heading_rad == r.rao.headings_rad[h]) it = &e;
+    if (e.sea_state == sea && e.speed_ms == r.rao.axes->speeds_ms[v] && e.heading_rad == r.rao.axes->headings_rad[h])
+      it = &e;
   REQUIRE(it != nullptr);
   ch07::MotionOptions o;
   o.viscous = &r.viscous;
   const ch07::Rao one = ch07::motions_at_roll_amplitude(r.ship, r.coefficients, r.wave_loads, o, v, h,
                                                         it->roll_amplitude);
   ch07::Rao motions = r.rao;
-  for (std::size_t w = 0; w < r.rao.n_frequencies(); ++w) {
-    motions.motion[r.rao.flat(v, h, w)] = one.motion[w];
-    motions.roll_amplitude[r.rao.flat(v, h, w)] = one.roll_amplitude[w];
+  for (std::size_t w = 0; w < r.rao.axes->n_frequencies(); ++w) {
+    motions.motion[r.rao.axes->flat(v, h, w)] = one.motion[w];
+    motions.roll_amplitude[r.rao.axes->flat(v, h, w)] = one.roll_amplitude[w];
   }
   ch07::CaseSelection sel;
   sel.speed = v;
@@ -330,17 +330,17 @@ TEST_CASE("ch11: loads and added resistance in irregular seas follow the iterate
                                                           motions, o9, quiet);
   const ch10::WaveSpectrum& spec = r.spectra[sea];
   for (ch09::Method m : ch09::all_methods) {
-    std::vector<double> raw(ar.n_frequencies()), raw_regular(ar.n_frequencies());
+    std::vector<double> raw(ar.axes->n_frequencies()), raw_regular(ar.axes->n_frequencies());
     for (std::size_t w = 0; w < raw.size(); ++w) {
       raw[w] = ar.per_za2(m, v, h, w);
       raw_regular[w] = r.added_resistance.per_za2(m, v, h, w);
     }
-    const double expected = ch11::mean_added_resistance(ar.omegas, raw, spec);
-    const double regular = ch11::mean_added_resistance(ar.omegas, raw_regular, spec);
+    const double expected = ch11::mean_added_resistance(ar.axes->omegas, raw, spec);
+    const double regular = ch11::mean_added_resistance(ar.axes->omegas, raw_regular, spec);
     const ch11::AddedResistanceEntry* got = nullptr;
     for (const auto& e : r.statistics.added_resistance)
-      if (e.sea_state == sea && e.speed_ms == r.rao.speeds_ms[v] && e.heading_rad == r.rao.headings_rad[h] &&
-          e.method == m)
+      if (e.sea_state == sea && e.speed_ms == r.rao.axes->speeds_ms[v] &&
+          e.heading_rad == r.rao.axes->headings_rad[h] && e.method == m)
         got = &e;
     REQUIRE(got != nullptr);
     CAPTURE(ch09::name(m));
@@ -362,9 +362,9 @@ TEST_CASE("ch11: loads and added resistance in irregular seas follow the iterate
   REQUIRE(torsion != nullptr);
   // the selection's loads hold its cases only: heading h is their heading 0
   REQUIRE(torsion->n_headings() == 1);
-  REQUIRE(torsion->headings_rad[0] == r.rao.headings_rad[h]);
+  REQUIRE(torsion->headings_rad[0] == r.rao.axes->headings_rad[h]);
   const double expected = ch11::response_statistics(*torsion, 0, spec, deep).significant_amplitude;
-  const auto* got = find(r, sea, r.rao.speeds_ms[v], 90.0, "loads.x=30.0.torsion");
+  const auto* got = find(r, sea, r.rao.axes->speeds_ms[v], 90.0, "loads.x=30.0.torsion");
   REQUIRE(got != nullptr);
   CHECK(got->stats.significant_amplitude == doctest::Approx(expected).epsilon(1e-9));
   // No "the roll matters" check on the torsion: at x = 30 m the iterated roll changes it by only
@@ -402,7 +402,7 @@ TEST_CASE("ch11: slamming relative velocity has the -V theta term (guards issue 
   const Results r = run_text(box(cards));
   const Results q = run_text(box(cards + "SLAM_VELOCITY LOCAL\n"));
   const std::size_t v = 1;  // 6 m/s
-  const double V = r.rao.speeds_ms[v], xb = 95.0 - r.ship.loading.xg;
+  const double V = r.rao.axes->speeds_ms[v], xb = 95.0 - r.ship.loading.xg;
   REQUIRE(V == 6.0);
   const std::vector<ch11::TransferFunction> tfs =
       ch11::point_transfer_functions(r.rao, r.point_motions, ch07::low_encounter_limit(r.coefficients.omega_e_floor));
@@ -412,11 +412,11 @@ TEST_CASE("ch11: slamming relative velocity has the -V theta term (guards issue 
   REQUIRE(vel != nullptr);
   CHECK(vel->derivative == 0);
   double biggest = 0.0, max_err = 0.0, max_change = 0.0;
-  for (std::size_t h = 0; h < r.rao.n_headings(); ++h)
-    for (std::size_t w = 0; w < r.rao.n_frequencies(); ++w) {
-      const std::size_t f = r.rao.flat(v, h, w);
+  for (std::size_t h = 0; h < r.rao.axes->n_headings(); ++h)
+    for (std::size_t w = 0; w < r.rao.axes->n_frequencies(); ++w) {
+      const std::size_t f = r.rao.axes->flat(v, h, w);
       const auto& m = r.rao.motion[f];
-      const double k = r.rao.wave_numbers[w], mu = r.rao.headings_rad[h], we = r.rao.omega_e[f];
+      const double k = r.rao.axes->wave_numbers[w], mu = r.rao.axes->headings_rad[h], we = r.rao.axes->omega_e[f];
       const std::complex<double> zeta = std::exp(std::complex<double>(0.0, -k * xb * std::cos(mu)));
       const std::complex<double> s = zeta - (m(2) - xb * m(4));  // y_b = 0
       const double hand = std::abs(std::complex<double>(0.0, we) * s - V * m(4));

@@ -208,14 +208,14 @@ TEST_CASE("export: WAMIT .1 .3 .4 .hst read back give seastrip's dimensional val
   const auto f3 = read_3(content(files, "barge.3"));
   const auto f4 = read_3(content(files, "barge.4"));
   const auto fh = read_hst(content(files, "barge.hst"));
-  CHECK(f1.size() == 36 * r.rao.n_frequencies() + 9);  // + PER = 0: surge, heave, pitch (issue 18 item 13)
-  CHECK(f3.size() == 6 * r.rao.n_frequencies() * r.rao.n_headings());
+  CHECK(f1.size() == 36 * r.rao.axes->n_frequencies() + 9);  // + PER = 0: surge, heave, pitch (issue 18 item 13)
+  CHECK(f3.size() == 6 * r.rao.axes->n_frequencies() * r.rao.axes->n_headings());
   CHECK(f4.size() == f3.size());
-  REQUIRE(r.rao.speeds_ms[0] == 0.0);
+  REQUIRE(r.rao.axes->speeds_ms[0] == 0.0);
 
   // .1: A_ij = Abar rho L^k, B_ij = Bbar rho omega L^k, k = 3, 4, 5; 7 significant digits written
-  for (std::size_t w = 0; w < r.rao.n_frequencies(); ++w) {
-    const double om = r.rao.omegas[w];
+  for (std::size_t w = 0; w < r.rao.axes->n_frequencies(); ++w) {
+    const double om = r.rao.axes->omegas[w];
     const auto& c = r.coefficients.at(0, 0, w);
     for (int i = 1; i <= 6; ++i)
       for (int j = 1; j <= 6; ++j) {
@@ -230,10 +230,10 @@ TEST_CASE("export: WAMIT .1 .3 .4 .hst read back give seastrip's dimensional val
       }
   }
   // .3 and .4: X = Xbar rho g A L^m, xi = xibar A / L^n; X = Mod e^{i Pha} = Re + i Im (phase lead)
-  for (std::size_t w = 0; w < r.rao.n_frequencies(); ++w)
-    for (std::size_t h = 0; h < r.rao.n_headings(); ++h) {
-      const double per = 2.0 * pi / r.rao.omegas[w];
-      const long beta = std::lround(rad_to_deg(r.rao.headings_rad[h]) * 1e3);
+  for (std::size_t w = 0; w < r.rao.axes->n_frequencies(); ++w)
+    for (std::size_t h = 0; h < r.rao.axes->n_headings(); ++h) {
+      const double per = 2.0 * pi / r.rao.axes->omegas[w];
+      const long beta = std::lround(rad_to_deg(r.rao.axes->headings_rad[h]) * 1e3);
       const auto& F = r.wave_loads.at(0, h, w);
       const auto& X = r.rao.at(0, h, w);
       const double f_norm = F.cwiseAbs().maxCoeff(), x_norm = X.head<3>().cwiseAbs().maxCoeff() + 1e-3;
@@ -276,8 +276,8 @@ TEST_CASE("export: WAMIT .1 .3 .4 .hst read back give seastrip's dimensional val
         CHECK((v == 0.0 || v > 1e-10 * std::sqrt(di * dj)));
       }
   };
-  for (std::size_t w = 0; w < r.rao.n_frequencies(); ++w) {
-    const long p = key(2.0 * pi / r.rao.omegas[w]);
+  for (std::size_t w = 0; w < r.rao.axes->n_frequencies(); ++w) {
+    const long p = key(2.0 * pi / r.rao.axes->omegas[w]);
     check_matrix([&](int i, int j) { return f1.at(Key1{p, i, j}).first; });
     check_matrix([&](int i, int j) { return f1.at(Key1{p, i, j}).second; });
   }
