@@ -285,7 +285,7 @@ TEST_CASE("ch07/ch11: TRACK_KEEPING bounds sway at omega_e -> 0, without it sway
   const double m = kept.ship.loading.mass_matrix(i2, i2);
   const double d = std::hypot(wf * wf * (m + co.A(i2, i2)), wf * (co.B(i2, i2) + B_Y));
   REQUIRE(d < 0.5 * C_Y);
-  const std::complex<double> Y_w = kept.wave_loads.force[kept.wave_loads.flat(0, 0, w0)](i2);
+  const std::complex<double> Y_w = kept.wave_loads.force[kept.wave_loads.axes->flat(0, 0, w0)](i2);
   const ch07::Vector6cd s = kept.rao.at(0, 0, w0);
   double coupling = 0.0;
   for (int j : {idx(Dof::roll), idx(Dof::yaw)})
@@ -300,7 +300,7 @@ TEST_CASE("ch07/ch11: TRACK_KEEPING bounds sway at omega_e -> 0, without it sway
   // by 2 sqrt(m0_wave) max_w |y(w)|: the RAO is bounded everywhere, and so is the statistic.
   const ch11::StatisticsEntry& k = sway_stats(kept);
   double y_max = 0.0;
-  for (std::size_t w = 0; w < kept.rao.n_frequencies(); ++w)
+  for (std::size_t w = 0; w < kept.rao.axes->n_frequencies(); ++w)
     y_max = std::max(y_max, std::abs(kept.rao.at(0, 0, w)(i2)));
   const double bound = 2.0 * std::sqrt(kept.spectra[0].moments.m0) * y_max;
   MESSAGE(fmt::format("sway with track keeping: r1/3 = {:.2f} m (bound {:.2f} m), near-steady share {:.3f}",

@@ -176,13 +176,13 @@ std::array<cdl, 2> continuous_pair(const Run& r, std::size_t s, std::size_t h, s
   std::vector<double> x(n);
   for (std::size_t i = 0; i < n; ++i) x[i] = ship.sections[i].x - ship.loading.xg;
   const std::vector<double> wt = ch05::length_weights(x);
-  const double k = r.rao.wave_numbers[w], om = r.rao.omegas[w], mu = r.rao.headings_rad[h], c = std::cos(mu);
+  const double k = r.rao.axes->wave_numbers[w], om = r.rao.axes->omegas[w], mu = r.rao.axes->headings_rad[h], c = std::cos(mu);
   const cdl amp_w = vertical ? cdl(1.0) : -I * std::sin(mu);  // lateral orbital velocity in phase with zeta
   const int dof[2] = {vertical ? 2 : 1, vertical ? 4 : 5};
   const double sgn = vertical ? -1.0 : 1.0;  // phi2 = g_2 = sgn x
   auto solve = [&](std::size_t sp, const std::array<cdl, 2>& fk, std::array<cdl, 2>* diff_out) {
-    const double V = r.rao.speeds_ms[sp];
-    const double we = r.rao.omega_e[r.rao.flat(sp, h, w)];
+    const double V = r.rao.axes->speeds_ms[sp];
+    const double we = r.rao.axes->omega_e[r.rao.axes->flat(sp, h, w)];
     const auto& sec = r.co.at(sp, h, w).sections;
     Eigen::Matrix2cd K;
     Eigen::Vector2cd F;
@@ -242,11 +242,11 @@ TEST_CASE("ch07: long-wave pitch at speed equals continuous strip theory with th
     double worst = 0.0;
     for (std::size_t h = 0; h < 2; ++h)
       for (std::size_t w = 0; w < 3; ++w) {
-        const double k = r.rao.wave_numbers[w], c = std::abs(std::cos(r.rao.headings_rad[h]));
+        const double k = r.rao.axes->wave_numbers[w], c = std::abs(std::cos(r.rao.axes->headings_rad[h]));
         const double code = amp(r, 1, h, w, Dof::pitch) / (k * c);  // speed 1: Fn 0.3
         const double equivalent = std::abs(continuous_pair(r, 1, h, w, true, true)[1]) / (k * c);
         const double waterline = std::abs(continuous_pair(r, 1, h, w, true, false)[1]) / (k * c);
-        MESSAGE((intervals + 1) << " stations, mu " << rad_to_deg(r.rao.headings_rad[h]) << ", lambda/L "
+        MESSAGE((intervals + 1) << " stations, mu " << rad_to_deg(r.rao.axes->headings_rad[h]) << ", lambda/L "
                                 << 2 * pi / k / r.c.ship.lpp << ": pitch/(k|cos mu|) code " << code
                                 << ", continuous (area-mean velocity) " << equivalent << ", continuous (waterline) "
                                 << waterline);
@@ -283,12 +283,12 @@ TEST_CASE("ch07: long-wave yaw and sway at speed equal continuous strip theory (
     for (std::size_t s = 0; s < 2; ++s)
       for (std::size_t h = 0; h < 2; ++h)
         for (std::size_t w = 0; w < 3; ++w) {
-          const double k = r.rao.wave_numbers[w], mu = r.rao.headings_rad[h];
+          const double k = r.rao.axes->wave_numbers[w], mu = r.rao.axes->headings_rad[h];
           const double sc = std::abs(std::sin(mu) * std::cos(mu));
           const auto q = continuous_pair(r, s, h, w, false, true);
           const double yaw = amp(r, s, h, w, Dof::yaw) / (k * sc), yaw_c = std::abs(q[1]) / (k * sc);
           const double sway = amp(r, s, h, w, Dof::sway), sway_c = std::abs(q[0]);
-          MESSAGE((intervals + 1) << " stations, Fn " << r.rao.froude[s] << ", mu " << rad_to_deg(mu) << ", lambda/L "
+          MESSAGE((intervals + 1) << " stations, Fn " << r.rao.axes->froude[s] << ", mu " << rad_to_deg(mu) << ", lambda/L "
                                   << 2 * pi / k / r.c.ship.lpp << ": yaw/(k|sin mu cos mu|) code " << yaw
                                   << ", continuous " << yaw_c << "; sway/zeta code " << sway << ", continuous "
                                   << sway_c);

@@ -393,7 +393,7 @@ TEST_CASE("ch11: loads and added resistance in irregular seas follow the iterate
     o8c.only = &sel1;
     const ch08::StructuralLoads lc = ch08::structural_loads(r.ship, r.conditions, r.lewis, g.coefficients, case_ax, o8c,
                                                             quiet);
-    REQUIRE(lc.n_frequencies() == r.rao.axes->n_frequencies());
+    REQUIRE(lc.axes->n_frequencies() == r.rao.axes->n_frequencies());
     double worst = 0.0;
     for (std::size_t w = 0; w < r.rao.axes->n_frequencies(); ++w)
       worst = std::max(worst, std::abs(std::abs(lc.at(0, 0, w, 0)[4]) / torsion->at(0, w) - 1.0));
