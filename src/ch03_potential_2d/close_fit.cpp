@@ -26,8 +26,8 @@
 // 2.7e-3 of its scale.  The diagonal damping is taken from the far field (energy relation,
 // below) and the collocation pressure value only checks it (issue 26 item 1).
 // Speed (issue 23): the Rankine parts ln r +- ln r' (analytic, frequency-independent) are kept
-// per mesh in a per-thread cache, the wave function comes from a Taylor table
-// (detail::source_wave_fast).
+// per mesh in a per-thread cache, the wave function comes from polynomial approximations
+// (detail::source_wave_split, no logarithm in most of the u plane).
 // Far field: phi_k ~ -2 pi i e^{Kz} e^{iK|y|} H, H = int sigma e^{Kb} e^{-iKa} ds, so the wave
 // amplitude ratio is eta/s = K |phi| = 2 pi K |H|; N = rho g^2 (eta/s)^2/w^3 is reported as a check.
 //
@@ -116,9 +116,10 @@ LogIntegral log_panel(Point a, Point b, Point x, bool self) {
   // panel, d/dh of the integral, is atan(t2/h) - atan(t1/h) (pi on the panel itself, h -> 0+)
   double value = 0.5 * (t2 * l2 - t1 * l1) - len, d_h = 0.0;
   if (h != 0.0) {
-    const double a1 = std::atan(t1 / h), a2 = std::atan(t2 / h);
-    value += h * (a2 - a1);
-    d_h = a2 - a1;
+    // atan(t2/h) - atan(t1/h) as one angle: the panel subtends less than pi, on h's side
+    const double a21 = std::atan2(h * len, h * h + t1 * t2);
+    value += h * a21;
+    d_h = a21;
   } else if (t1 < 0.0 && t2 > 0.0) {
     d_h = pi;
   }
@@ -138,8 +139,13 @@ WavePart wave_part(double k, double a, double b, Point x) {
   double u_re = -k * yy, u_im = -k * ax;
   if (u_re < 0.0) u_re = 0.0;
   if (u_re * u_re + u_im * u_im < 1e-300) u_re = 1e-150;  // never hit (see the file comment)
-  const detail::SourceWave sw = detail::source_wave_fast(u_re, u_im);
-  const double s_val = 2.0 * sw.w_bs.re - std::log((u_re * u_re + u_im * u_im) / (k * k));  // 2[Re w - ln|u|] + 2 ln K
+  const detail::SourceWaveSplit sw = detail::source_wave_split(u_re, u_im);
+  thread_local double last_k = 0.0, two_ln_k = 0.0;
+  if (k != last_k) {
+    last_k = k;
+    two_ln_k = 2.0 * std::log(k);
+  }
+  const double s_val = 2.0 * sw.s + two_ln_k;  // 2[Re w - ln|u|] + 2 ln K
   const double ds_dz = 2.0 * k * sw.w_bs.re;
   const double ds_dax = -2.0 * k * sw.w_bs.im;
   const double sign = xx >= 0.0 ? 1.0 : -1.0;
@@ -158,18 +164,21 @@ struct Influence {
 
 // Gauss–Legendre order for the smooth wave part S + i G_i over a source panel of length len.
 // Its scales are the distance r' from the field point to the image of the panel (S ~ r' ln r'
-// near the free surface) and the wave length (e^{Kz} cos Ky); it has a kink in y - a where the
-// panel spans the field point's y (S depends on |y - a|).  8 points wherever one of these is
-// within reach of the panel, else 4 or 2: the error of an m-point rule for a function with
-// scale d is ~ (len/d)^{2m}/(2m)!, below 1e-6 of the panel integral for the limits used
-// (len/r' <= 1/8 with 2 points, <= 1/3 with 4, K len <= 0.5 resp. 1); with all pairs at 8
-// points (CloseFitOptions::adaptive_quadrature = false) the coefficients differ by < 1e-5 of
-// their scale (test "close-fit adaptive quadrature").
+// near the free surface, its only singularity) and the wave length (e^{Kz} cos Ky).  It has no
+// kink where the panel spans the field point's y, although it is written with |y - a|: Re w_Bs
+// and the gradient sign(y - a) Im w_Bs are even and odd real-analytic functions of y - a for
+// Re u > 0 (w_Bs(conj u) = conj w_Bs(u): real Taylor coefficients), so they are smooth in y - a
+// (issue 23: the session-4 rule used 8 points for every such pair, a third of the cost on
+// wall-sided sections).  8 points wherever r' or the wave length is within reach of the panel,
+// else 4 or 2: the error of an m-point rule for a function with scale d is ~ (len/d)^{2m}/(2m)!,
+// below 1e-6 of the panel integral for the limits used (len/r' <= 1/8 with 2 points, <= 1/3
+// with 4, K len <= 0.5 resp. 1); with all pairs at 8 points (CloseFitOptions::adaptive_quadrature
+// = false) the coefficients differ by < 1e-5 of their scale (test "close-fit adaptive quadrature").
 int wave_order(double k, Point a, Point b, double len, Point x) {
   const double my = 0.5 * (a.y + b.y), mz = 0.5 * (a.z + b.z);
-  const double r_image = std::hypot(x.y - my, x.z + mz);  // to the image (my, -mz) of the midpoint
-  const bool spans_y = (std::min(a.y, b.y) <= x.y + 0.5 * len) && (x.y - 0.5 * len <= std::max(a.y, b.y));
-  if (spans_y || r_image < 3.0 * len || k * len > 1.0) return 8;
+  const double dy = x.y - my, dz = x.z + mz;
+  const double r_image = std::sqrt(dy * dy + dz * dz);  // to the image (my, -mz) of the midpoint
+  if (r_image < 3.0 * len || k * len > 1.0) return 8;
   if (r_image < 8.0 * len || k * len > 0.5) return 4;
   return 2;
 }
@@ -178,7 +187,7 @@ int wave_order(double k, Point a, Point b, double len, Point x) {
 // x, by Gauss–Legendre (wave_order).  The Rankine part is in rankine_influence.
 Influence wave_influence(double k, Point a, Point b, Point x, bool adaptive) {
   Influence inf{cplx(0.0), cplx(0.0), cplx(0.0)};
-  const double len = std::hypot(b.y - a.y, b.z - a.z);
+  const double len = std::sqrt((b.y - a.y) * (b.y - a.y) + (b.z - a.z) * (b.z - a.z));
   const GaussRule& gp = gauss_rule(adaptive ? wave_order(k, a, b, len, x) : 8);
   for (std::size_t q = 0; q < gp.x.size(); ++q) {
     const double f = 0.5 * (1.0 + gp.x[q]);
@@ -199,15 +208,18 @@ struct RankineValue {
   double value, dy, dz;
 };
 
-RankineValue rankine_influence(Point a, Point b, Point x, bool self, double sgn, double img) {
+// Both symmetry classes at once from the same four log integrals: [0] heave (sgn +1), [1] sway/roll.
+std::array<RankineValue, 2> rankine_pair(Point a, Point b, Point x, bool self, double img) {
   const LogIntegral d = log_panel(a, b, x, self);
   const LogIntegral di = log_panel({a.y, -a.z}, {b.y, -b.z}, x, false);
-  // port mirror of the panel (same orientation reversed: the ln integral does not care)
   const LogIntegral m = log_panel({-b.y, b.z}, {-a.y, a.z}, x, false);
   const LogIntegral mi = log_panel({-b.y, -b.z}, {-a.y, -a.z}, x, false);
-  return {d.value + img * di.value + sgn * (m.value + img * mi.value), d.dy + img * di.dy + sgn * (m.dy + img * mi.dy),
-          d.dz + img * di.dz + sgn * (m.dz + img * mi.dz)};
+  const RankineValue direct{d.value + img * di.value, d.dy + img * di.dy, d.dz + img * di.dz};
+  const RankineValue mirror{m.value + img * mi.value, m.dy + img * mi.dy, m.dz + img * mi.dz};
+  return {RankineValue{direct.value + mirror.value, direct.dy + mirror.dy, direct.dz + mirror.dz},
+          RankineValue{direct.value - mirror.value, direct.dy - mirror.dy, direct.dz - mirror.dz}};
 }
+
 
 // Dense complex LU with partial pivoting; solves a x = rhs for each rhs column in place.
 void lu_solve(std::vector<cplx>& a, int n, std::vector<std::vector<cplx>>& rhs, double omega) {
@@ -487,65 +499,71 @@ std::shared_ptr<const RankineMesh> build_rankine(const std::vector<Panel>& body,
   const auto nn = static_cast<std::size_t>(n * n);
   const OuterRule& rule = outer_rule();
   const std::size_t nq = rule.f.size();
-  std::vector<double> rv(nq * static_cast<std::size_t>(n)), rn(nq * static_cast<std::size_t>(n));
-  for (int c = 0; c < 2; ++c) {
-    const double sgn = c == 0 ? 1.0 : -1.0;
-    auto& sys = m->sys[static_cast<std::size_t>(c)];
-    auto& val = m->val[static_cast<std::size_t>(c)];
-    sys.assign(nn, 0.0);
-    val.assign(static_cast<std::size_t>(nb * n), 0.0);
-    for (int i = 0; i < n; ++i) {
-      const Panel& pi_ = panel(i);
+  const auto un = static_cast<std::size_t>(n);
+  // The log integrals of a panel, its image and its port mirror serve both classes (issue 23:
+  // computed once for the two).
+  for (int i = 0; i < nb; ++i) {
+    if (direct_panel(panel(i))) m->direct.push_back(i);
+  }
+  for (std::size_t c = 0; c < 2; ++c) {
+    m->sys[c].assign(nn, 0.0);
+    m->val[c].assign(static_cast<std::size_t>(nb * n), 0.0);
+    m->b[c].assign(nn, 0.0);
+    m->p[c].assign(static_cast<std::size_t>(nb * 3 * n), 0.0);
+    m->v[c].assign(static_cast<std::size_t>(nb * 3 * n), 0.0);
+    m->dv[c].assign(m->direct.size() * nq * un, 0.0);
+    m->dn[c].assign(m->direct.size() * nq * un, 0.0);
+  }
+  for (int i = 0; i < n; ++i) {
+    const Panel& pi_ = panel(i);
+    for (int j = 0; j < n; ++j) {
+      const Panel& pj = panel(j);
+      const std::array<RankineValue, 2> r = rankine_pair(pj.p1, pj.p2, pi_.mid, i == j, img);
+      const auto ij = static_cast<std::size_t>(i * n + j);
+      for (std::size_t c = 0; c < 2; ++c) {
+        if (i < nb) {
+          m->sys[c][ij] = r[c].dy * pi_.ny + r[c].dz * pi_.nz;
+          m->val[c][ij] = r[c].value;
+        } else {
+          m->sys[c][ij] = r[c].dz;  // lid: dphi/dz(0-)
+        }
+      }
+    }
+  }
+  // reciprocal matrices: outer points on every body panel (both sides: factor 2)
+  std::array<std::vector<double>, 2> rv, rn;
+  for (std::size_t c = 0; c < 2; ++c) {
+    rv[c].assign(nq * un, 0.0);
+    rn[c].assign(nq * un, 0.0);
+  }
+  for (int i = 0; i < nb; ++i) {
+    const Panel& pi_ = panel(i);
+    const auto dpos = std::find(m->direct.begin(), m->direct.end(), i);
+    const bool is_direct = dpos != m->direct.end();
+    for (std::size_t q = 0; q < nq; ++q) {
+      const Point x{pi_.p1.y + rule.f[q] * (pi_.p2.y - pi_.p1.y), pi_.p1.z + rule.f[q] * (pi_.p2.z - pi_.p1.z)};
       for (int j = 0; j < n; ++j) {
         const Panel& pj = panel(j);
-        const RankineValue r = rankine_influence(pj.p1, pj.p2, pi_.mid, i == j, sgn, img);
-        const auto ij = static_cast<std::size_t>(i * n + j);
-        if (i < nb) {
-          sys[ij] = r.dy * pi_.ny + r.dz * pi_.nz;
-          val[ij] = r.value;
-        } else {
-          sys[ij] = r.dz;  // lid: dphi/dz(0-)
+        const std::array<RankineValue, 2> r = rankine_pair(pj.p1, pj.p2, x, i == j, img);
+        for (std::size_t c = 0; c < 2; ++c) {
+          rv[c][q * un + static_cast<std::size_t>(j)] = r[c].value;
+          rn[c][q * un + static_cast<std::size_t>(j)] = r[c].dy * pi_.ny + r[c].dz * pi_.nz;
         }
       }
     }
-    // reciprocal matrices: outer points on every body panel (both sides: factor 2)
-    auto& bm = m->b[static_cast<std::size_t>(c)];
-    auto& pm = m->p[static_cast<std::size_t>(c)];
-    auto& vm = m->v[static_cast<std::size_t>(c)];
-    bm.assign(nn, 0.0);
-    pm.assign(static_cast<std::size_t>(nb * 3 * n), 0.0);
-    vm.assign(static_cast<std::size_t>(nb * 3 * n), 0.0);
-    if (c == 0) {
-      for (int i = 0; i < nb; ++i) {
-        if (direct_panel(panel(i))) m->direct.push_back(i);
-      }
-    }
-    m->dv[static_cast<std::size_t>(c)].assign(m->direct.size() * nq * static_cast<std::size_t>(n), 0.0);
-    m->dn[static_cast<std::size_t>(c)].assign(m->direct.size() * nq * static_cast<std::size_t>(n), 0.0);
-    for (int i = 0; i < nb; ++i) {
-      const Panel& pi_ = panel(i);
-      const auto dpos = std::find(m->direct.begin(), m->direct.end(), i);
-      const bool is_direct = dpos != m->direct.end();
-      for (std::size_t q = 0; q < nq; ++q) {
-        const Point x{pi_.p1.y + rule.f[q] * (pi_.p2.y - pi_.p1.y), pi_.p1.z + rule.f[q] * (pi_.p2.z - pi_.p1.z)};
-        for (int j = 0; j < n; ++j) {
-          const Panel& pj = panel(j);
-          const RankineValue r = rankine_influence(pj.p1, pj.p2, x, i == j, sgn, img);
-          rv[q * static_cast<std::size_t>(n) + static_cast<std::size_t>(j)] = r.value;
-          rn[q * static_cast<std::size_t>(n) + static_cast<std::size_t>(j)] = r.dy * pi_.ny + r.dz * pi_.nz;
-        }
-      }
+    for (std::size_t c = 0; c < 2; ++c) {
       if (is_direct) {
         const auto d = static_cast<std::size_t>(dpos - m->direct.begin());
-        std::copy(rv.begin(), rv.end(),
-                  m->dv[static_cast<std::size_t>(c)].begin() + static_cast<std::ptrdiff_t>(d * rv.size()));
-        std::copy(rn.begin(), rn.end(),
-                  m->dn[static_cast<std::size_t>(c)].begin() + static_cast<std::ptrdiff_t>(d * rn.size()));
+        std::copy(rv[c].begin(), rv[c].end(), m->dv[c].begin() + static_cast<std::ptrdiff_t>(d * rv[c].size()));
+        std::copy(rn[c].begin(), rn[c].end(), m->dn[c].begin() + static_cast<std::ptrdiff_t>(d * rn[c].size()));
       }
+      auto& bm = m->b[c];
+      auto& pm = m->p[c];
+      auto& vm = m->v[c];
       for (std::size_t q = 0; q < nq; ++q) {
         const double wq = 2.0 * rule.w[q] * pi_.length;
-        const double* a = &rv[q * static_cast<std::size_t>(n)];
-        const double* d = &rn[q * static_cast<std::size_t>(n)];
+        const double* a = &rv[c][q * un];
+        const double* d = &rn[c][q * un];
         for (int l = 0; l < n; ++l) {
           const double wa = wq * a[l];
           double* row = &bm[static_cast<std::size_t>(l * n)];

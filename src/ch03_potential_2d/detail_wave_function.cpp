@@ -119,40 +119,74 @@ SourceWave source_wave(double u_re, double u_im, SourceWaveMethod method) {
 }
 
 
-// Fast evaluation (issue 23): a table of Taylor polynomials in the complex u plane, the approach
-// of the panel codes' free-surface Green-function tables (Newman 1985, "Algorithms for the
-// free-surface Green function", J. Eng. Math. 19, tabulates the 3-D wave term by polynomial
-// approximations in sub-domains of the non-dimensional coordinates); here the 2-D term is
-// analytic in u away from u = 0 and the negative real axis, so its Taylor series about a point c
-// follows exactly from w' = -w + 1/u (which follows from F'(u) = e^u/u):
-//     a_0 = w(c),   a_{n+1} = (-a_n + (-1)^n c^{-(n+1)})/(n + 1).
-// The recurrence is forward-stable (its homogeneous part (-1)^n/n! decays).  The error of the
-// degree-D polynomial on a cell of half-diagonal d is that of the 1/u part, about
-// (d/|c|)^{D+1}/(|c| - d); with d = 0.177, |c| >= 1.8 and D = 12 it is below 5e-14, against
-// |w| >= 0.04 in the table's region (|w| ~ 1/|u| for large |u|), i.e. < 1e-12 relative; the centre
-// values come from source_wave() (accurate to ~1e-14, see above).  Test: "fast source wave".
+// Fast evaluation (issue 23): the approach of the panel codes' free-surface Green-function
+// routines (Newman 1985, "Algorithms for the free-surface Green function", J. Eng. Math. 19,
+// approximates the 3-D wave term by polynomials in sub-domains of the non-dimensional
+// coordinates), here for the 2-D term, in three regions of the u plane:
+//  * |u| < 2: w = e^{-u} ln u + H(u) with H = e^{-u}(gamma_E + sum u^n/(n n!)) entire; its Taylor
+//    series about 0 follows from H' = -H + (1 - e^{-u})/u:
+//        h_0 = gamma_E,   h_{n+1} = (-h_n + (-1)^n/(n+1)!)/(n + 1),
+//    a forward-stable recurrence (|h_n| ~ 1/(n n!)); degree 24 (14 for |u| < 0.5) leaves a
+//    truncation error below 1e-17 (2^25/(25 * 25!) = 9e-20).
+//  * 2 <= |u| < 32: T(u) = w(u) - ln u, analytic there, with T' = -w; a table of Taylor
+//    polynomials of T of degree 13 about the centres c of 0.25 x 0.25 cells, the coefficients of
+//    w from w(c) and the recurrence of w' = -w + 1/u,
+//        a_0 = w(c),   a_{n+1} = (-a_n + (-1)^n c^{-(n+1)})/(n + 1),
+//    (forward-stable, its homogeneous part (-1)^n/n! decays) and those of T by term-wise
+//    integration, T(c) = w(c) - ln c.  w = -T' comes from the same polynomial, so neither ln u
+//    nor arg u is evaluated: Re w - ln|u| = Re T.  Error that of the 1/u part, about
+//    (d/|c|)^13/(|c| - d) with d = 0.177 and |c| >= 1.8: < 5e-14, against |w| >= 0.03.
+//  * |u| >= 32: the asymptotic series e^{v} E1(v) ~ sum_{n=0}^{30} (-1)^n n!/v^{n+1}, v = -u,
+//    (Abramowitz & Stegun 1964, 5.1.51) in w = -e^{v}E1(v) - i pi e^{-u} (see above); for
+//    pi/2 <= arg v <= pi its remainder is below the first omitted term, 31!/32^32 = 5.7e-15 of
+//    1/|u| (relative), and near arg v = pi (deep points right below) the omitted Stokes term is
+//    ~pi e^{-|u|} < 4e-14.
+// Measured against source_wave() on a fine grid of the quarter plane: test "fast source wave".
 namespace {
 
 constexpr double fast_cell = 0.25;
-constexpr int fast_cells = 96;  // per axis: 0 .. 24
-constexpr int fast_degree = 12;
-constexpr double fast_r_min = 2.0;  // below: Porter series (cheap there, and 1/u is not smooth)
+constexpr int fast_cells = 128;  // per axis: 0 .. 32
+constexpr int fast_degree = 13;  // of T (w: 12)
+constexpr double fast_r_min = 2.0;
+constexpr double fast_r_max = fast_cells * fast_cell;  // 32
+constexpr int small_degree = 24;
+constexpr int asym_terms = 30;
 
 struct FastTable {
-  std::vector<Cx> coef;  // [(i * fast_cells + j) * (fast_degree + 1) + n]
+  std::vector<Cx> coef;                       // T: [(i * fast_cells + j) * (fast_degree + 1) + n]
+  std::array<double, small_degree + 1> h{};   // H(u) = sum h_n u^n
+  std::array<double, asym_terms + 1> asym{};  // (-1)^n n!
   FastTable() : coef(static_cast<std::size_t>(fast_cells * fast_cells * (fast_degree + 1))) {
+    std::array<Cx, fast_degree> a{};
     for (int i = 0; i < fast_cells; ++i) {
       for (int j = 0; j < fast_cells; ++j) {
         const Cx c{(i + 0.5) * fast_cell, -(j + 0.5) * fast_cell};
-        Cx* a = &coef[static_cast<std::size_t>((i * fast_cells + j) * (fast_degree + 1))];
+        Cx* t = &coef[static_cast<std::size_t>((i * fast_cells + j) * (fast_degree + 1))];
         a[0] = source_wave(c.re, c.im).w_bs;
         const Cx inv_c = div(Cx{1.0, 0.0}, c);
         Cx p = inv_c;  // (-1)^n c^{-(n+1)}
-        for (int n = 0; n < fast_degree; ++n) {
-          a[n + 1] = Cx{(p.re - a[n].re) / (n + 1), (p.im - a[n].im) / (n + 1)};
+        for (int n = 0; n + 1 < fast_degree; ++n) {
+          a[static_cast<std::size_t>(n + 1)] = Cx{(p.re - a[static_cast<std::size_t>(n)].re) / (n + 1),
+                                                  (p.im - a[static_cast<std::size_t>(n)].im) / (n + 1)};
           p = mul(p, Cx{-inv_c.re, -inv_c.im});
         }
+        t[0] = Cx{a[0].re - 0.5 * std::log(c.re * c.re + c.im * c.im), a[0].im - std::atan2(c.im, c.re)};
+        for (int n = 0; n < fast_degree; ++n) {
+          t[n + 1] = Cx{-a[static_cast<std::size_t>(n)].re / (n + 1), -a[static_cast<std::size_t>(n)].im / (n + 1)};
+        }
       }
+    }
+    h[0] = euler_gamma;
+    double f = 1.0;  // (-1)^n/(n+1)!
+    for (int n = 0; n < small_degree; ++n) {
+      f /= (n + 1);
+      h[static_cast<std::size_t>(n + 1)] = (-h[static_cast<std::size_t>(n)] + f) / (n + 1);
+      f = -f;
+    }
+    double fact = 1.0;
+    for (int n = 0; n <= asym_terms; ++n) {
+      if (n > 0) fact *= n;
+      asym[static_cast<std::size_t>(n)] = (n % 2 == 0) ? fact : -fact;
     }
   }
 };
@@ -164,20 +198,49 @@ const FastTable& fast_table() {
 
 }  // namespace
 
+SourceWaveSplit source_wave_split(double u_re, double u_im) {
+  const FastTable& tb = fast_table();
+  const double r2 = u_re * u_re + u_im * u_im;
+  const Cx e = exp_minus(u_re, u_im);
+  if (r2 < fast_r_min * fast_r_min) {
+    const int deg = r2 < 0.25 ? 14 : small_degree;
+    Cx s{tb.h[static_cast<std::size_t>(deg)], 0.0};
+    for (int n = deg - 1; n >= 0; --n) {
+      s = Cx{s.re * u_re - s.im * u_im + tb.h[static_cast<std::size_t>(n)], s.re * u_im + s.im * u_re};
+    }
+    const double l = 0.5 * std::log(r2), th = std::atan2(u_im, u_re);
+    const Cx w{e.re * l - e.im * th + s.re, e.re * th + e.im * l + s.im};
+    return {w, e, (e.re - 1.0) * l - e.im * th + s.re};
+  }
+  if (r2 < fast_r_max * fast_r_max) {
+    const double v = -u_im;
+    const int i = std::min(static_cast<int>(u_re / fast_cell), fast_cells - 1);
+    const int j = std::min(static_cast<int>(v / fast_cell), fast_cells - 1);
+    const Cx* t = &tb.coef[static_cast<std::size_t>((i * fast_cells + j) * (fast_degree + 1))];
+    const Cx d{u_re - (i + 0.5) * fast_cell, u_im + (j + 0.5) * fast_cell};
+    Cx s = t[fast_degree];
+    Cx ds{fast_degree * t[fast_degree].re, fast_degree * t[fast_degree].im};
+    for (int n = fast_degree - 1; n >= 1; --n) {
+      s = Cx{s.re * d.re - s.im * d.im + t[n].re, s.re * d.im + s.im * d.re + t[n].im};
+      ds = Cx{ds.re * d.re - ds.im * d.im + n * t[n].re, ds.re * d.im + ds.im * d.re + n * t[n].im};
+    }
+    s = Cx{s.re * d.re - s.im * d.im + t[0].re, s.re * d.im + s.im * d.re + t[0].im};
+    return {Cx{-ds.re, -ds.im}, e, s.re};
+  }
+  // asymptotic: g = e^{v} E1(v) ~ z sum (-1)^n n! z^n, z = 1/v, v = -u
+  const Cx z = div(Cx{1.0, 0.0}, Cx{-u_re, -u_im});
+  Cx s{tb.asym[asym_terms], 0.0};
+  for (int n = asym_terms - 1; n >= 0; --n) {
+    s = Cx{s.re * z.re - s.im * z.im + tb.asym[static_cast<std::size_t>(n)], s.re * z.im + s.im * z.re};
+  }
+  const Cx gv = mul(s, z);
+  const Cx w{-gv.re + pi * e.im, -gv.im - pi * e.re};
+  return {w, e, w.re - 0.5 * std::log(r2)};
+}
+
 SourceWave source_wave_fast(double u_re, double u_im) {
-  const double v = -u_im;
-  if (u_re * u_re + v * v < fast_r_min * fast_r_min || !(u_re < fast_cells * fast_cell) ||
-      !(v < fast_cells * fast_cell)) {
-    return source_wave(u_re, u_im);
-  }
-  const int i = static_cast<int>(u_re / fast_cell), j = static_cast<int>(v / fast_cell);
-  const Cx* a = &fast_table().coef[static_cast<std::size_t>((i * fast_cells + j) * (fast_degree + 1))];
-  const Cx d{u_re - (i + 0.5) * fast_cell, u_im + (j + 0.5) * fast_cell};
-  Cx s = a[fast_degree];
-  for (int n = fast_degree - 1; n >= 0; --n) {
-    s = Cx{s.re * d.re - s.im * d.im + a[n].re, s.re * d.im + s.im * d.re + a[n].im};
-  }
-  return {s, exp_minus(u_re, u_im)};
+  const SourceWaveSplit s = source_wave_split(u_re, u_im);
+  return {s.w_bs, s.exp_u};
 }
 
 }  // namespace seastrip::ch03::detail

@@ -40,11 +40,19 @@ SourceWave source_wave(double u_re, double u_im, SourceWaveMethod method);
 
 namespace seastrip::ch03::detail {
 
-/// The same function, fast: for 2 <= |u| and u inside the square 0 <= Re u, -Im u < 24, a
-/// Taylor polynomial of degree 12 about the centre of the 0.25 x 0.25 cell holding u, its
-/// coefficients from the exact value at the centre and the recurrence of w' = -w + 1/u; elsewhere
-/// source_wave().  Truncation error below 1e-13 of |w| (detail_wave_function.cpp); the table
-/// (2 MB) is built on first use.  exp_u is computed directly in both cases.
+/// The same function, fast, with Re w_bs - ln|u| (the wave part of the close-fit Green function
+/// without its logarithm): for |u| < 2 a Taylor polynomial of the entire part about 0, for
+/// 2 <= |u| < 32 a table of Taylor polynomials of w - ln u on 0.25 x 0.25 cells, beyond the
+/// asymptotic series (detail_wave_function.cpp; relative error below 1e-12 of |w|, test "fast
+/// source wave").  The table (3.7 MB) is built on first use.  exp_u is computed directly.
+struct SourceWaveSplit {
+  Cx w_bs;   ///< as SourceWave::w_bs
+  Cx exp_u;  ///< e^{-u}
+  double s;  ///< Re w_bs - ln|u|
+};
+SourceWaveSplit source_wave_split(double u_re, double u_im);
+
+/// source_wave_split without s.
 SourceWave source_wave_fast(double u_re, double u_im);
 
 }  // namespace seastrip::ch03::detail

@@ -402,21 +402,31 @@ TEST_CASE("ch03: seastrip section tool") {
 }
 
 TEST_CASE("ch03: fast source wave (Taylor table) agrees with the direct evaluation (issue 23)") {
-  // source_wave_fast: Taylor polynomials of degree 12 on 0.25 x 0.25 cells for 2 <= |u| < 24
-  // (detail_wave_function.cpp); required 1e-11 of |w| over a fine grid of the quarter plane
-  // (truncation bound 1e-12; the direct evaluation's own accuracy is ~1e-14).
-  double worst = 0.0;
-  for (double ur = 0.0; ur <= 30.0; ur += 0.0731) {
-    for (double ui = 0.0; ui >= -30.0; ui -= 0.0677) {
+  // source_wave_split / source_wave_fast (detail_wave_function.cpp): the entire part's Taylor
+  // series for |u| < 2, Taylor polynomials of w - ln u on 0.25 x 0.25 cells for 2 <= |u| < 32, the
+  // asymptotic series beyond; required 1e-11 of |w| over a fine grid of the quarter plane out to
+  // |u| = 57 (truncation bounds ~1e-13; the direct evaluation's own accuracy is ~1e-14, ~1e-12
+  // near the Stokes line at |u| ~ 45), and s = Re w - ln|u| to 1e-11 of max(1, |w|, |ln|u||).
+  // Guards issue 23: a wrong region boundary or recurrence shows here, not only in the slower
+  // close-fit tests.
+  double worst = 0.0, worst_s = 0.0;
+  for (double ur = 0.0; ur <= 40.0; ur += 0.0731) {
+    for (double ui = 0.0; ui >= -40.0; ui -= 0.0677) {
       if (ur * ur + ui * ui < 1e-6) continue;
       const auto a = detail::source_wave(ur, ui);
       const auto b = detail::source_wave_fast(ur, ui);
+      const auto c = detail::source_wave_split(ur, ui);
       const double m = std::hypot(a.w_bs.re, a.w_bs.im);
       const double e = std::hypot(a.w_bs.re - b.w_bs.re, a.w_bs.im - b.w_bs.im) / m;
       worst = std::max(worst, e);
       CHECK(b.exp_u.re == a.exp_u.re);
+      CHECK(c.w_bs.re == b.w_bs.re);
+      const double ln_u = 0.5 * std::log(ur * ur + ui * ui);
+      const double es = std::fabs(c.s - (a.w_bs.re - ln_u)) / std::max({1.0, m, std::fabs(ln_u)});
+      worst_s = std::max(worst_s, es);
     }
   }
   CHECK(worst <= 1e-11);
-  MESSAGE("fast source wave: largest relative difference " << worst);
+  CHECK(worst_s <= 1e-11);
+  MESSAGE("fast source wave: largest relative difference " << worst << ", of s " << worst_s);
 }
