@@ -37,3 +37,41 @@ def deck(name, n_stations, speeds, headings, n_omega, sea_states):
 deck("standard", 21, [0, 10, 18], [0, 30, 60, 90, 120, 150, 180], 40, [])
 deck("large", 41, [0, 4, 8, 12, 16, 20], list(range(0, 181, 15)), 100,
      [(1.0 + 0.5 * k, 6.0 + 1.0 * k) for k in range(10)])
+
+def wigley_pdstrip(method):
+    """The PDStrip comparison case of issue 23: parabolic Wigley y = (B/2)(1 - (2x/L)^2)(1 - (z/T)^2)
+    (x from midship, z below the waterline), L = 3 m, B = 0.3 m, T = 0.1875 m, 21 stations x 11
+    waterlines, KG 0.14 m, k_xx 0.35 B, k_yy = k_zz 0.25 L, rho 1000, Fn 0/0.2/0.3, headings 0-180
+    step 30, 40 lambda/L in equal steps from 0.3 to 3."""
+    L, B, T = 3.0, 0.3, 0.1875
+    lines = ["# Parabolic Wigley hull of the PDStrip comparison (issue 23): y = (B/2)(1 - (2x/L)^2)(1 - (z/T)^2),",
+             "# x from midship, z below the waterline; L = 3 m, B = 0.3 m, T = 0.1875 m; 21 stations, 11 waterlines",
+             "# from the keel (z above base) to the waterline, 5 decimals.  Written by bench/make_decks.py.",
+             "# 3 speeds x 7 headings x 40 wave lengths lambda/L = 0.3 ... 3 (equal steps): the case PDStrip",
+             "# (gfortran -O2, close-fit) runs in 14.7 s on the development VM (bench/README.md).",
+             f"TITLE   Parabolic Wigley (PDStrip comparison), SECTION_METHOD {method}",
+             "DENSITY 1000.0", "GRAVITY 9.81", "LPP     3.0\nBREADTH 0.3\nDRAUGHT 0.1875", "KG      0.14",
+             "GYRADII 0.105 0.75 0.75   # k_xx = 0.35 B, k_yy = k_zz = 0.25 L",
+             "SPEEDS  FROUDE 0.0 0.2 0.3", "HEADINGS 0 30 60 90 120 150 180"]
+    lam = [0.3 + (3.0 - 0.3) * i / 39 for i in range(40)]
+    s = "LAMBDA_L"
+    for i, l in enumerate(lam):
+        s += " %.4f" % l
+        if i % 10 == 9 and i < 39:
+            s += "\n        "
+    lines += [s, f"SECTION_METHOD {method}", ""]
+    for i in range(21):
+        xa = L * i / 20  # from the AP
+        x = xa - L / 2
+        pts = []
+        for k in range(11):
+            zb = T * k / 10  # above the base
+            zd = T - zb      # below the waterline
+            pts.append("%.5f %.5f" % (max((B / 2) * (1 - (2 * x / L) ** 2) * (1 - (zd / T) ** 2), 0.0), zb))
+        lines.append("STATION %.3f" % xa)
+        for j in range(0, 11, 4):
+            lines.append("   " + "  ".join(pts[j:j + 4]))
+    open(f"decks/wigley_pdstrip_{method.lower()}.dat", "w").write("\n".join(lines) + "\n")
+
+wigley_pdstrip("LEWIS")
+wigley_pdstrip("CLOSE_FIT")

@@ -32,6 +32,20 @@ for d in standard large; do
   done
 done
 echo
+echo "## PDStrip comparison case, parabolic Wigley (median of 3, 1 thread; PDStrip: 14.7 s)"
+echo
+echo "| deck | wall time [s] | user CPU [s] | peak memory [MiB] | PDStrip / seastrip |"
+echo "|---|---:|---:|---:|---:|"
+for d in wigley_pdstrip_lewis wigley_pdstrip_close_fit; do
+  : > "$TMP/t"; : > "$TMP/u"; : > "$TMP/m"
+  for i in 1 2 3; do
+    /usr/bin/time -f "%e %U %M" -o "$TMP/one" "$S" bench/decks/$d.dat --out "$TMP/out" --quiet --threads 1 >/dev/null 2>&1
+    cut -d' ' -f1 "$TMP/one" >> "$TMP/t"; cut -d' ' -f2 "$TMP/one" >> "$TMP/u"; cut -d' ' -f3 "$TMP/one" >> "$TMP/m"
+  done
+  tw=$(median < "$TMP/t")
+  echo "| $d | $tw | $(median < "$TMP/u") | $(awk '{if($1>m)m=$1} END {printf "%.1f", m/1024}' "$TMP/m") | $(awk -v t="$tw" 'BEGIN {printf "%.1f", 14.7 / t}') |"
+done
+echo
 echo "## Time per chapter (one run each, --timing)"
 for d in standard large; do
   echo
