@@ -64,7 +64,7 @@ std::vector<Shape> shapes() {
 using Coefs = std::array<double, 7>;
 
 Coefs coefs(const SectionHydrodynamics& r) {
-  return {r.sway.added_mass, r.sway.damping, r.heave.added_mass, r.heave.damping,
+  return {r.sway.added_mass, r.sway.damping, r.heave.added_mass,    r.heave.damping,
           r.roll.added_mass, r.roll.damping, r.sway_roll_added_mass};
 }
 
@@ -78,7 +78,8 @@ std::vector<Coefs> run(const Shape& s, int n, double& cpu) {
   const std::clock_t t0 = std::clock();
   for (int i = 0; i < 16; ++i) {
     const double xi = 0.05 * std::pow(100.0, i / 15.0);
-    out.push_back(coefs(seastrip::ch03::solve_section_close_fit(s.contour, std::sqrt(2.0 * g * xi / breadth), rho, g, o)));
+    out.push_back(
+        coefs(seastrip::ch03::solve_section_close_fit(s.contour, std::sqrt(2.0 * g * xi / breadth), rho, g, o)));
   }
   cpu = static_cast<double>(std::clock() - t0) / CLOCKS_PER_SEC / 16.0;
   return out;
@@ -126,9 +127,10 @@ int main() {
     all.push_back(std::move(res));
   }
   for (const bool by_range : {false, true}) {
-    std::printf("\nlargest difference over xi 0.05-5 of M22 N22 M33 N33 M44 N44 M24 from 256 panels, of each "
-                "coefficient's %s [%%] (which coefficient); in brackets: from 128 panels\n\n| section |",
-                by_range ? "range over xi" : "largest magnitude over xi");
+    std::printf(
+        "\nlargest difference over xi 0.05-5 of M22 N22 M33 N33 M44 N44 M24 from 256 panels, of each "
+        "coefficient's %s [%%] (which coefficient); in brackets: from 128 panels\n\n| section |",
+        by_range ? "range over xi" : "largest magnitude over xi");
     for (int n : counts) std::printf(" %d |", n);
     std::printf("\n|---|");
     for (std::size_t i = 0; i < counts.size(); ++i) std::printf("---:|");

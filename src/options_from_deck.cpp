@@ -71,6 +71,7 @@ ChapterOptions from_deck(const deck::Deck& deck, unsigned threads) {
   ChapterOptions o;
   o.table.method = deck.section_method.value == deck::SectionMethod::close_fit ? ch03::SectionMethod::close_fit
                                                                                : ch03::SectionMethod::lewis;
+  o.table.close_fit_panels = deck.close_fit_panels.value;
   o.table.surge = deck.surge_method.value == deck::SurgeMethod::longitudinal_lewis
                       ? ch03::SurgeMethod::longitudinal_lewis
                       : ch03::SurgeMethod::sargent_kaplan;

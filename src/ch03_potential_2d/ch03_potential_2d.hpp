@@ -37,9 +37,15 @@ SectionMethod section_method_used(const ch02::Section& section, SectionMethod wa
 /// The wet contour of a section as close-fit offsets (half-breadth, depth below the waterline).
 std::vector<ContourPoint> close_fit_contour(const ch02::Section& section);
 
-/// One section at one frequency by the method section_method_used(section, wanted).
+/// Least close-fit panels on a ship section's half contour without the CLOSE_FIT_PANELS card (the
+/// convergence study of manual/ch03_close_fit.md; the deck card's declared default is the same).
+inline constexpr int default_close_fit_panels = 64;
+
+/// One section at one frequency by the method section_method_used(section, wanted); close-fit with
+/// at least close_fit_panels graded panels on the half contour (CLOSE_FIT_PANELS).
 SectionHydrodynamics solve_ship_section(const ch02::Section& section, const LewisForm& form, SectionMethod wanted,
-                                        double omega, double rho, double g);
+                                        double omega, double rho, double g,
+                                        int close_fit_panels = default_close_fit_panels);
 
 /// 2-D coefficients of every section at every frequency: values[section][frequency] (the report's
 /// table at the wave frequencies, SectionTable::coefficients_at).
@@ -85,6 +91,7 @@ struct FrequencyRange {
 
 struct TableOptions {
   SectionMethod method = SectionMethod::lewis;      ///< SECTION_METHOD card
+  int close_fit_panels = default_close_fit_panels;  ///< CLOSE_FIT_PANELS card
   SurgeMethod surge = SurgeMethod::sargent_kaplan;  ///< SURGE_METHOD card
   double nodes_per_log_unit = 12.0;                 ///< table nodes per unit of ln(omega) [-]
   /// true: no table, every at() solves the sections at that frequency (a reference for the tests

@@ -10,10 +10,6 @@
 namespace seastrip::ch03 {
 
 namespace {
-// Panels of a ship section for SECTION_METHOD CLOSE_FIT (half contour, keel to waterline): the
-// least number; graded towards corners and refined near the waterline at high frequency
-// (close_fit.cpp, manual/ch03_close_fit.md).
-constexpr int ship_close_fit_segments = 32;
 // Energy relation of a close-fit solution (energy_error: pressure damping against the far-field
 // wave, relative to max(N, N_rad, 0.05 omega M)): with the graded panels it is below 1 % on a
 // box, a triangle and a Wigley section up to xi = 100 and on the decks' sections (test "close-fit
@@ -73,12 +69,16 @@ std::vector<ContourPoint> close_fit_contour(const ch02::Section& section) {
 }
 
 SectionHydrodynamics solve_ship_section(const ch02::Section& section, const LewisForm& form, SectionMethod wanted,
-                                        double omega, double rho, double g) {
+                                        double omega, double rho, double g, int close_fit_panels) {
   if (section_method_used(section, wanted) == SectionMethod::close_fit) {
-    // Deck offsets give only a few points on the wet contour: re-sampled to ship_close_fit_segments
-    // equal panels (heave within ~1 % of the converged value, see manual/ch03_close_fit.md).
+    // Deck offsets give only a few points on the wet contour: re-sampled to at least close_fit_panels
+    // graded panels (CLOSE_FIT_PANELS; least number, graded towards corners and refined near the
+    // waterline at high frequency, close_fit.cpp; convergence study in manual/ch03_close_fit.md).
+    // The cap on body + lid panels (beyond it the infinite-frequency limit) scales with the count
+    // beyond the default (320 up to 64 panels, as before).
     CloseFitOptions options;
-    options.n_segments = ship_close_fit_segments;
+    options.n_segments = close_fit_panels;
+    options.max_panels = std::max(options.max_panels, 5 * close_fit_panels);
     const SectionHydrodynamics r = solve_section_close_fit(close_fit_contour(section), omega, rho, g, options);
     const double n_min = std::min({r.sway.damping, r.heave.damping, r.roll.damping});
     if (!(r.energy_error <= close_fit_energy_tolerance) || !(n_min >= 0.0)) {

@@ -143,7 +143,8 @@ SectionTable::SectionTable(const ch02::Ship& ship, const std::vector<LewisForm>&
     if (forms[i].is_degenerate()) return;  // all zero
     const double omega = std::exp(log_omega_[j]);
     try {
-      solved[i][j] = solve_ship_section(ship.sections[i], forms[i], options.method, omega, ship.rho, ship.g);
+      solved[i][j] = solve_ship_section(ship.sections[i], forms[i], options.method, omega, ship.rho, ship.g,
+                                        options.close_fit_panels);
     } catch (const CalcError& e) {
       CalcContext where = e.where();
       where.section = static_cast<int>(i) + 1;
@@ -208,7 +209,8 @@ std::vector<std::array<double, 13>> SectionTable::interpolate(double omega) cons
   if (options_.direct) {
     for (std::size_t i = 0; i < n_sec; ++i)
       if (degenerate_[i] == 0)
-        out[i] = pack(solve_ship_section(sections_[i], forms_[i], options_.method, omega, rho_, g_));
+        out[i] = pack(
+            solve_ship_section(sections_[i], forms_[i], options_.method, omega, rho_, g_, options_.close_fit_panels));
     return out;
   }
   const double t = std::clamp(std::log(omega), log_omega_.front(), log_omega_.back());

@@ -136,6 +136,7 @@ struct Deck {
   Given<double> roll_amplitude_deg;             ///< ROLL_AMPLITUDE: amplitude for the linearisation [deg]
   Given<SurgeMethod> surge_method;              ///< SURGE_METHOD
   Given<SectionMethod> section_method;          ///< SECTION_METHOD
+  Given<int> close_fit_panels;                  ///< CLOSE_FIT_PANELS: least panels on the half contour
   Given<std::optional<double>> wave_amplitude;  ///< WAVE_AMPLITUDE: regular-wave amplitude for the roll iteration [m]
   Given<std::vector<double>> resistance;        ///< RESISTANCE pairs V [m/s], R [N] (converted from kN)
   Given<std::optional<double>> form_factor;     ///< RESISTANCE ITTC57 [k]: form factor; none: empirical

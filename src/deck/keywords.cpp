@@ -333,6 +333,23 @@ void on_mass(const Card& card, ParseContext& c) {
   c.deck.mass = {v * factor, card.values[0].loc, true};
 }
 
+// CLOSE_FIT_PANELS n: a whole number of panels (issue 23).
+void on_close_fit_panels(const Card& card, ParseContext& c) {
+  if (!expect_count(c, card, 1, "the number of close-fit panels on the half contour")) return;
+  double v = 0.0;
+  if (!number_in(c, card, card.values[0], "number of close-fit panels on the half contour",
+                 Range{8.0, 256.0, false, "-"}, v,
+                 "fewer than 8 panels do not resolve a bilge; beyond 256 a solve takes seconds"))
+    return;
+  if (v != std::floor(v)) {
+    error_at(c, card.values[0],
+             fmt::format("CLOSE_FIT_PANELS: the number of panels must be a whole number between 8 and 256; found \"{}\"",
+                         card.values[0].text));
+    return;
+  }
+  c.deck.close_fit_panels = {static_cast<int>(v), card.values[0].loc, !c.defaulting};
+}
+
 void on_speeds(const Card& card, ParseContext& c) {
   if (card.values.empty()) {
     error_at_keyword(c, card, "SPEEDS expects a unit (KNOTS, MS or FROUDE) followed by at least one speed; got none");
@@ -748,7 +765,7 @@ constexpr std::array<std::string_view, 2> c_orbital{"area_mean", "equivalent_ele
 constexpr std::array<std::string_view, 2> c_slam_velocity{"substantial", "local"};
 
 // clang-format off
-constexpr std::array<KeywordSpec, 43> table{{
+constexpr std::array<KeywordSpec, 44> table{{
   // ---- all ----
   {.name = "TITLE", .chapter = "all", .syntax = "TITLE <text>", .units = "-", .pattern = Pattern::text, .without = "(empty)",
    .doc = "Title of the run, printed in the banner of every report page.", .store = assign<&Deck::title>},
@@ -806,6 +823,11 @@ constexpr std::array<KeywordSpec, 43> table{{
           "A_s by Ursell-Tasai multipoles; CLOSE_FIT, Frank's (1967) close-fit sources on the wet contour of the "
           "offsets as given, irregular frequencies removed by an interior lid. Used in ch.3, ch.5 and for the "
           "potential (wave) roll damping and inertia of ch.4.", .store = assign<&Deck::section_method>},
+  {.name = "CLOSE_FIT_PANELS", .chapter = "ch.3", .syntax = "CLOSE_FIT_PANELS <n>", .units = "-", .pattern = Pattern::custom, .default_value = "64",
+   .doc = "SECTION_METHOD CLOSE_FIT: the least number of panels on the half contour of a section (keel to waterline), "
+          "a whole number from 8 to 256; graded towards corners, more near the waterline at high frequency and doubled "
+          "where the energy check needs it. The default is from the convergence study of manual/ch03_close_fit.md "
+          "(coefficients against 256 panels); the time per solve grows about as n^2.", .handler = on_close_fit_panels},
   // ---- ch.4 ----
   {.name = "ROLL_DAMPING", .chapter = "ch.4", .syntax = "ROLL_DAMPING <IKEDA|DECAY|NONE>", .units = "-", .pattern = Pattern::choice, .choices = c_roll_damping, .default_value = "IKEDA",
    .doc = "Viscous roll damping added to the potential damping: IKEDA = Ikeda-Himeno-Tanaka components (friction, "

@@ -21,6 +21,7 @@
 #include "ch03_potential_2d/multipole.hpp"
 #include "cli/section_tool.hpp"
 #include "core/constants.hpp"
+#include "deck/keywords.hpp"
 #include "semicircle_reference.hpp"
 
 using namespace seastrip::ch03;
@@ -358,7 +359,7 @@ TEST_CASE("ch03: close-fit routing of ship sections (SECTION_METHOD)") {
   CHECK(c.back().y == doctest::Approx(0.0));
   const double w = omega_of(1.0, 2.0);
   CloseFitOptions opt;
-  opt.n_segments = 32;
+  opt.n_segments = default_close_fit_panels;
   const SectionHydrodynamics direct = solve_section_close_fit(rectangle(2.0, 1.0), w, rho, g, opt);
   const SectionHydrodynamics routed = solve_ship_section(s, f, SectionMethod::close_fit, w, rho, g);
   CHECK(routed.heave.added_mass == doctest::Approx(direct.heave.added_mass).epsilon(1e-12));
@@ -576,4 +577,29 @@ TEST_CASE("ch03: close-fit infinite-frequency limit beyond the panel cap (issue 
   const SectionHydrodynamics below = solve_section_close_fit(rectangle(2.0, 1.0), omega_of(50.0, 2.0), rho, g, o);
   CHECK_FALSE(below.high_frequency_limit);
   CHECK(std::fabs(below.heave.added_mass / lim.heave.added_mass - 1.0) <= 0.02);
+}
+
+TEST_CASE("ch03: CLOSE_FIT_PANELS reaches the ship-section solver, default as declared (issue 23)") {
+  // The deck card's declared default and ch03::default_close_fit_panels are one number (the
+  // convergence study of manual/ch03_close_fit.md), and a count given to solve_ship_section is the
+  // least number of body panels of the solve.  Guards issue 23 (the count was a fixed 32).
+  const seastrip::deck::KeywordSpec* k = seastrip::deck::find_keyword("CLOSE_FIT_PANELS");
+  REQUIRE(k != nullptr);
+  CHECK(std::string(k->default_value) == std::to_string(default_close_fit_panels));
+  seastrip::ch02::Section s;
+  s.wet_contour = {{0.0, 0.5}, {1.0, 0.5}, {1.0, 1.5}};  // rectangle B = 2, T = 1
+  s.breadth = 2.0;
+  s.draught = 1.0;
+  s.area = 2.0;
+  const LewisForm f = lewis_form(2.0, 1.0, 2.0);
+  const double w = omega_of(0.5, 2.0);
+  const SectionHydrodynamics r24 = solve_ship_section(s, f, SectionMethod::close_fit, w, rho, g, 24);
+  const SectionHydrodynamics r64 = solve_ship_section(s, f, SectionMethod::close_fit, w, rho, g, 64);
+  CHECK(r24.n_panels >= 24);
+  CHECK(r24.n_panels < 48);
+  CHECK(r64.n_panels >= 64);
+  // more panels, closer to the 128-panel result (a rectangle B/T = 2 at xi = 0.5)
+  const SectionHydrodynamics r128 = solve_ship_section(s, f, SectionMethod::close_fit, w, rho, g, 128);
+  CHECK(std::fabs(r64.heave.added_mass - r128.heave.added_mass) <
+        std::fabs(r24.heave.added_mass - r128.heave.added_mass));
 }

@@ -201,3 +201,30 @@ TEST_CASE("deck: two-choice cards are enums and 'not given' is std::optional") {
   REQUIRE(e.course_keeping.value.has_value());
   CHECK((*e.course_keeping.value)[0] == 1e6);
 }
+
+TEST_CASE("deck: CLOSE_FIT_PANELS takes a whole number from 8 to 256 (issue 23)") {
+  // Guards issue 23 item "panel count chosen for accuracy": the card exists, its value reaches the
+  // Deck, and a fraction or a count out of range is an error at the value, not a silent rounding.
+  {
+    Diagnostics diag;
+    const auto d = parse(with("CLOSE_FIT_PANELS 64\n"), diag);
+    CHECK(diag.n_errors() == 0);
+    CHECK(d.close_fit_panels.value == 64);
+    CHECK(d.close_fit_panels.given);
+  }
+  {
+    Diagnostics diag;
+    const auto d = parse(minimal, diag);
+    CHECK(diag.n_errors() == 0);
+    CHECK_FALSE(d.close_fit_panels.given);
+    CHECK(d.close_fit_panels.value >= 8);
+  }
+  for (const char* bad : {"CLOSE_FIT_PANELS 32.5\n", "CLOSE_FIT_PANELS 4\n", "CLOSE_FIT_PANELS 1000\n",
+                          "CLOSE_FIT_PANELS\n", "CLOSE_FIT_PANELS many\n"}) {
+    Diagnostics diag;
+    parse(with(bad), diag);
+    CHECK(diag.n_errors() == 1);
+    REQUIRE(!diag.all().empty());
+    CHECK(diag.all().front().where.line == 10);
+  }
+}
