@@ -77,8 +77,11 @@ ChapterOptions from_deck(const deck::Deck& deck, unsigned threads) {
   o.table.threads = threads;
   o.viscous = viscous_options(deck);
   o.coefficients.end_terms = deck.end_terms.value == deck::EndTerms::on;
+  o.coefficients.strip_theory = deck.strip_theory.value == deck::StripTheory::modified ? ch05::StripTheory::modified
+                                                                                       : ch05::StripTheory::ordinary;
   o.coefficients.threads = threads;
   o.wave.end_terms = deck.end_terms.value == deck::EndTerms::on;
+  o.wave.strip_theory = o.coefficients.strip_theory;
   o.wave.threads = threads;
   o.wave.orbital = deck.orbital_velocity.value == deck::OrbitalVelocity::equivalent_elevation
                        ? ch06::OrbitalVelocity::equivalent_elevation

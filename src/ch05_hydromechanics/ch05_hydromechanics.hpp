@@ -7,6 +7,8 @@
 //   F_h' = -(D/Dt)[M' V_r] - N' V_r + F_s',  D/Dt = d/dt - V d/dx_b,
 // coefficient expressions as in Gerritsma & Beukelman (1967) and Journee (1988), general form with
 // end (transom) terms; x_b forward of G, z_G = KG - T = height of G above the still waterline.
+// Option (deck card STRIP_THEORY MODIFIED): the speed terms of Salvesen, Tuck & Faltinsen (1970)
+// instead, modified_strip_theory.cpp (the ordinary terms plus the damping inside D/Dt).
 //
 // Inputs: ch02::Ship, the Lewis forms and the 2-D table of ch03, ch02::Conditions (speeds, headings, wave
 // frequencies: they define the encounter frequencies), Options.
@@ -60,10 +62,18 @@ using SurgeMethod = ch03::SurgeMethod;
 /// Sectional (2-D, per metre) coefficients at one frequency: ch.3's table rows.
 using SectionValues = ch03::SectionValues;
 
+/// The speed terms of the strip theory (deck card STRIP_THEORY; manual/force_methods_and_strip_theories.md).
+/// ordinary: report 815 ch.5 (Korvin-Kroukovsky & Jacobs 1957), F' = -(D/Dt)[M' V_r] - N' V_r;
+/// modified: Salvesen, Tuck & Faltinsen (1970), F' = -(D/Dt)[(M' + N'/(i omega_e)) V_r], every speed term
+/// in a_kj and b_kj (c_kj is the hydrostatics), with their transom terms when end_terms.
+enum class StripTheory { ordinary, modified };
+[[nodiscard]] const char* name(StripTheory t);
+
 struct Options {
-  bool end_terms = true;       ///< keep the transom terms [g M']_A^F of the strip integrals
-  double floor_factor = 0.05;  ///< |omega_e| >= floor_factor * sqrt(g / L_pp) [-]
-  unsigned threads = 1;        ///< worker threads (results do not depend on the count)
+  bool end_terms = true;                             ///< keep the transom terms [g M']_A^F of the strip integrals
+  StripTheory strip_theory = StripTheory::ordinary;  ///< speed terms (STRIP_THEORY card)
+  double floor_factor = 0.05;                        ///< |omega_e| >= floor_factor * sqrt(g / L_pp) [-]
+  unsigned threads = 1;                              ///< worker threads (results do not depend on the count)
 };
 
 /// A, B, C of the ship at one speed and one encounter frequency.
@@ -77,11 +87,13 @@ struct EncounterCoefficients {
 };
 
 struct ShipCoefficients {
-  std::vector<double> speeds_ms;     ///< [m/s]
-  std::size_t n_headings = 0;        ///< of the run
-  std::size_t n_frequencies = 0;     ///< wave frequencies of the run
-  double omega_e_floor = 0.0;        ///< [rad/s]
-  Matrix6d mass = Matrix6d::Zero();  ///< rigid-body mass matrix about G (ch02) [kg, kg m^2]
+  std::vector<double> speeds_ms;                     ///< [m/s]
+  std::size_t n_headings = 0;                        ///< of the run
+  std::size_t n_frequencies = 0;                     ///< wave frequencies of the run
+  double omega_e_floor = 0.0;                        ///< [rad/s]
+  StripTheory strip_theory = StripTheory::ordinary;  ///< speed terms used (Options::strip_theory)
+  bool end_terms = true;                             ///< end terms kept (Options::end_terms)
+  Matrix6d mass = Matrix6d::Zero();                  ///< rigid-body mass matrix about G (ch02) [kg, kg m^2]
   /// Zero-speed added mass in the limit omega -> infinity (infinite_frequency_added_mass), and which
   /// of its entries are known (the others are 0 here and must not be used).
   Matrix6d added_mass_infinite = Matrix6d::Zero();
@@ -102,9 +114,27 @@ struct ShipCoefficients {
   }
 };
 
-/// Strip integration of given sectional values at speed V [R815 ch.5] (exposed for tests).
+/// Strip integration of given sectional values at speed V [R815 ch.5] (exposed for tests): ordinary strip
+/// theory whatever options.strip_theory says (the 2-D values carry no frequency).
 EncounterCoefficients strip_coefficients(const ch02::Ship& ship, const std::vector<SectionValues>& sections,
                                          double speed, const Options& options);
+
+/// The same at the encounter frequency |omega_e| the sections belong to, with the speed terms of
+/// options.strip_theory: ordinary as above; modified = ordinary + modified_speed_terms().
+EncounterCoefficients strip_coefficients(const ch02::Ship& ship, const std::vector<SectionValues>& sections,
+                                         double speed, double omega_e, const Options& options);
+
+/// Turn ordinary-strip-theory coefficients `ordinary` (strip_coefficients at `speed`) into those of the
+/// modified strip theory of Salvesen, Tuck & Faltinsen (1970) [R815 ch.5 operator; STF 1970 Table 1,
+/// manual/theory/ch05_hydromechanic_loads.md "Modified strip theory"]: the damping moves inside the
+/// substantial derivative, M' -> M' + N'/(i omega_e) in (D/Dt)[M' V_r], which adds
+///   -(i V / omega_e) d/dx_b [N' V_r]
+/// to the sectional force; its strip integrals use length_derivative() and end_jump() as the ordinary
+/// speed terms do (the same END_TERMS), and the ordinary speed part of c_kj is moved into a_kj as
+/// -c_kj/omega_e^2 (STF write every speed term in A and B). At speed 0 nothing changes.
+/// omega_e > 0: the |omega_e| of the sections [rad/s].
+void modified_speed_terms(const ch02::Ship& ship, const std::vector<SectionValues>& sections, double speed,
+                          double omega_e, const Options& options, EncounterCoefficients& ordinary);
 
 /// All speeds and encounter frequencies of the run. Floored or negative encounter frequencies give
 /// a diagnostic; a non-finite coefficient throws CalcError (chapter, speed, frequency).

@@ -244,6 +244,8 @@ ShipCoefficients ship_coefficients(const ch02::Ship& ship, const std::vector<ch0
   out.n_headings = conditions.headings.size();
   out.n_frequencies = conditions.frequencies.size();
   out.omega_e_floor = encounter_floor(ship, options);
+  out.strip_theory = options.strip_theory;
+  out.end_terms = options.end_terms;
   out.mass = ship.loading.mass_matrix;
   const std::size_t ns = out.n_speeds(), nh = out.n_headings, nw = out.n_frequencies;
   out.omega_e.assign(ns * nh * nw, 0.0);
@@ -328,7 +330,7 @@ ShipCoefficients ship_coefficients(const ch02::Ship& ship, const std::vector<ch0
     out.values[s].resize(distinct.size());
     parallel_for(distinct.size(), options.threads, [&](std::size_t d) {
       const double we = distinct[d];
-      EncounterCoefficients e = strip_coefficients(ship, table.at(we), out.speeds_ms[s], options);
+      EncounterCoefficients e = strip_coefficients(ship, table.at(we), out.speeds_ms[s], we, options);
       e.omega_e = we;
       e.floored = we <= out.omega_e_floor;
       if (!e.A.allFinite() || !e.B.allFinite() || !e.C.allFinite()) {

@@ -51,9 +51,10 @@ enum class OrbitalVelocity {
 
 struct Options {
   OrbitalVelocity orbital = OrbitalVelocity::area_mean;
-  bool end_terms = true;  ///< as ch05::Options::end_terms
-  int n_contour = 24;     ///< Gauss-Legendre points on the Lewis contour (keel to waterline)
-  unsigned threads = 1;   ///< worker threads (results do not depend on the count)
+  bool end_terms = true;                                         ///< as ch05::Options::end_terms
+  ch05::StripTheory strip_theory = ch05::StripTheory::ordinary;  ///< as ch05::Options::strip_theory
+  int n_contour = 24;    ///< Gauss-Legendre points on the Lewis contour (keel to waterline)
+  unsigned threads = 1;  ///< worker threads (results do not depend on the count)
 };
 
 /// Froude-Krylov loads and equivalent orbital accelerations of one section, per unit wave
@@ -82,6 +83,7 @@ struct WaveLoads {
   std::vector<Vector6cd> force;                          ///< [flat]: X, Y, Z [N/m], K, M, N [N m/m] per unit amplitude
   OrbitalVelocity orbital = OrbitalVelocity::area_mean;  ///< definition used
   bool end_terms = true;                                 ///< end terms kept
+  ch05::StripTheory strip_theory = ch05::StripTheory::ordinary;  ///< speed terms of the diffraction part
 
   [[nodiscard]] std::size_t n_speeds() const { return speeds_ms.size(); }
   [[nodiscard]] std::size_t n_headings() const { return headings_rad.size(); }
@@ -107,5 +109,16 @@ std::vector<Vector6cd> sectional_wave_loads(const ch02::Ship& ship, const std::v
 std::vector<Vector6cd> sectional_loads(const std::vector<SectionExcitation>& exc,
                                        const std::vector<std::complex<double>>& E, const ch05::EncounterCoefficients& co,
                                        const std::vector<double>& x, double speed, double omega);
+
+/// The diffraction speed terms the modified strip theory adds to the integrated loads of
+/// sectional_loads() [STF 1970; manual/theory/ch05_hydromechanic_loads.md, "Modified strip theory"]:
+/// the damping N' moves inside the substantial derivative as in ch05::modified_speed_terms(),
+///   F_w' += (i V/omega_e) d/dx_b [N' zeta_dot*],  d/dx_b = (d/dx_b of N' by ch05::length_derivative) - i k cos mu,
+/// integrated with the weights wt (ch05::length_weights) into X..N about G, and, without end terms, less the
+/// jumps of N' to zero at the end stations (ch05::end_jump), so that in long waves they cancel ch.5's terms.
+/// sec: sectional_loads() of this speed; omega_e: the signed encounter frequency, at least the floor in size.
+Vector6cd modified_diffraction_speed_terms(const std::vector<Vector6cd>& sec, const ch05::EncounterCoefficients& co,
+                                           const std::vector<double>& x, const std::vector<double>& wt, double zG,
+                                           double k_cos_mu, double speed, double omega_e, bool end_terms);
 
 }  // namespace seastrip::ch06

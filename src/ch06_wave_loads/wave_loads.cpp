@@ -138,6 +138,7 @@ WaveLoads wave_loads(const ch02::Ship& ship, const std::vector<ch03::LewisForm>&
   out.omegas = conditions.frequencies.omegas;
   out.orbital = options.orbital;
   out.end_terms = options.end_terms;
+  out.strip_theory = options.strip_theory;
   const std::size_t ns = out.n_speeds(), nh = out.n_headings(), nw = out.n_frequencies();
   const std::size_t n = ship.n_sections();
   out.force.assign(ns * nh * nw, Vector6cd::Zero());
@@ -203,6 +204,11 @@ WaveLoads wave_loads(const ch02::Ship& ship, const std::vector<ch03::LewisForm>&
           F(idx(Dof::roll)) += V * (bracket(m42, vy, 1.0, 1.0) + zG * bracket(m22, vy, 1.0, 1.0));
           F(idx(Dof::pitch)) += V * bracket(m33, vz, -x[0], -x[n - 1]);
           F(idx(Dof::yaw)) += V * bracket(m22, vy, x[0], x[n - 1]);
+        }
+        if (options.strip_theory == ch05::StripTheory::modified && V != 0.0) {
+          const double we = coefficients.encounter_frequency(s, h, j);
+          F += modified_diffraction_speed_terms(sec, co, x, wt, zG, k * std::cos(mu), V,
+                                                we < 0.0 ? -co.omega_e : co.omega_e, options.end_terms);
         }
         if (!F.allFinite()) {
           CalcContext where;

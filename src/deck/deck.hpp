@@ -42,6 +42,7 @@ enum class FrequencyKind { omega, omega_range, wave_length_ratio };
 // ch.5-7 cards
 enum class OrbitalVelocity { area_mean, equivalent_elevation };  ///< ORBITAL_VELOCITY choices
 enum class EndTerms { on, off };                                 ///< END_TERMS choices
+enum class StripTheory { ordinary, modified };                   ///< STRIP_THEORY choices
 
 struct PointCard {
   std::string name;
@@ -126,6 +127,7 @@ struct Deck {
   Given<std::vector<std::string>> output_parts;  ///< OUTPUT card words (lower case)
   // ch.5-7 cards
   Given<EndTerms> end_terms;                ///< END_TERMS ON|OFF: transom terms of the strip integrals
+  Given<StripTheory> strip_theory;          ///< STRIP_THEORY ORDINARY|MODIFIED: speed terms of ch.5 (and ch.6)
   Given<OrbitalVelocity> orbital_velocity;  ///< ORBITAL_VELOCITY
   std::vector<PointCard> points;            ///< POINT cards, in deck order
   Given<std::optional<std::array<double, 2>>> course_keeping;  ///< COURSE_KEEPING C_R [N m/rad], B_R [N m s/rad]

@@ -744,11 +744,12 @@ constexpr std::array<std::string_view, 2> c_surge{"sargent_kaplan", "longitudina
 constexpr std::array<std::string_view, 2> c_section{"lewis", "close_fit"};
 constexpr std::array<std::string_view, 3> c_roll_damping{"ikeda", "decay", "none"};
 constexpr std::array<std::string_view, 2> c_end_terms{"on", "off"};
+constexpr std::array<std::string_view, 2> c_strip_theory{"ordinary", "modified"};
 constexpr std::array<std::string_view, 2> c_orbital{"area_mean", "equivalent_elevation"};
 constexpr std::array<std::string_view, 2> c_slam_velocity{"substantial", "local"};
 
 // clang-format off
-constexpr std::array<KeywordSpec, 43> table{{
+constexpr std::array<KeywordSpec, 44> table{{
   // ---- all ----
   {.name = "TITLE", .chapter = "all", .syntax = "TITLE <text>", .units = "-", .pattern = Pattern::text, .without = "(empty)",
    .doc = "Title of the run, printed in the banner of every report page.", .store = assign<&Deck::title>},
@@ -843,6 +844,12 @@ constexpr std::array<KeywordSpec, 43> table{{
           "with breadth as a dry transom; a warning names an end station that is not a plausible one (clipped Lewis "
           "form, or keel deeper than 3 x the transom immersion): use OFF where the offsets stop before the hull ends "
           "(manual ch05).", .store = assign<&Deck::end_terms>},
+  {.name = "STRIP_THEORY", .chapter = "ch.5", .syntax = "STRIP_THEORY <ORDINARY|MODIFIED>", .units = "-", .pattern = Pattern::choice, .choices = c_strip_theory, .default_value = "ORDINARY",
+   .doc = "Speed terms of the hydromechanic coefficients (ch.5) and of the diffraction part of the wave loads "
+          "(ch.6): ORDINARY = report 815 (Korvin-Kroukovsky & Jacobs 1957: the damping N' outside the substantial "
+          "derivative, speed terms partly in the restoring c_kj); MODIFIED = Salvesen, Tuck & Faltinsen (1970): N' "
+          "inside it, every speed term in a_kj and b_kj, with their transom terms when END_TERMS is ON. Both agree "
+          "at zero speed (manual/force_methods_and_strip_theories.md).", .store = assign<&Deck::strip_theory>},
   // ---- ch.6 ----
   {.name = "HEADINGS", .chapter = "ch.6", .syntax = "HEADINGS <mu1> <mu2> ...", .units = "deg", .pattern = Pattern::list, .fields = f_headings, .default_value = "180",
    .doc = "Wave headings mu relative to the ship's course: 180 = head seas, 90 = beam seas from starboard, "

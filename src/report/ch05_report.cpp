@@ -37,13 +37,17 @@ struct CoefficientScales {
 
 std::string ch05_part(const Results& r) {
   const auto& co = r.coefficients;
-  std::string out = "\n" + double_rule +
-                    " 5. HYDROMECHANIC COEFFICIENTS OF THE SHIP (report 815, ch.5; ordinary strip theory)\n" +
-                    double_rule;
+  std::string out =
+      "\n" + double_rule +
+      (co.strip_theory == ch05::StripTheory::modified
+           ? " 5. HYDROMECHANIC COEFFICIENTS OF THE SHIP (report 815, ch.5; modified strip theory, STF 1970)\n"
+           : " 5. HYDROMECHANIC COEFFICIENTS OF THE SHIP (report 815, ch.5; ordinary strip theory)\n") +
+      double_rule;
   out += fmt::format(
-      "\n About G; 2-D coefficients at |omega_e| (floor {:.4f} rad/s); restoring = exact hydrostatics "
-      "+ speed terms.\n a_kj, b_kj, c_kj: force in mode k per unit motion in mode j (1 surge ... 6 yaw).\n",
-      co.omega_e_floor);
+      "\n About G; 2-D coefficients at |omega_e| (floor {:.4f} rad/s); restoring = exact hydrostatics{}.\n a_kj, "
+      "b_kj, c_kj: force in mode k per unit motion in mode j (1 surge ... 6 yaw).\n",
+      co.omega_e_floor,
+      co.strip_theory == ch05::StripTheory::modified ? " (the speed terms are in a_kj, b_kj)" : " + speed terms");
   const Table tv({{"OMEGA_E", "rad/s", 9, 4, 'F'},
                   {"A33", "kg", 11, 3, 'E'},
                   {"B33", "kg/s", 11, 3, 'E'},

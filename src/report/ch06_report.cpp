@@ -33,11 +33,14 @@ std::string ch06_part(const Results& r) {
                     " 6. WAVE EXCITING FORCES AND MOMENTS (report 815, ch.6; relative-motion concept)\n" + double_rule;
   out += fmt::format(
       "\n Per unit wave amplitude; phase relative to the wave elevation at G, F = Fa cos(omega_e t + eps).\n"
-      " Equivalent orbital motion: {}; end terms: {}.\n",
+      " Equivalent orbital motion: {}; end terms: {}{}.\n",
       r.wave_loads.orbital == ch06::OrbitalVelocity::area_mean
           ? "area mean of the orbital acceleration"
           : "equivalent elevation (vertical), area mean (horizontal)",
-      r.wave_loads.end_terms ? "kept" : "dropped");
+      r.wave_loads.end_terms ? "kept" : "dropped",
+      r.wave_loads.strip_theory == ch05::StripTheory::modified
+          ? "; modified strip theory (Salvesen, Tuck & Faltinsen 1970): N' inside D/Dt as in ch.5"
+          : "");
   const Table tf({{"OMEGA", "rad/s", 8, 4, 'F'},
                   {"OMEGA_E", "rad/s", 9, 4, 'F'},
                   {"L/LPP", "-", 8, 3, 'F'},

@@ -45,6 +45,14 @@ std::string conventions_block(const Results& r) {
       "   Units    : SI (m, kg, s, N); angles printed in deg, computed in rad.\n"
       "   2-D axes : Tasai's section axes (y down) are used inside ch.3 only; coefficients are printed\n"
       "              in ship axes, per unit length, roll about the waterline point of the section.\n";
+  out += r.coefficients.strip_theory == ch05::StripTheory::modified
+             ? "   Strip theory: MODIFIED (Salvesen, Tuck & Faltinsen 1970; STRIP_THEORY card): the damping N' inside\n"
+               "              the substantial derivative; every speed term of ch.5 in a_kj, b_kj (c_kj = hydrostatics);\n"
+               "              ch.6 diffraction with the same operator.\n"
+             : "   Strip theory: ORDINARY (report 815 ch.5, Korvin-Kroukovsky & Jacobs 1957; STRIP_THEORY card):\n"
+               "              speed terms of ch.5 in a_kj, b_kj and c_kj.\n";
+  out += fmt::format("   End terms : {} (END_TERMS card): transom terms of the speed integrals of ch.5 and ch.6.\n",
+                     r.coefficients.end_terms ? "kept" : "dropped");
   const ch07::CourseKeeping& ck = r.rao.course_keeping;
   out += fmt::format(
       "   Low omega_e: |omega_e| < {:.4f} rad/s = max(0.05 sqrt(g/L_pp), 2 pi/{:.0f} s) (following and quartering seas\n"
