@@ -125,7 +125,8 @@ EncounterCoefficients strip_coefficients(const ch02::Ship& ship, const std::vect
                                          double speed, double omega_e, const Options& options);
 
 /// Turn ordinary-strip-theory coefficients `ordinary` (strip_coefficients at `speed`) into those of the
-/// modified strip theory of Salvesen, Tuck & Faltinsen (1970) [R815 ch.5 operator; STF 1970 Table 1,
+/// modified strip theory of Salvesen, Tuck & Faltinsen (1970) [R815 ch.5 operator; STF 1970, their
+/// coefficient table;
 /// manual/theory/ch05_hydromechanic_loads.md "Modified strip theory"]: the damping moves inside the
 /// substantial derivative, M' -> M' + N'/(i omega_e) in (D/Dt)[M' V_r], which adds
 ///   -(i V / omega_e) d/dx_b [N' V_r]

@@ -11,7 +11,7 @@
 //   int x^p d/dx[N' V_r] dx = alpha D(N', p) + beta (D(N', p+1) + I(N', p)),
 // D(f, p) = int x^p f_x dx by length_derivative() plus, without end terms, the jumps of f to zero
 // (end_jump): the operator and the END_TERMS switch of the ordinary speed terms. With a dry transom
-// at x_A and a pointed bow these integrals give STF's Table 1 (the terms with superscript A); with
+// at x_A and a pointed bow these integrals give STF's coefficient table (the terms with superscript A); with
 // end terms dropped, its "pointed ends" forms, which satisfy the Timman-Newman relations
 // a_jk(V) = a_kj(-V), b_jk(V) = b_kj(-V) (tests/unit/ch05_hydromechanics/test_modified_strip_theory.cpp).
 #include <cmath>

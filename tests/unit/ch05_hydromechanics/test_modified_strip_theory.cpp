@@ -1,6 +1,7 @@
 // ch05: the modified strip theory of Salvesen, Tuck & Faltinsen (1970) beside the ordinary one of
 // report 815 ch.5 (deck card STRIP_THEORY; issue 21 item 2). STF = Salvesen, Tuck & Faltinsen, "Ship
-// motions and sea loads", Trans. SNAME 78 (1970), their Table 1 (heave-pitch and sway-roll-yaw
+// motions and sea loads", Trans. SNAME 78 (1970), their table of the speed-dependent coefficients
+// (heave-pitch and sway-roll-yaw
 // coefficients at speed U, encounter frequency omega, superscript A = the aft end section).
 #include <doctest/doctest.h>
 
@@ -81,7 +82,7 @@ TEST_CASE("ch05: STRIP_THEORY MODIFIED and ORDINARY give the same coefficients a
 
 TEST_CASE(
     "ch05: modified strip theory, STF's coupling relations at speed hold exactly (Wigley, Series 60, both END_TERMS)") {
-  // guards issue 21 item 2. From STF Table 1 (any transom): A35 - A53 = -(U/w^2)[2 B33^0 + U a33^A] and
+  // guards issue 21 item 2. From STF's table (any transom): A35 - A53 = -(U/w^2)[2 B33^0 + U a33^A] and
   // A33 = A33^0 - (U/w^2) b33^A; B35 - B53 = 2 U A33^0 - (U^2/w^2) b33^A and B33 = B33^0 + U a33^A, so
   //   A35 - A53 = -(V/w^2)[B33(0) + B33(V)],   B35 - B53 = V [A33(0) + A33(V)],
   // and likewise A26 - A62 = (V/w^2)[B22(0) + B22(V)], B26 - B62 = -V [A22(0) + A22(V)],
@@ -125,8 +126,9 @@ TEST_CASE(
     }
 }
 
-TEST_CASE("ch05: modified strip theory reproduces STF's Table 1 with and without transom terms, and Timman-Newman") {
-  // guards issue 21 item 2. STF Table 1 written for both ends ([f] = x_A^p f_A - x_F^p f_F, the values of
+TEST_CASE(
+    "ch05: modified strip theory reproduces STF's coefficient table with and without transom terms, and Timman-Newman") {
+  // guards issue 21 item 2. STF's table written for both ends ([f] = x_A^p f_A - x_F^p f_F, the values of
   // the end sections; STF's bow is pointed, and with END_TERMS OFF every [f] is 0), s = U/w^2:
   //   A33 = A33^0 - s [N33'],  B33 = B33^0 + U [M33'],
   //   A35 = -int M33' x - s B33^0 + s [x N33'] - s U [M33'],  B35 = -int N33' x + U A33^0 - U [x M33'] - s U [N33'],
