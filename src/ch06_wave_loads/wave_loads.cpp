@@ -230,7 +230,7 @@ WaveLoads wave_loads(const ch02::Ship& ship, const std::vector<ch03::LewisForm>&
           F(idx(Dof::yaw)) += V * bracket(m22, vy, x[0], x[n - 1]);
         }
         if (options.strip_theory == ch05::StripTheory::modified && V != 0.0) {
-          const double we = coefficients.encounter_frequency(s, h, j);
+          const double we = coefficients.axes->encounter_frequency(s, h, j);
           F += modified_diffraction_speed_terms(sec, co, x, wt, zG, k * std::cos(mu), V,
                                                 we < 0.0 ? -co.omega_e : co.omega_e, options.end_terms);
         }

@@ -772,7 +772,8 @@ constexpr std::array<std::string_view, 2> c_orbital{"area_mean", "equivalent_ele
 constexpr std::array<std::string_view, 2> c_slam_velocity{"substantial", "local"};
 
 // clang-format off
-constexpr std::array<KeywordSpec, 44> table{{
+// The size follows the declarations (std::to_array), so adding a keyword touches only its own entry.
+constexpr auto table = std::to_array<KeywordSpec>({
   // ---- all ----
   {.name = "TITLE", .chapter = "all", .syntax = "TITLE <text>", .units = "-", .pattern = Pattern::text, .without = "(empty)",
    .doc = "Title of the run, printed in the banner of every report page.", .store = assign<&Deck::title>},
@@ -962,7 +963,7 @@ constexpr std::array<KeywordSpec, 44> table{{
           "all for every part, none for hydrostatics only. Without the card every part but coefficients_2d is printed. "
           "Hydrostatics (2) are always printed and every CSV file is always written. loads also switches the ch.8 "
           "calculation on (shear forces, bending and torsional moments; loads.csv, still_water_loads.csv).", .store = store_output},
-}};
+});
 // clang-format on
 
 std::size_t edit_distance(std::string_view a, std::string_view b) {

@@ -99,7 +99,7 @@ TEST_CASE(
                                              options(ch05::StripTheory::modified, end_terms), diag);
       const auto o = ch05::ship_coefficients(c.ship, c.lewis, table, c.conditions,
                                              options(ch05::StripTheory::ordinary, end_terms), diag);
-      const double V = m.speeds_ms[1];
+      const double V = m.axes->speeds_ms[1];
       REQUIRE(V > 0.0);
       for (std::size_t w = 0; w < c.conditions.frequencies.size(); ++w) {
         const auto& e0 = m.at(0, 0, w);
@@ -258,11 +258,11 @@ TEST_CASE(
       const auto half = test::run_motions(hull.deck, o5, o6_ordinary);
       for (std::size_t h = 0; h < 2; ++h)
         for (std::size_t w = 0; w < 2; ++w) {
-          const double k = r.rao.wave_numbers[w];
-          const double cmu = std::abs(std::cos(r.rao.headings_rad[h]));
+          const double k = r.rao.axes->wave_numbers[w];
+          const double cmu = std::abs(std::cos(r.rao.axes->headings_rad[h]));
           const double lam = 2 * pi / k / r.c.ship.lpp;
           const double z = std::abs(r.rao.at(0, h, w)(i3)), t = std::abs(r.rao.at(0, h, w)(i5)) / (k * cmu);
-          MESSAGE(std::string(hull.name) << " END_TERMS " << end_terms << " mu " << rad_to_deg(r.rao.headings_rad[h])
+          MESSAGE(std::string(hull.name) << " END_TERMS " << end_terms << " mu " << rad_to_deg(r.rao.axes->headings_rad[h])
                                          << " lambda/L " << lam << ": heave " << z << ", pitch/(k|cos mu|) " << t
                                          << "; ch.5 only: heave " << std::abs(half.rao.at(0, h, w)(i3)) << ", pitch "
                                          << std::abs(half.rao.at(0, h, w)(i5)) / (k * cmu));
