@@ -91,6 +91,9 @@ struct TableOptions {
   /// of the interpolation error; never used by a run)
   bool direct = false;
   unsigned threads = 1;  ///< worker threads of the solves (the table does not depend on the count)
+  /// true: also keep the 2-D radiation potentials on the contour at every node (the wave-force
+  /// method DIFFRACTION of ch.6, deck card WAVE_FORCES), splined like the coefficients
+  bool potentials = false;
 };
 
 /// THE 2-D coefficients of every section as functions of the frequency of oscillation, for the
@@ -120,6 +123,15 @@ class SectionTable {
   [[nodiscard]] const std::vector<SectionMethod>& methods() const { return methods_; }
   /// The prepared range (the nodes reach 2.5 steps beyond it) [rad/s].
   [[nodiscard]] FrequencyRange range() const { return range_; }
+  /// The 2-D radiation potentials of section i (0-based) on its contour at frequency omega
+  /// [rad/s] (|omega| clamped into the range like at(); omega < 0: the complex conjugate, the
+  /// e^{i omega t} amplitude of the same real motion). Needs TableOptions::potentials. Lewis
+  /// sections: the multipole series on the Lewis contour; close-fit sections: the same on their
+  /// Lewis form (potentials_are_lewis() says so; manual/force_methods_and_strip_theories.md).
+  /// Degenerate sections: empty.
+  [[nodiscard]] ContourPotentials potentials_at(std::size_t i, double omega) const;
+  /// true: the potentials of close-fit sections are those of their Lewis forms.
+  [[nodiscard]] bool potentials_are_lewis() const { return true; }
 
  private:
   // Copies of what at() needs (the table outlives nothing: it holds no pointer into the run).
@@ -138,6 +150,10 @@ class SectionTable {
   // [section][quantity][node]: value and spline second derivative; quantities m22 .. n42 and the
   // three wave amplitude ratios (13)
   std::vector<std::vector<std::vector<double>>> value_, second_;
+  // contour potentials: nodes per section and [section][component][node] with component
+  // (mode * n + point) * 2 + {re, im}, mode sway, heave, roll
+  std::vector<ContourPotentials> potential_nodes_;
+  std::vector<std::vector<std::vector<double>>> potential_value_, potential_second_;
   [[nodiscard]] std::vector<std::array<double, 13>> interpolate(double omega) const;
 };
 

@@ -79,6 +79,8 @@ struct Rule {
   std::vector<double> theta, weight, sqrt_weight;  // [n_points]
   std::vector<double> trig;                        // [k-1][j] for sin k theta (k = 1..4) then cos k theta (k = 1..4)
   BasisTable heave, sway;
+  std::vector<double> eval_theta;  // nodes of the contour potentials (lewis_potential_nodes)
+  BasisTable heave_eval, sway_eval;
 };
 
 // Tabulate the four parts of every basis column of one family at the nodes (and at pi/2).
@@ -167,6 +169,9 @@ Rule make_rule(int n_multipoles, int n_points) {
   }
   r.heave = make_table(true, n_multipoles, r.theta);
   r.sway = make_table(false, n_multipoles, r.theta);
+  r.eval_theta = gauss_legendre(n_potential_nodes, 0.0, 0.5 * pi).x;
+  r.heave_eval = make_table(true, n_multipoles, r.eval_theta);
+  r.sway_eval = make_table(false, n_multipoles, r.eval_theta);
   return r;
 }
 
@@ -356,8 +361,61 @@ double energy_error(double p0, double q0, double m0, double n0) {
 // One solve of heave, sway and roll with a given rule [R815 ch.3.2-3.4].  xi_b: frequency
 // parameter used; w: the corresponding omega [rad/s].  Returns false (out then unusable) when a
 // least-squares matrix is numerically rank-deficient.
+/// The multipole series of one solved mode on the potential nodes: Phi_c, Phi_s (real) of the
+/// wave-free multipoles p (cos part) and q (sin part) plus the wave source/doublet [R815 ch.3.2-3.4].
+struct SeriesAtNodes {
+  std::array<double, n_potential_nodes> c{}, s{};
+};
+SeriesAtNodes series_at_nodes(const Rule& rule, bool heave, double xi_p, double a1, double a3, const double* p,
+                              const double* q) {
+  SeriesAtNodes out;
+  const BasisTable& t = heave ? rule.heave_eval : rule.sway_eval;
+  const int nb = t.n_basis;
+  const int np = n_potential_nodes;
+  const auto stride = static_cast<std::size_t>(nb * np);
+  const double xa1 = xi_p * a1, xa3 = -3.0 * xi_p * a3;
+  for (int j = 0; j < np; ++j) {
+    const auto jj = static_cast<std::size_t>(j);
+    const double th = rule.eval_theta[jj];
+    const double xx = (1.0 + a1) * std::sin(th) - a3 * std::sin(3.0 * th);  // x0/M
+    const double yy = (1.0 - a1) * std::cos(th) + a3 * std::cos(3.0 * th);  // y0/M (down)
+    const double u_re = xi_p * yy, u_im = -xi_p * xx;
+    const detail::SourceWave wf = detail::source_wave(u_re, u_im);
+    double c = 0.0, s = 0.0;
+    if (heave) {
+      c = pi * wf.exp_u.re;  // Phi_Bc (Ursell 1949)
+      s = wf.w_bs.re;        // Phi_Bs
+    } else {
+      const double inv_u2 = 1.0 / (u_re * u_re + u_im * u_im);
+      c = -pi * wf.exp_u.im;            // doublet Phi_Bc (Tasai 1961)
+      s = -wf.w_bs.im - u_im * inv_u2;  // doublet Phi_Bs
+    }
+    for (int m = 0; m < nb; ++m) {
+      const double* b = t.node.data() + static_cast<std::size_t>(m * np);
+      const double phi = b[4 * stride + jj] + xi_p * b[5 * stride + jj] + xa1 * b[6 * stride + jj] +
+                         xa3 * b[7 * stride + jj];
+      c += p[m] * phi;
+      s += q[m] * phi;
+    }
+    out.c[jj] = c;
+    out.s[jj] = s;
+  }
+  return out;
+}
+
+/// phi_j = C (Phi_c - i Phi_s)/(P0 - i Q0) at the nodes: with C = B_s/2 (heave), -B_s/2 (sway),
+/// B_s^2/8 (roll), the radiation force i omega rho int phi_j n_j dl per unit velocity is
+/// -(i omega M_jj' + N_jj'), i.e. rho int phi_j n_j dl = -(M_jj' - i N_jj'/omega), exactly as the
+/// coefficients of R815 ch.3.2-3.4 are formed [manual/theory/ch06_wave_loads.md §6.5].
+void store_potential(const SeriesAtNodes& f, double scale, double p0, double q0,
+                     std::vector<std::complex<double>>& phi) {
+  const std::complex<double> factor = scale / std::complex<double>(p0, -q0);
+  phi.resize(n_potential_nodes);
+  for (std::size_t j = 0; j < phi.size(); ++j) phi[j] = factor * std::complex<double>(f.c[j], -f.s[j]);
+}
+
 bool solve_with_rule(const LewisForm& form, double xi_b, double w, double rho, const Rule& rule_ref,
-                     SectionHydrodynamics& out) {
+                     SectionHydrodynamics& out, ContourPotentials* potentials) {
   const Rule* rule = &rule_ref;
   const double b_s = form.breadth;  // called B_s in [R815 ch.3]
   const double a1 = form.a1, a3 = form.a3;
@@ -504,6 +562,9 @@ bool solve_with_rule(const LewisForm& form, double xi_b, double w, double rho, c
     out.heave.damping = 0.5 * rho * b_s * b_s * w * (m0 * p0 - n0 * q0) / pq2;
     out.heave.wave_amplitude_ratio = pi * xi_b / std::sqrt(pq2);  // eta_a/y_a
     out.energy_error = energy_error(p0, q0, m0, n0);
+    if (potentials != nullptr)
+      store_potential(series_at_nodes(*rule, true, xi_p, a1, a3, p.data(), q.data()), 0.5 * b_s, p0, q0,
+                      potentials->heave);
   }
 
   // --- sway [R815 ch.3.2] and roll [R815 ch.3.4], one factorisation ------------------------
@@ -525,6 +586,9 @@ bool solve_with_rule(const LewisForm& form, double xi_b, double w, double rho, c
     out.sway.damping = 0.5 * rho * b_s * b_s * w * (m0 * p0 - n0 * q0) / pq2;
     out.sway.wave_amplitude_ratio = pi * xi_b / std::sqrt(pq2);  // eta_a/x_a
     out.energy_error = std::max(out.energy_error, energy_error(p0, q0, m0, n0));
+    if (potentials != nullptr)
+      store_potential(series_at_nodes(*rule, false, xi_p, a1, a3, p.data(), q.data()), -0.5 * b_s, p0, q0,
+                      potentials->sway);
     if (!semicircle) {
       // M42'^T = (rho B^3/8)(X_R Q0 + Y_R P0)/(..), N42'^T = (rho B^3 w/8)(X_R P0 - Y_R Q0)/(..);
       // ship axes: sign flipped [R815 ch.3.4].
@@ -551,6 +615,9 @@ bool solve_with_rule(const LewisForm& form, double xi_b, double w, double rho, c
     out.roll.damping = rho * b4 * w / 32.0 * (m0 * p0 - n0 * q0) / pq2;
     out.roll.wave_amplitude_ratio = pi * xi_b * 0.25 * b_s / std::sqrt(pq2);  // eta_a/phi_a [m/rad]
     out.energy_error = std::max(out.energy_error, energy_error(p0, q0, m0, n0));
+    if (potentials != nullptr)
+      store_potential(series_at_nodes(*rule, false, xi_p, a1, a3, p.data(), q.data()), 0.125 * b_s * b_s, p0, q0,
+                      potentials->roll);
     // roll -> sway, ship axes (sign flipped from Tasai's)
     out.roll_sway_added_mass = -rho * b3 / 8.0 * (xs * q0 + ys * p0) / pq2;
     out.roll_sway_damping = -rho * b3 * w / 8.0 * (xs * p0 - ys * q0) / pq2;
@@ -570,13 +637,35 @@ double heave_added_mass_infinite_frequency(const LewisForm& form, double rho) {
   return rho * pi * form.breadth * form.breadth / 8.0 * ((1.0 + a1) * (1.0 + a1) + 3.0 * a3 * a3) / (n1 * n1);
 }
 
+ContourPotentials lewis_potential_nodes(const LewisForm& form) {
+  ContourPotentials out;
+  if (form.is_degenerate()) return out;
+  const double M = form.scale, a1 = form.a1, a3 = form.a3;  // Lewis M, a_1, a_3 [R815 ch.3]
+  const GaussRule r = gauss_legendre(n_potential_nodes, 0.0, 0.5 * pi);
+  for (std::size_t j = 0; j < r.x.size(); ++j) {
+    const double th = r.x[j];
+    // Lewis contour in ship axes (y port, z up), theta from the keel (0) to the waterline (pi/2);
+    // outward normal times dl = (dz, -dy) dtheta [R815 ch.3.0].
+    out.y.push_back(M * ((1.0 + a1) * std::sin(th) - a3 * std::sin(3.0 * th)));
+    out.z.push_back(-M * ((1.0 - a1) * std::cos(th) + a3 * std::cos(3.0 * th)));
+    const double dy = M * ((1.0 + a1) * std::cos(th) - 3.0 * a3 * std::cos(3.0 * th));
+    const double dz = M * ((1.0 - a1) * std::sin(th) + 3.0 * a3 * std::sin(3.0 * th));
+    out.ny_dl.push_back(r.w[j] * dz);
+    out.nz_dl.push_back(-r.w[j] * dy);
+  }
+  const std::vector<std::complex<double>> zero(out.y.size());
+  out.sway = out.heave = out.roll = zero;
+  return out;
+}
+
 SectionHydrodynamics solve_section(const LewisForm& form, double omega, double rho, double g,
-                                   const MultipoleOptions& options) {
+                                   const MultipoleOptions& options, ContourPotentials* potentials) {
   SectionHydrodynamics out;
   out.omega = omega;
   if (!std::isfinite(omega) || omega < 0.0 || !(rho > 0.0) || !(g > 0.0) || !std::isfinite(rho) || !std::isfinite(g)) {
     fail(omega, "invalid input (omega must be >= 0 and finite, rho and g > 0)");
   }
+  if (potentials != nullptr) *potentials = lewis_potential_nodes(form);
   if (form.is_degenerate()) return out;
 
   const double b_s = form.breadth;  // called B_s in [R815 ch.3]
@@ -600,7 +689,7 @@ SectionHydrodynamics solve_section(const LewisForm& form, double omega, double r
                                                 : default_n[choose_default(xi_b)];
     int np_opt = options.n_collocation > 0 ? options.n_collocation : default_n_points(nm_opt);
     np_opt = std::clamp(np_opt, nm_opt + n_tail + 2, max_collocation);
-    if (!solve_with_rule(form, xi_b, w, rho, make_rule(nm_opt, np_opt), out)) {
+    if (!solve_with_rule(form, xi_b, w, rho, make_rule(nm_opt, np_opt), out, potentials)) {
       fail(omega, "multipole least-squares matrix is singular (xi_b = " + std::to_string(xi_b) +
                       ", N = " + std::to_string(nm_opt) + ")");
     }
@@ -609,11 +698,18 @@ SectionHydrodynamics solve_section(const LewisForm& form, double omega, double r
     // singular is skipped (the best usable result is kept), and only when no N gives a usable
     // matrix is it an error.
     std::size_t i = choose_default(xi_b);
-    bool usable = solve_with_rule(form, xi_b, w, rho, default_rule(i), out);
+    bool usable = solve_with_rule(form, xi_b, w, rho, default_rule(i), out, potentials);
+    ContourPotentials finer_potentials;
     while ((!usable || out.energy_error > adapt_tolerance) && i + 1 < default_n.size()) {
       SectionHydrodynamics finer = out;
-      if (!solve_with_rule(form, xi_b, w, rho, default_rule(++i), finer)) continue;
-      if (!usable || finer.energy_error < out.energy_error) out = finer;
+      if (potentials != nullptr) finer_potentials = *potentials;
+      if (!solve_with_rule(form, xi_b, w, rho, default_rule(++i), finer,
+                           potentials != nullptr ? &finer_potentials : nullptr))
+        continue;
+      if (!usable || finer.energy_error < out.energy_error) {
+        out = finer;
+        if (potentials != nullptr) *potentials = finer_potentials;
+      }
       usable = true;
     }
     if (!usable) {

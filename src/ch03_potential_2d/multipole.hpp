@@ -11,6 +11,9 @@
 // still-water line on the centre plane; ch05 transfers them to G.
 #pragma once
 
+#include <complex>
+#include <vector>
+
 #include "ch03_potential_2d/lewis.hpp"
 
 namespace seastrip::ch03 {
@@ -49,11 +52,34 @@ struct SectionHydrodynamics {
   bool high_frequency_limit = false;  ///< close-fit: the infinite-frequency limit was used (close_fit.cpp)
 };
 
+/// The 2-D radiation potentials of a section on its contour (the wave-force method DIFFRACTION of
+/// ch.6; Salvesen, Tuck & Faltinsen 1970), at quadrature nodes of the PORT half of the contour (keel
+/// to waterline); sway and roll are antisymmetric, heave symmetric, so the starboard half follows.
+/// Ship axes (y to port, z up from the still waterline), time factor e^{i omega t}; phi_j is the
+/// complex amplitude of the potential per unit velocity amplitude of mode j (sway, heave [m^2/s per
+/// m/s], roll about O [m^2/s per rad/s]); the pressure -i omega rho phi_j gives the radiation force
+/// -(i omega M_jj' + N_jj'), so rho int phi_j n_j dl over the whole contour (n out of the body) is
+/// -(M_jj' - i N_jj'/omega) [manual/theory/ch06_wave_loads.md §6.5].
+struct ContourPotentials {
+  std::vector<double> y, z;          ///< node positions [m] (port half)
+  std::vector<double> ny_dl, nz_dl;  ///< outward normal components times the node's arc-length weight [m]
+  std::vector<std::complex<double>> sway, heave, roll;  ///< phi_2, phi_3, phi_4 at the nodes
+  [[nodiscard]] std::size_t size() const { return y.size(); }
+};
+
+/// Nodes of the multipole contour potentials: Gauss-Legendre in the mapping angle theta (0, pi/2).
+constexpr int n_potential_nodes = 32;
+
+/// The nodes (y, z, n dl) of a Lewis form's contour potentials, potentials zero (degenerate: empty).
+ContourPotentials lewis_potential_nodes(const LewisForm& form);
+
 /// Solve sway, heave and roll of one Lewis section at one frequency.
 /// Degenerate sections return zeros. omega must be > 0; tiny omega is clamped to xi_b >= 1e-6
 /// (the heave added mass grows like ln xi_b as xi_b -> 0).
+/// potentials (optional): the radiation potentials of the same solution on the contour, the
+/// multipole series evaluated at lewis_potential_nodes() (Ursell 1949; Tasai 1959, 1961).
 SectionHydrodynamics solve_section(const LewisForm& form, double omega, double rho, double g,
-                                   const MultipoleOptions& options = {});
+                                   const MultipoleOptions& options = {}, ContourPotentials* potentials = nullptr);
 
 /// Infinite-frequency heave added mass of a Lewis form [kg/m] (Lewis 1929):
 ///   M33'(inf) = (rho pi B_s^2/8) [(1 + a1)^2 + 3 a3^2]/(1 + a1 + a3)^2.

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <complex>
 
 #include <fmt/format.h>
 
@@ -113,6 +114,10 @@ SectionTable::SectionTable(const ch02::Ship& ship, const std::vector<LewisForm>&
     forms_ = forms;
     return;
   }
+  if (options.potentials) {
+    potential_nodes_.resize(n_sec);
+    for (std::size_t i = 0; i < n_sec; ++i) potential_nodes_[i] = lewis_potential_nodes(forms[i]);
+  }
   SEASTRIP_ASSERT(!range.empty() && range.lo > 0.0, "SectionTable: an empty or non-positive frequency range");
 
   const double omega_lo = range.lo, omega_hi = std::max(range.hi, range.lo);
@@ -137,13 +142,26 @@ SectionTable::SectionTable(const ch02::Ship& ship, const std::vector<LewisForm>&
   xi_per_omega2_.assign(n_sec, 0.0);
   // Fit quality per section and node (multipoles; close-fit enforces its own, solve_ship_section).
   std::vector<std::vector<SectionHydrodynamics>> solved(n_sec, std::vector<SectionHydrodynamics>(nn));
+  const std::size_t n_pot = options.potentials ? 6 * static_cast<std::size_t>(n_potential_nodes) : 0;
+  if (options.potentials) {
+    potential_value_.assign(n_sec, std::vector<std::vector<double>>(n_pot, std::vector<double>(nn, 0.0)));
+    potential_second_ = potential_value_;
+  }
   // Independent per (section, node): each writes its own slot (parallel, deterministic).
   parallel_for(n_sec * nn, options.threads, [&](std::size_t k) {
     const std::size_t i = k / nn, j = k % nn;
     if (forms[i].is_degenerate()) return;  // all zero
     const double omega = std::exp(log_omega_[j]);
+    ContourPotentials pot;  // the radiation potentials on the contour (TableOptions::potentials)
     try {
-      solved[i][j] = solve_ship_section(ship.sections[i], forms[i], options.method, omega, ship.rho, ship.g);
+      if (options.potentials && methods_[i] == SectionMethod::lewis) {
+        // one multipole solve gives the coefficients and the contour potentials
+        solved[i][j] = solve_section(forms[i], omega, ship.rho, ship.g, {}, &pot);
+      } else {
+        solved[i][j] = solve_ship_section(ship.sections[i], forms[i], options.method, omega, ship.rho, ship.g);
+        // close-fit: the potentials of its Lewis form (manual/force_methods_and_strip_theories.md)
+        if (options.potentials) solve_section(forms[i], omega, ship.rho, ship.g, {}, &pot);
+      }
     } catch (const CalcError& e) {
       CalcContext where = e.where();
       where.section = static_cast<int>(i) + 1;
@@ -152,10 +170,23 @@ SectionTable::SectionTable(const ch02::Ship& ship, const std::vector<LewisForm>&
     }
     const Quantities q = pack(solved[i][j]);
     for (std::size_t c = 0; c < n_quantities; ++c) value_[i][c][j] = q[c];
+    if (options.potentials) {
+      // The radiation potentials on the contour (wave-force method DIFFRACTION, ch.6), kept per
+      // node and splined in ln(omega) like the coefficients.
+      const std::size_t np = pot.size();
+      for (std::size_t p = 0; p < np; ++p) {
+        const std::array<std::complex<double>, 3> v = {pot.sway[p], pot.heave[p], pot.roll[p]};
+        for (std::size_t m = 0; m < 3; ++m) {
+          potential_value_[i][(m * np + p) * 2][j] = v[m].real();
+          potential_value_[i][(m * np + p) * 2 + 1][j] = v[m].imag();
+        }
+      }
+    }
   });
   for (std::size_t i = 0; i < n_sec; ++i) {
     if (forms[i].is_degenerate()) continue;
     for (std::size_t c = 0; c < n_quantities; ++c) second_[i][c] = spline_second(log_omega_, value_[i][c]);
+    for (std::size_t c = 0; c < n_pot; ++c) potential_second_[i][c] = spline_second(log_omega_, potential_value_[i][c]);
     // xi = omega^2 B_s/(2 g) of the solver's B_s, from the highest node (the solvers clamp xi at 1e-6)
     xi_per_omega2_[i] = solved[i][nn - 1].xi / (solved[i][nn - 1].omega * solved[i][nn - 1].omega);
     for (std::size_t j = 0; j < nn; ++j) {
@@ -226,6 +257,39 @@ std::vector<std::array<double, 13>> SectionTable::interpolate(double omega) cons
       out[i][c] = a * f[lo] + bb * f[hi] + ((a * a * a - a) * f2[lo] + (bb * bb * bb - bb) * f2[hi]) * h * h / 6.0;
     }
   }
+  return out;
+}
+
+ContourPotentials SectionTable::potentials_at(std::size_t i, double omega) const {
+  SEASTRIP_ASSERT(i < degenerate_.size(), "SectionTable::potentials_at: no such section");
+  const double w = std::abs(omega);
+  ContourPotentials out;
+  if (degenerate_[i] != 0) return out;
+  if (options_.direct) {
+    solve_section(forms_[i], w, rho_, g_, {}, &out);
+  } else {
+    SEASTRIP_ASSERT(options_.potentials, "SectionTable::potentials_at: the table keeps no potentials");
+    out = potential_nodes_[i];
+    const double t = std::clamp(std::log(w), log_omega_.front(), log_omega_.back());
+    const auto it = std::upper_bound(log_omega_.begin(), log_omega_.end(), t);
+    std::size_t hi = static_cast<std::size_t>(it - log_omega_.begin());
+    hi = std::clamp<std::size_t>(hi, 1, log_omega_.size() - 1);
+    const std::size_t lo = hi - 1;
+    const double h = log_omega_[hi] - log_omega_[lo];
+    const double a = (log_omega_[hi] - t) / h, bb = (t - log_omega_[lo]) / h;
+    auto value = [&](std::size_t c) {
+      const auto& f = potential_value_[i][c];
+      const auto& f2 = potential_second_[i][c];
+      return a * f[lo] + bb * f[hi] + ((a * a * a - a) * f2[lo] + (bb * bb * bb - bb) * f2[hi]) * h * h / 6.0;
+    };
+    const std::size_t np = out.size();
+    std::array<std::vector<std::complex<double>>*, 3> modes = {&out.sway, &out.heave, &out.roll};
+    for (std::size_t m = 0; m < 3; ++m)
+      for (std::size_t p = 0; p < np; ++p) (*modes[m])[p] = {value((m * np + p) * 2), value((m * np + p) * 2 + 1)};
+  }
+  if (omega < 0.0)
+    for (auto* v : {&out.sway, &out.heave, &out.roll})
+      for (auto& c : *v) c = std::conj(c);
   return out;
 }
 
