@@ -83,7 +83,10 @@ ChapterOptions from_deck(const deck::Deck& deck, unsigned threads) {
   o.wave.orbital = deck.orbital_velocity.value == deck::OrbitalVelocity::equivalent_elevation
                        ? ch06::OrbitalVelocity::equivalent_elevation
                        : ch06::OrbitalVelocity::area_mean;
-  o.motion.wave_amplitude = deck.wave_amplitude.value.value_or(0.0);  // 0: no WAVE_AMPLITUDE
+  o.wave.forces = deck.wave_forces.value == deck::WaveForces::diffraction ? ch06::WaveForces::diffraction
+                                                                          : ch06::WaveForces::relative_motion;
+  o.table.potentials = o.wave.forces == ch06::WaveForces::diffraction;  // ch.3 keeps the contour potentials
+  o.motion.wave_amplitude = deck.wave_amplitude.value.value_or(0.0);    // 0: no WAVE_AMPLITUDE
   o.motion.threads = threads;
   if (const auto& k = deck.course_keeping.value) o.motion.course_keeping = {(*k)[0], (*k)[1]};
   for (const auto& p : deck.points) o.points.push_back({p.name, p.x, p.y, p.z});

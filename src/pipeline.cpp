@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <memory>
 
 #include "core/dof.hpp"
@@ -48,6 +49,8 @@ ch11::CaseData case_data(const Results& r, const ChapterOptions& o, std::size_t 
   o5.threads = 1;  // the cases run in parallel
   ch06::Options o6 = o.wave;
   o6.threads = 1;
+  o6.table = r.section_table.get();
+  o6.self_check = false;  // printed for the deck's frequencies only
   Diagnostics quiet;
   ch11::CaseData d;
   d.coefficients = ch05::ship_coefficients(r.ship, r.lewis, *r.section_table, c, o5, quiet);
@@ -145,7 +148,15 @@ Results run_case(const deck::Deck& deck, Diagnostics& diag, const RunOptions& op
   clock.lap("ch.4 viscous damping");
   r.coefficients = ch05::ship_coefficients(r.ship, r.lewis, *r.section_table, r.conditions, o.coefficients, diag);
   clock.lap("ch.5 hydromechanic coefficients");
-  r.wave_loads = ch06::wave_loads(r.ship, r.lewis, r.conditions, r.coefficients, o.wave);
+  ch06::Options o6 = o.wave;
+  o6.table = r.section_table.get();  // the contour potentials of WAVE_FORCES DIFFRACTION
+  if (o6.forces == ch06::WaveForces::diffraction && std::isfinite(r.conditions.water_depth))
+    diag.warning(deck.wave_forces.loc,
+                 "WAVE_FORCES DIFFRACTION in finite water depth: the incident wave is that of the depth, but the 2-D "
+                 "radiation potentials on the contour are deep-water (ch.3), so the diffraction loads are approximate "
+                 "(keel clearance >= 40-50 % of the draught) [manual/force_methods_and_strip_theories.md]",
+                 "WAVE_FORCES");
+  r.wave_loads = ch06::wave_loads(r.ship, r.lewis, r.conditions, r.coefficients, o6);
   clock.lap("ch.6 wave loads");
   ch07::MotionOptions motion = o.motion;  // ch.7 (+ ch.4 damping)
   motion.viscous = &r.viscous;

@@ -31,6 +31,7 @@
 //    (manual/theory/ch06_wave_loads.md §6.3); no rotational term.
 #pragma once
 
+#include <array>
 #include <complex>
 #include <vector>
 
@@ -49,11 +50,21 @@ enum class OrbitalVelocity {
   equivalent_elevation,  ///< vertical: zeta*_z = Z_FK'/(2 rho g y_w) (Smith effect form)
 };
 
+/// Wave-force method (deck card WAVE_FORCES; manual/force_methods_and_strip_theories.md).
+enum class WaveForces {
+  relative_motion,  ///< report 815: M' and N' on the equivalent orbital motion (default)
+  diffraction,      ///< Haskind relation per strip on the 2-D radiation potentials (Salvesen, Tuck & Faltinsen 1970)
+};
+
 struct Options {
   OrbitalVelocity orbital = OrbitalVelocity::area_mean;
-  bool end_terms = true;  ///< as ch05::Options::end_terms
-  int n_contour = 24;     ///< Gauss-Legendre points on the Lewis contour (keel to waterline)
-  unsigned threads = 1;   ///< worker threads (results do not depend on the count)
+  WaveForces forces = WaveForces::relative_motion;
+  /// ch.3's table with contour potentials (TableOptions::potentials); needed by diffraction
+  const ch03::SectionTable* table = nullptr;
+  bool self_check = true;  ///< diffraction: also the 2-D self-check (WaveLoads::haskind)
+  bool end_terms = true;   ///< as ch05::Options::end_terms
+  int n_contour = 24;      ///< Gauss-Legendre points on the Lewis contour (keel to waterline)
+  unsigned threads = 1;    ///< worker threads (results do not depend on the count)
 };
 
 /// Froude-Krylov loads and equivalent orbital accelerations of one section, per unit wave
@@ -73,6 +84,33 @@ SectionExcitation section_excitation(const ch03::LewisForm& form, double k, doub
 SectionExcitation section_excitation(const ch02::Section& section, double draught, double k, double omega,
                                      double heading_rad, double depth, double rho, double g, const Options& options);
 
+/// Sway, heave and roll (about O) loads of one section, per unit wave amplitude, without E(x).
+struct SectionLoads2d {
+  std::complex<double> y, z, k_o;  ///< Y' [N/m/m], Z' [N/m/m], K_O' [N m/m/m]
+};
+/// The diffraction loads of a section from its radiation potentials (Haskind relation per strip;
+/// Salvesen, Tuck & Faltinsen 1970) in the wave of number k, heading mu, depth h (inf = deep); the
+/// potentials at the encounter frequency [manual/theory/ch06_wave_loads.md §6.5].
+SectionLoads2d section_diffraction(const ch03::ContourPotentials& potentials, double k, double heading_rad,
+                                   double depth, double rho, double g);
+/// The Froude-Krylov loads on the same contour nodes (the 2-D self-check of §6.6).
+SectionLoads2d section_froude_krylov(const ch03::ContourPotentials& potentials, double k, double heading_rad,
+                                     double depth, double rho, double g);
+
+/// The 2-D self-check of one section (issue 21 item 3; manual/theory/ch06_wave_loads.md §6.6): at
+/// zero speed in beam seas, deep water, over the run's wave frequencies, the exciting loads of the
+/// section (Lewis contour) against the Haskind-Newman values |X_j| = rho g^2 A_j/omega^2.
+struct HaskindCheck {
+  double x = 0.0;                  ///< section position x_b [m]
+  double worst_diffraction = 0.0;  ///< largest | |X_j^D|/(rho g^2 A_j/omega^2) - 1 | over omega and j = 2, 3, 4
+  std::array<double, 3> rm_min{}, rm_max{};  ///< relative motion |X_j^RM|/(rho g^2 A_j/omega^2), sway heave roll
+  bool roll = false;                         ///< the roll ratio is defined (the section radiates roll waves)
+};
+/// The self-check of every non-degenerate section at the wave frequencies `omegas` (from ch.3's
+/// table with potentials).
+std::vector<HaskindCheck> haskind_check(const ch02::Ship& ship, const std::vector<ch03::LewisForm>& forms,
+                                        const ch03::SectionTable& table, const std::vector<double>& omegas);
+
 struct WaveLoads {
   std::vector<double> speeds_ms;                         ///< [m/s]
   std::vector<double> headings_rad;                      ///< [rad]
@@ -82,6 +120,8 @@ struct WaveLoads {
   std::vector<Vector6cd> force;                          ///< [flat]: X, Y, Z [N/m], K, M, N [N m/m] per unit amplitude
   OrbitalVelocity orbital = OrbitalVelocity::area_mean;  ///< definition used
   bool end_terms = true;                                 ///< end terms kept
+  WaveForces forces = WaveForces::relative_motion;       ///< wave-force method used
+  std::vector<HaskindCheck> haskind;                     ///< DIFFRACTION: the 2-D self-check per section
 
   [[nodiscard]] std::size_t n_speeds() const { return speeds_ms.size(); }
   [[nodiscard]] std::size_t n_headings() const { return headings_rad.size(); }

@@ -129,7 +129,7 @@ SectionExcitation section_excitation(const ch02::Section& section, double draugh
   return excitation_on(nodes, section.breadth, k, omega, heading_rad, depth, rho, g, options);
 }
 
-WaveLoads wave_loads(const ch02::Ship& ship, const std::vector<ch03::LewisForm>& /*forms: FK on the offsets*/,
+WaveLoads wave_loads(const ch02::Ship& ship, const std::vector<ch03::LewisForm>& forms,
                      const ch02::Conditions& conditions, const ch05::ShipCoefficients& coefficients,
                      const Options& options) {
   WaveLoads out;
@@ -138,6 +138,9 @@ WaveLoads wave_loads(const ch02::Ship& ship, const std::vector<ch03::LewisForm>&
   out.omegas = conditions.frequencies.omegas;
   out.orbital = options.orbital;
   out.end_terms = options.end_terms;
+  out.forces = options.forces;
+  const bool diffraction = options.forces == WaveForces::diffraction;
+  SEASTRIP_ASSERT(!diffraction || options.table != nullptr, "ch06::wave_loads: DIFFRACTION needs ch.3's table");
   const std::size_t ns = out.n_speeds(), nh = out.n_headings(), nw = out.n_frequencies();
   const std::size_t n = ship.n_sections();
   out.force.assign(ns * nh * nw, Vector6cd::Zero());
@@ -153,6 +156,8 @@ WaveLoads wave_loads(const ch02::Ship& ship, const std::vector<ch03::LewisForm>&
   }
   const std::vector<double> wt = ch05::length_weights(x);
   const double e_end = options.end_terms ? 0.0 : 1.0;  // 1: subtract the boundary terms
+
+  if (diffraction && options.self_check) out.haskind = haskind_check(ship, forms, *options.table, out.omegas);
 
   // Every (heading, frequency) is independent and writes only its own slots: parallel, deterministic.
   parallel_for(nh * nw, options.threads, [&](std::size_t item) {
@@ -175,7 +180,22 @@ WaveLoads wave_loads(const ch02::Ship& ship, const std::vector<ch03::LewisForm>&
         const auto& co = coefficients.at(s, h, j);
         // Sectional loads [manual/theory/ch06_wave_loads.md §6.3]:
         // F_w' = F_FK' + M' zeta_ddot* + (N' - V M'_x) zeta_dot*.
-        const std::vector<Vector6cd> sec = sectional_loads(exc, E, co, x, V, omega);
+        std::vector<Vector6cd> sec = sectional_loads(exc, E, co, x, V, omega);
+        // DIFFRACTION: sway, heave and roll sectional loads are FK + the Haskind diffraction loads of
+        // the potentials at omega_e (Salvesen, Tuck & Faltinsen 1970); surge stays relative motion.
+        std::vector<cd> yd(n), zd(n);  // diffraction Y_D', Z_D' (for STF's speed term of pitch, yaw)
+        const double omega_e = coefficients.encounter_frequency(s, h, j);
+        if (diffraction) {
+          for (std::size_t i = 0; i < n; ++i) {
+            const ch03::ContourPotentials pot = options.table->potentials_at(i, omega_e);
+            const SectionLoads2d d = section_diffraction(pot, k, mu, conditions.water_depth, ship.rho, ship.g);
+            yd[i] = d.y * E[i];
+            zd[i] = d.z * E[i];
+            sec[i](1) = exc[i].y_fk * E[i] + yd[i];
+            sec[i](2) = exc[i].z_fk * E[i] + zd[i];
+            sec[i](3) = exc[i].k_fk_o * E[i] + d.k_o * E[i];
+          }
+        }
         Vector6cd F = Vector6cd::Zero();
         std::vector<cd> vy(n), vz(n);  // zeta_dot*_y, zeta_dot*_z
         for (std::size_t i = 0; i < n; ++i) {
@@ -193,7 +213,16 @@ WaveLoads wave_loads(const ch02::Ship& ship, const std::vector<ch03::LewisForm>&
           F(idx(Dof::pitch)) += w * (-x[i] * Zw + zr[i] * Xw);  // M_w' = -x Z_w' + (z_b' - z_G) X_w'
           F(idx(Dof::yaw)) += w * (x[i] * Yw);                  // N_w' = x Y_w'
         }
-        if (e_end != 0.0 && n > 1) {
+        if (diffraction && std::abs(omega_e) > 0.0) {
+          // STF's forward-speed term of the moments: M^D = -int (x + V/(i omega_e)) Z_D' dx,
+          // N^D = int (x + V/(i omega_e)) Y_D' dx (Salvesen, Tuck & Faltinsen 1970).
+          const cd u = V / (I * omega_e);
+          for (std::size_t i = 0; i < n; ++i) {
+            F(idx(Dof::pitch)) += -wt[i] * u * zd[i];
+            F(idx(Dof::yaw)) += wt[i] * u * yd[i];
+          }
+        }
+        if (!diffraction && e_end != 0.0 && n > 1) {
           // Dropped end terms: -V int g M'_x q dx -> -V(int g M'_x q dx - [g M' q]_A^F).
           auto bracket = [&](const std::vector<double>& m, const std::vector<cd>& qv, double gA, double gF) {
             return gF * m[n - 1] * qv[n - 1] - gA * m[0] * qv[0];
@@ -214,7 +243,7 @@ WaveLoads wave_loads(const ch02::Ship& ship, const std::vector<ch03::LewisForm>&
         }
         const std::size_t f = out.flat(s, h, j);
         out.force[f] = F;
-        out.omega_e[f] = coefficients.encounter_frequency(s, h, j);
+        out.omega_e[f] = omega_e;
       }
     }
   });

@@ -41,6 +41,7 @@ enum class SpeedUnit { knots, metres_per_second, froude };
 enum class FrequencyKind { omega, omega_range, wave_length_ratio };
 // ch.5-7 cards
 enum class OrbitalVelocity { area_mean, equivalent_elevation };  ///< ORBITAL_VELOCITY choices
+enum class WaveForces { relative_motion, diffraction };          ///< WAVE_FORCES choices
 enum class EndTerms { on, off };                                 ///< END_TERMS choices
 
 struct PointCard {
@@ -127,6 +128,7 @@ struct Deck {
   // ch.5-7 cards
   Given<EndTerms> end_terms;                ///< END_TERMS ON|OFF: transom terms of the strip integrals
   Given<OrbitalVelocity> orbital_velocity;  ///< ORBITAL_VELOCITY
+  Given<WaveForces> wave_forces;            ///< WAVE_FORCES
   std::vector<PointCard> points;            ///< POINT cards, in deck order
   Given<std::optional<std::array<double, 2>>> course_keeping;  ///< COURSE_KEEPING C_R [N m/rad], B_R [N m s/rad]
   // ch.4 cards

@@ -745,10 +745,11 @@ constexpr std::array<std::string_view, 2> c_section{"lewis", "close_fit"};
 constexpr std::array<std::string_view, 3> c_roll_damping{"ikeda", "decay", "none"};
 constexpr std::array<std::string_view, 2> c_end_terms{"on", "off"};
 constexpr std::array<std::string_view, 2> c_orbital{"area_mean", "equivalent_elevation"};
+constexpr std::array<std::string_view, 2> c_wave_forces{"relative_motion", "diffraction"};
 constexpr std::array<std::string_view, 2> c_slam_velocity{"substantial", "local"};
 
 // clang-format off
-constexpr std::array<KeywordSpec, 43> table{{
+constexpr std::array<KeywordSpec, 44> table{{
   // ---- all ----
   {.name = "TITLE", .chapter = "all", .syntax = "TITLE <text>", .units = "-", .pattern = Pattern::text, .without = "(empty)",
    .doc = "Title of the run, printed in the banner of every report page.", .store = assign<&Deck::title>},
@@ -860,6 +861,12 @@ constexpr std::array<KeywordSpec, 43> table{{
    .doc = "Equivalent orbital motion for the diffraction part of the wave loads: AREA_MEAN = mean orbital "
           "acceleration over the sectional area; EQUIVALENT_ELEVATION = vertical zeta* = Z_FK'/(2 rho g y_w) "
           "(Smith effect form). Horizontal components use the area mean in both.", .store = assign<&Deck::orbital_velocity>},
+  {.name = "WAVE_FORCES", .chapter = "ch.6", .syntax = "WAVE_FORCES <RELATIVE_MOTION|DIFFRACTION>", .units = "-", .pattern = Pattern::choice, .choices = c_wave_forces, .default_value = "RELATIVE_MOTION",
+   .doc = "Method of the diffraction part of the wave exciting loads: RELATIVE_MOTION = report 815's "
+          "relative-motion concept (the 2-D added mass and damping on the equivalent orbital motion); "
+          "DIFFRACTION = the Haskind relation per strip on the 2-D radiation potentials of the section contour "
+          "(Salvesen, Tuck & Faltinsen 1970) for sway, heave and roll, with their forward-speed term in pitch "
+          "and yaw; surge stays relative motion. The potentials are deep-water.", .store = assign<&Deck::wave_forces>},
   // ---- ch.7 ----
   {.name = "FREE_MODES", .chapter = "ch.7", .syntax = "FREE_MODES <mode> ...", .units = "-", .pattern = Pattern::words, .choices = mode_words, .default_value = "ALL",
    .doc = "Modes free to move (surge, sway, heave, roll, pitch, yaw, ALL); the others are restrained (held at zero), "

@@ -29,15 +29,30 @@ double printed_value(double v, double scale) { return std::abs(v) <= 1e-12 * std
 
 std::string ch06_part(const Results& r) {
   const auto& wl = r.wave_loads;
+  const bool diffraction = wl.forces == ch06::WaveForces::diffraction;
   std::string out = "\n" + double_rule +
-                    " 6. WAVE EXCITING FORCES AND MOMENTS (report 815, ch.6; relative-motion concept)\n" + double_rule;
-  out += fmt::format(
-      "\n Per unit wave amplitude; phase relative to the wave elevation at G, F = Fa cos(omega_e t + eps).\n"
-      " Equivalent orbital motion: {}; end terms: {}.\n",
-      r.wave_loads.orbital == ch06::OrbitalVelocity::area_mean
-          ? "area mean of the orbital acceleration"
-          : "equivalent elevation (vertical), area mean (horizontal)",
-      r.wave_loads.end_terms ? "kept" : "dropped");
+                    (diffraction
+                         ? " 6. WAVE EXCITING FORCES AND MOMENTS (report 815, ch.6; diffraction by the Haskind "
+                           "relation per strip)\n"
+                         : " 6. WAVE EXCITING FORCES AND MOMENTS (report 815, ch.6; relative-motion concept)\n") +
+                    double_rule;
+  if (diffraction) {
+    out += fmt::format(
+        "\n Per unit wave amplitude; phase relative to the wave elevation at G, F = Fa cos(omega_e t + eps).\n"
+        " WAVE_FORCES DIFFRACTION: sway, heave, roll = Froude-Krylov + diffraction from the 2-D radiation\n"
+        " potentials at omega_e (Salvesen, Tuck & Faltinsen 1970), pitch and yaw with their V/(i omega_e) term;\n"
+        " surge by relative motion (equivalent orbital motion: {}; end terms: {}).\n",
+        wl.orbital == ch06::OrbitalVelocity::area_mean ? "area mean of the orbital acceleration"
+                                                       : "equivalent elevation (vertical), area mean (horizontal)",
+        wl.end_terms ? "kept" : "dropped");
+  } else {
+    out += fmt::format(
+        "\n Per unit wave amplitude; phase relative to the wave elevation at G, F = Fa cos(omega_e t + eps).\n"
+        " Equivalent orbital motion: {}; end terms: {}.\n",
+        wl.orbital == ch06::OrbitalVelocity::area_mean ? "area mean of the orbital acceleration"
+                                                       : "equivalent elevation (vertical), area mean (horizontal)",
+        wl.end_terms ? "kept" : "dropped");
+  }
   const Table tf({{"OMEGA", "rad/s", 8, 4, 'F'},
                   {"OMEGA_E", "rad/s", 9, 4, 'F'},
                   {"L/LPP", "-", 8, 3, 'F'},
@@ -70,6 +85,30 @@ std::string ch06_part(const Results& r) {
                        printed_amplitude(F(5), ms), phase_deg(F(5), ms)});
       }
     }
+  if (diffraction && !wl.haskind.empty()) {
+    // issue 21 item 3: the 2-D self-check [manual/theory/ch06_wave_loads.md §6.6]
+    out +=
+        "\n 2-D SELF-CHECK of the diffraction method (each section alone, zero speed, beam seas, deep water, the\n"
+        " wave frequencies above, Lewis contour): Haskind-Newman |X_j| = rho g^2 A_j/omega^2 (A_j the radiated\n"
+        " wave amplitude per unit motion, ch.3). DEV_D = largest | |X_j|/(rho g^2 A_j/omega^2) - 1 | of the\n"
+        " diffraction method over omega and j = sway, heave, roll (expected < 0.005); RM_j = the same ratio of\n"
+        " the relative-motion loads, min-max over omega (how far report 815's approximation is; roll '-' when\n"
+        " the section radiates no roll waves).\n";
+    const Table tc({{"X", "m", 9, 3, 'F'},
+                    {"DEV_D", "-", 9, 2, 'E'},
+                    {"RM_SWAY_MIN", "-", 12, 3, 'F'},
+                    {"RM_SWAY_MAX", "-", 12, 3, 'F'},
+                    {"RM_HEAVE_MIN", "-", 13, 3, 'F'},
+                    {"RM_HEAVE_MAX", "-", 13, 3, 'F'},
+                    {"RM_ROLL_MIN", "-", 12, 3, 'T'},
+                    {"RM_ROLL_MAX", "-", 12, 3, 'T'}});
+    out += tc.header();
+    for (const auto& c : wl.haskind) {
+      std::string row = tc.row({c.x, c.worst_diffraction, c.rm_min[0], c.rm_max[0], c.rm_min[1], c.rm_max[1],
+                                c.roll ? c.rm_min[2] : 0.0, c.roll ? c.rm_max[2] : 0.0});
+      out += row;
+    }
+  }
   return out;
 }
 

@@ -45,6 +45,11 @@ std::string conventions_block(const Results& r) {
       "   Units    : SI (m, kg, s, N); angles printed in deg, computed in rad.\n"
       "   2-D axes : Tasai's section axes (y down) are used inside ch.3 only; coefficients are printed\n"
       "              in ship axes, per unit length, roll about the waterline point of the section.\n";
+  out += r.wave_loads.forces == ch06::WaveForces::diffraction
+             ? "   Wave forces: WAVE_FORCES DIFFRACTION: Froude-Krylov + diffraction from the 2-D radiation potentials\n"
+               "              by the Haskind relation per strip (Salvesen, Tuck & Faltinsen 1970); surge by relative\n"
+               "              motion. The potentials are deep-water (ch.3).\n"
+             : "   Wave forces: WAVE_FORCES RELATIVE_MOTION: report 815's relative-motion concept (ch.6).\n";
   const ch07::CourseKeeping& ck = r.rao.course_keeping;
   out += fmt::format(
       "   Low omega_e: |omega_e| < {:.4f} rad/s = max(0.05 sqrt(g/L_pp), 2 pi/{:.0f} s) (following and quartering seas\n"
