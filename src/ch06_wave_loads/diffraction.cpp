@@ -114,9 +114,13 @@ std::vector<HaskindCheck> haskind_check(const ch02::Ship& ship, const std::vecto
       const double s = rho * g * g / (omega * omega);
       const std::array<double, 3> hn = {s * h.sway.wave_amplitude_ratio, s * h.heave.wave_amplitude_ratio,
                                         s * h.roll.wave_amplitude_ratio};
+      const std::array<double, 3> fkm = {std::abs(fk.y), std::abs(fk.z), std::abs(fk.k_o)};
       for (std::size_t m = 0; m < 3; ++m) {
         if (m == 2 && !c.roll) continue;
-        c.worst_diffraction = std::max(c.worst_diffraction, std::abs(std::abs(dm[m]) / hn[m] - 1.0));
+        // relative to max(H_j, 0.1 |X_j^FK|): near a frequency where the section radiates no wave of
+        // mode j (H_j -> 0, e.g. heave of a wide box at xi_b ~ 4) a relative deviation is meaningless
+        const double scale = std::max(hn[m], 0.1 * fkm[m]);
+        c.worst_diffraction = std::max(c.worst_diffraction, std::abs(std::abs(dm[m]) - hn[m]) / scale);
         c.rm_min[m] = std::min(c.rm_min[m], std::abs(rm[m]) / hn[m]);
         c.rm_max[m] = std::max(c.rm_max[m], std::abs(rm[m]) / hn[m]);
       }

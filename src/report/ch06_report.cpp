@@ -90,10 +90,10 @@ std::string ch06_part(const Results& r) {
     out +=
         "\n 2-D SELF-CHECK of the diffraction method (each section alone, zero speed, beam seas, deep water, the\n"
         " wave frequencies above, Lewis contour): Haskind-Newman |X_j| = rho g^2 A_j/omega^2 (A_j the radiated\n"
-        " wave amplitude per unit motion, ch.3). DEV_D = largest | |X_j|/(rho g^2 A_j/omega^2) - 1 | of the\n"
-        " diffraction method over omega and j = sway, heave, roll (expected < 0.005); RM_j = the same ratio of\n"
-        " the relative-motion loads, min-max over omega (how far report 815's approximation is; roll '-' when\n"
-        " the section radiates no roll waves).\n";
+        " wave amplitude per unit motion, ch.3). DEV_D = largest | |X_j| - H_j |/max(H_j, 0.1 |X_FK,j|) of the\n"
+        " diffraction method, H_j = rho g^2 A_j/omega^2, over omega and j = sway, heave, roll (expected < 0.005);\n"
+        " RM_j = |X_j|/H_j of the relative-motion loads, min-max over omega (how far report 815's approximation\n"
+        " is; large where H_j is near zero; roll '-' when the section radiates no roll waves).\n";
     const Table tc({{"X", "m", 9, 3, 'F'},
                     {"DEV_D", "-", 9, 2, 'E'},
                     {"RM_SWAY_MIN", "-", 12, 3, 'F'},
