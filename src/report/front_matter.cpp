@@ -53,6 +53,11 @@ std::string conventions_block(const Results& r) {
                "              speed terms of ch.5 in a_kj, b_kj and c_kj.\n";
   out += fmt::format("   End terms : {} (END_TERMS card): transom terms of the speed integrals of ch.5 and ch.6.\n",
                      r.coefficients.end_terms ? "kept" : "dropped");
+  out += r.wave_loads.forces == ch06::WaveForces::diffraction
+             ? "   Wave forces: WAVE_FORCES DIFFRACTION: Froude-Krylov + diffraction from the 2-D radiation potentials\n"
+               "              by the Haskind relation per strip (Salvesen, Tuck & Faltinsen 1970); surge by relative\n"
+               "              motion. The potentials are deep-water (ch.3).\n"
+             : "   Wave forces: WAVE_FORCES RELATIVE_MOTION: report 815's relative-motion concept (ch.6).\n";
   const ch07::CourseKeeping& ck = r.rao.course_keeping;
   out += fmt::format(
       "   Low omega_e: |omega_e| < {:.4f} rad/s = max(0.05 sqrt(g/L_pp), 2 pi/{:.0f} s) (following and quartering seas\n"
