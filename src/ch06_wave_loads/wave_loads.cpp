@@ -182,7 +182,7 @@ WaveLoads wave_loads(const ch02::Ship& ship, const std::vector<ch03::LewisForm>&
   const std::vector<double> wt = ch05::length_weights(x);
   const double e_end = options.end_terms ? 0.0 : 1.0;  // 1: subtract the boundary terms
 
-  if (diffraction && options.self_check) out.haskind = haskind_check(ship, forms, *options.table, out.omegas);
+  if (diffraction && options.self_check) out.haskind = haskind_check(ship, forms, *options.table, out.axes->omegas);
 
   // Every (heading, frequency) is independent and writes only its own slots: parallel, deterministic.
   parallel_for(nh * nw, options.threads, [&](std::size_t item) {
@@ -209,7 +209,7 @@ WaveLoads wave_loads(const ch02::Ship& ship, const std::vector<ch03::LewisForm>&
         // DIFFRACTION: sway, heave and roll sectional loads are FK + the Haskind diffraction loads of
         // the potentials at omega_e (Salvesen, Tuck & Faltinsen 1970); surge stays relative motion.
         std::vector<cd> yd(n), zd(n);  // diffraction Y_D', Z_D' (for STF's speed term of pitch, yaw)
-        const double omega_e = coefficients.encounter_frequency(s, h, j);
+        const double omega_e = coefficients.axes->encounter_frequency(s, h, j);
         if (diffraction) {
           for (std::size_t i = 0; i < n; ++i) {
             const ch03::ContourPotentials pot = options.table->potentials_at(i, omega_e);

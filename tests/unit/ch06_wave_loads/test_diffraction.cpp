@@ -179,8 +179,8 @@ TEST_CASE("ch06: box barge in short beam seas, the diffraction roll moment cance
   od.table = &table;
   const ch06::WaveLoads wd = ch06::wave_loads(c.ship, c.lewis, c.conditions, co, od);
   const ch06::WaveLoads wr = ch06::wave_loads(c.ship, c.lewis, c.conditions, co, {});
-  for (std::size_t j = 0; j < wd.n_frequencies(); ++j) {
-    const double omega = wd.omegas[j], k = wd.wave_numbers[j];
+  for (std::size_t j = 0; j < wd.axes->n_frequencies(); ++j) {
+    const double omega = wd.axes->omegas[j], k = wd.axes->wave_numbers[j];
     const double rs = c.ship.rho, gs = c.ship.g;
     const ch03::SectionHydrodynamics h = ch03::solve_section(c.lewis[10], omega, rs, gs);
     const double haskind = L * rs * gs * gs * h.roll.wave_amplitude_ratio / (omega * omega);
