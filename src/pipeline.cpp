@@ -214,12 +214,12 @@ Results run_case(const deck::Deck& deck, Diagnostics& diag, const RunOptions& op
   Results r;
   r.ship = ch02::build_ship(deck, diag);  // ch.2
   r.conditions = ch02::build_conditions(deck, r.ship, diag);
-  r.axes = ch02::make_axes(r.ship, r.conditions);  // the one set of loop axes every result shares
   clock.lap("ch.2 ship and hydrostatics");
   r.lewis = ch03::lewis_forms(r.ship, diag);  // ch.3
   r.section_table = std::make_shared<const ch03::SectionTable>(r.ship, r.lewis, table_range(r, o), o.table, diag);
   r.sections_2d = r.section_table->coefficients_at(r.conditions.frequencies.omegas);
   if (!options.only_speeds.empty()) r.conditions.speeds = speed_subset(r.conditions.speeds, options.only_speeds);
+  r.axes = ch02::make_axes(r.ship, r.conditions);  // the one set of loop axes every result shares
   clock.lap("ch.3 2-D coefficients");
   r.viscous = ch04::viscous_damping(r.ship, r.lewis, r.section_table, r.conditions.speeds, viscous_options(r, o), diag);
   clock.lap("ch.4 viscous damping");
