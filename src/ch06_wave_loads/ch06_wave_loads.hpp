@@ -62,8 +62,8 @@ struct Options {
   WaveForces forces = WaveForces::relative_motion;
   /// ch.3's table with contour potentials (TableOptions::potentials); needed by diffraction
   const ch03::SectionTable* table = nullptr;
-  bool self_check = true;                                        ///< diffraction: also the 2-D self-check (WaveLoads::haskind)
-  bool end_terms = true;                                         ///< as ch05::Options::end_terms
+  bool self_check = true;  ///< diffraction: also the 2-D self-check (WaveLoads::haskind)
+  bool end_terms = true;   ///< as ch05::Options::end_terms
   ch05::StripTheory strip_theory = ch05::StripTheory::ordinary;  ///< as ch05::Options::strip_theory
   int n_contour = 24;    ///< Gauss-Legendre points on the Lewis contour (keel to waterline)
   unsigned threads = 1;  ///< worker threads (results do not depend on the count)
@@ -119,8 +119,8 @@ struct WaveLoads {
   OrbitalVelocity orbital = OrbitalVelocity::area_mean;  ///< definition used
   bool end_terms = true;                                 ///< end terms kept
   ch05::StripTheory strip_theory = ch05::StripTheory::ordinary;  ///< speed terms of the diffraction part
-  WaveForces forces = WaveForces::relative_motion;       ///< wave-force method used
-  std::vector<HaskindCheck> haskind;                     ///< DIFFRACTION: the 2-D self-check per section
+  WaveForces forces = WaveForces::relative_motion;               ///< wave-force method used
+  std::vector<HaskindCheck> haskind;                             ///< DIFFRACTION: the 2-D self-check per section
 
   [[nodiscard]] const Vector6cd& at(std::size_t s, std::size_t h, std::size_t w) const {
     return force[axes->flat(s, h, w)];

@@ -101,8 +101,8 @@ void coefficients_csv(const Results& r, TextOut& out) {
     for (const auto& e : co.values[s])
       for (int i = 0; i < 6; ++i)
         for (int j = 0; j < 6; ++j)
-          out += fmt::format("{},{},{},{},{},{},{}\n", csv_number(co.axes->speeds_ms[s]), csv_number(e.omega_e), i + 1, j + 1,
-                             csv_number(sc.A(e, i, j)), csv_number(sc.B(e, i, j)), csv_number(sc.C(e, i, j)));
+          out += fmt::format("{},{},{},{},{},{},{}\n", csv_number(co.axes->speeds_ms[s]), csv_number(e.omega_e), i + 1,
+                             j + 1, csv_number(sc.A(e, i, j)), csv_number(sc.B(e, i, j)), csv_number(sc.C(e, i, j)));
 }
 
 std::string coefficients_csv(const Results& r) {

@@ -262,9 +262,10 @@ TEST_CASE(
           const double cmu = std::abs(std::cos(r.rao.axes->headings_rad[h]));
           const double lam = 2 * pi / k / r.c.ship.lpp;
           const double z = std::abs(r.rao.at(0, h, w)(i3)), t = std::abs(r.rao.at(0, h, w)(i5)) / (k * cmu);
-          MESSAGE(std::string(hull.name) << " END_TERMS " << end_terms << " mu " << rad_to_deg(r.rao.axes->headings_rad[h])
-                                         << " lambda/L " << lam << ": heave " << z << ", pitch/(k|cos mu|) " << t
-                                         << "; ch.5 only: heave " << std::abs(half.rao.at(0, h, w)(i3)) << ", pitch "
+          MESSAGE(std::string(hull.name) << " END_TERMS " << end_terms << " mu "
+                                         << rad_to_deg(r.rao.axes->headings_rad[h]) << " lambda/L " << lam << ": heave "
+                                         << z << ", pitch/(k|cos mu|) " << t << "; ch.5 only: heave "
+                                         << std::abs(half.rao.at(0, h, w)(i3)) << ", pitch "
                                          << std::abs(half.rao.at(0, h, w)(i5)) / (k * cmu));
           const double tol = lam < 200 ? 0.015 : 0.01;
           CHECK(z == doctest::Approx(1.0).epsilon(tol));

@@ -176,7 +176,8 @@ std::array<cdl, 2> continuous_pair(const Run& r, std::size_t s, std::size_t h, s
   std::vector<double> x(n);
   for (std::size_t i = 0; i < n; ++i) x[i] = ship.sections[i].x - ship.loading.xg;
   const std::vector<double> wt = ch05::length_weights(x);
-  const double k = r.rao.axes->wave_numbers[w], om = r.rao.axes->omegas[w], mu = r.rao.axes->headings_rad[h], c = std::cos(mu);
+  const double k = r.rao.axes->wave_numbers[w], om = r.rao.axes->omegas[w], mu = r.rao.axes->headings_rad[h],
+               c = std::cos(mu);
   const cdl amp_w = vertical ? cdl(1.0) : -I * std::sin(mu);  // lateral orbital velocity in phase with zeta
   const int dof[2] = {vertical ? 2 : 1, vertical ? 4 : 5};
   const double sgn = vertical ? -1.0 : 1.0;  // phi2 = g_2 = sgn x
@@ -288,9 +289,9 @@ TEST_CASE("ch07: long-wave yaw and sway at speed equal continuous strip theory (
           const auto q = continuous_pair(r, s, h, w, false, true);
           const double yaw = amp(r, s, h, w, Dof::yaw) / (k * sc), yaw_c = std::abs(q[1]) / (k * sc);
           const double sway = amp(r, s, h, w, Dof::sway), sway_c = std::abs(q[0]);
-          MESSAGE((intervals + 1) << " stations, Fn " << r.rao.axes->froude[s] << ", mu " << rad_to_deg(mu) << ", lambda/L "
-                                  << 2 * pi / k / r.c.ship.lpp << ": yaw/(k|sin mu cos mu|) code " << yaw
-                                  << ", continuous " << yaw_c << "; sway/zeta code " << sway << ", continuous "
+          MESSAGE((intervals + 1) << " stations, Fn " << r.rao.axes->froude[s] << ", mu " << rad_to_deg(mu)
+                                  << ", lambda/L " << 2 * pi / k / r.c.ship.lpp << ": yaw/(k|sin mu cos mu|) code "
+                                  << yaw << ", continuous " << yaw_c << "; sway/zeta code " << sway << ", continuous "
                                   << sway_c);
           CHECK(yaw == doctest::Approx(yaw_c).epsilon(0.01));
           CHECK(sway == doctest::Approx(sway_c).epsilon(0.01));

@@ -347,8 +347,8 @@ TEST_CASE("ch11: loads and added resistance in irregular seas follow the iterate
     const double regular = ch11::mean_added_resistance(ar.axes->omegas, raw_regular, spec);
     const ch11::AddedResistanceEntry* got = nullptr;
     for (const auto& e : coarse.statistics.added_resistance)
-      if (e.sea_state == sea && e.speed_ms == r.rao.axes->speeds_ms[v] && e.heading_rad == r.rao.axes->headings_rad[h] &&
-          e.method == m)
+      if (e.sea_state == sea && e.speed_ms == r.rao.axes->speeds_ms[v] &&
+          e.heading_rad == r.rao.axes->headings_rad[h] && e.method == m)
         got = &e;
     REQUIRE(got != nullptr);
     CAPTURE(ch09::name(m));
