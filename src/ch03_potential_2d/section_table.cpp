@@ -84,6 +84,29 @@ std::vector<double> spline_second(const std::vector<double>& t, const std::vecto
   return y2;
 }
 
+/// Where ln(omega) falls among the table's nodes (clamped to their range) and the natural cubic
+/// spline's weights there (Press et al., Numerical Recipes, 2007, §3.3): one place for the
+/// coefficients and the contour potentials.
+struct SplineAt {
+  std::size_t lo = 0, hi = 1;
+  double a = 1.0, b = 0.0, h = 1.0;
+  [[nodiscard]] double operator()(const std::vector<double>& f, const std::vector<double>& f2) const {
+    return a * f[lo] + b * f[hi] + ((a * a * a - a) * f2[lo] + (b * b * b - b) * f2[hi]) * h * h / 6.0;
+  }
+};
+
+SplineAt spline_at(const std::vector<double>& log_omega, double omega) {
+  SplineAt s;
+  const double t = std::clamp(std::log(omega), log_omega.front(), log_omega.back());
+  const auto it = std::upper_bound(log_omega.begin(), log_omega.end(), t);
+  s.hi = std::clamp<std::size_t>(static_cast<std::size_t>(it - log_omega.begin()), 1, log_omega.size() - 1);
+  s.lo = s.hi - 1;
+  s.h = log_omega[s.hi] - log_omega[s.lo];
+  s.a = (log_omega[s.hi] - t) / s.h;
+  s.b = (t - log_omega[s.lo]) / s.h;
+  return s;
+}
+
 }  // namespace
 
 SectionTable::SectionTable(const ch02::Ship& ship, const std::vector<LewisForm>& forms, FrequencyRange range,
@@ -246,20 +269,10 @@ std::vector<std::array<double, 13>> SectionTable::interpolate(double omega) cons
             solve_ship_section(sections_[i], forms_[i], options_.method, omega, rho_, g_, options_.close_fit_panels));
     return out;
   }
-  const double t = std::clamp(std::log(omega), log_omega_.front(), log_omega_.back());
-  const auto it = std::upper_bound(log_omega_.begin(), log_omega_.end(), t);
-  std::size_t hi = static_cast<std::size_t>(it - log_omega_.begin());
-  hi = std::clamp<std::size_t>(hi, 1, log_omega_.size() - 1);
-  const std::size_t lo = hi - 1;
-  const double h = log_omega_[hi] - log_omega_[lo];
-  const double a = (log_omega_[hi] - t) / h, bb = (t - log_omega_[lo]) / h;
+  const SplineAt at = spline_at(log_omega_, omega);
   for (std::size_t i = 0; i < n_sec; ++i) {
     if (degenerate_[i] != 0) continue;
-    for (std::size_t c = 0; c < n_quantities; ++c) {
-      const auto& f = value_[i][c];
-      const auto& f2 = second_[i][c];
-      out[i][c] = a * f[lo] + bb * f[hi] + ((a * a * a - a) * f2[lo] + (bb * bb * bb - bb) * f2[hi]) * h * h / 6.0;
-    }
+    for (std::size_t c = 0; c < n_quantities; ++c) out[i][c] = at(value_[i][c], second_[i][c]);
   }
   return out;
 }
@@ -274,18 +287,8 @@ ContourPotentials SectionTable::potentials_at(std::size_t i, double omega) const
   } else {
     SEASTRIP_ASSERT(options_.potentials, "SectionTable::potentials_at: the table keeps no potentials");
     out = potential_nodes_[i];
-    const double t = std::clamp(std::log(w), log_omega_.front(), log_omega_.back());
-    const auto it = std::upper_bound(log_omega_.begin(), log_omega_.end(), t);
-    std::size_t hi = static_cast<std::size_t>(it - log_omega_.begin());
-    hi = std::clamp<std::size_t>(hi, 1, log_omega_.size() - 1);
-    const std::size_t lo = hi - 1;
-    const double h = log_omega_[hi] - log_omega_[lo];
-    const double a = (log_omega_[hi] - t) / h, bb = (t - log_omega_[lo]) / h;
-    auto value = [&](std::size_t c) {
-      const auto& f = potential_value_[i][c];
-      const auto& f2 = potential_second_[i][c];
-      return a * f[lo] + bb * f[hi] + ((a * a * a - a) * f2[lo] + (bb * bb * bb - bb) * f2[hi]) * h * h / 6.0;
-    };
+    const SplineAt at = spline_at(log_omega_, w);
+    auto value = [&](std::size_t c) { return at(potential_value_[i][c], potential_second_[i][c]); };
     const std::size_t np = out.size();
     std::array<std::vector<std::complex<double>>*, 3> modes = {&out.sway, &out.heave, &out.roll};
     for (std::size_t m = 0; m < 3; ++m)
