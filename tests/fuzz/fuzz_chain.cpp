@@ -3,8 +3,9 @@
 // to the end or stop with a clean, reported failure (seastrip::Error: a deck error, exit 4, or a
 // named numerical failure, exit 5); anything else, an uncaught std::exception (the program's exit 70),
 // a crash, a sanitizer report, or "nan"/"inf" in a CSV file, is a finding. Decks beyond a few
-// stations, frequencies, headings and speeds (fewer still with close-fit sections) are skipped so that one input runs in milliseconds
-// (the size of a case changes the cost, not which code runs). Seeded from decks/ and
+// stations, frequencies, headings and speeds (fewer still with close-fit sections, and at most 32
+// close-fit panels) are skipped so that one input runs in milliseconds (the size of a case changes
+// the cost, not which code runs). Seeded from decks/ and
 // tests/bad_decks/ (tests/fuzz/README.md says how to run it). A finding becomes a bad deck in
 // tests/bad_decks/ or a behaviour test.
 #include <algorithm>
@@ -34,7 +35,11 @@ bool small_enough(const seastrip::deck::Deck& d) {
   // under the sanitizers, some 40 times slower than Release), 8 with close-fit sections (one solve
   // per section and encounter frequency)
   const std::size_t combos = n_freq * std::max<std::size_t>(n_head, 1) * std::max<std::size_t>(n_speed, 1);
-  if (combos > (d.section_method.value == seastrip::deck::SectionMethod::close_fit ? 8u : 16u)) return false;
+  const bool close_fit = d.section_method.value == seastrip::deck::SectionMethod::close_fit;
+  if (combos > (close_fit ? 8u : 16u)) return false;
+  // close-fit at most 32 panels: the default 64 (CLOSE_FIT_PANELS) costs about 4 times as much per
+  // solve, and the seed small_close_fit.dat took more than 10 s under the sanitizers with it
+  if (close_fit && d.close_fit_panels.value > 32) return false;
   return true;
 }
 
